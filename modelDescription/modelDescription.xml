@@ -1,0 +1,328 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The one place where the FMU's variables, value references, units and capabilities are written
+     down. build.rs checks it and generates the Rust side from it; the packaged copy has @GUID@
+     replaced by a hash of this file, so the GUID changes exactly when the interface does. -->
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="HalfVehicleRoll"
+  guid="@GUID@"
+  description="4-DOF half-vehicle suspension of a Land Rover Defender 110 in the roll plane: body heave and roll over a rigid axle's heave and roll, driven by the road under the left and right tyre. Linear, integrated exactly over each communication step."
+  author="HalfVehicleRoll developers"
+  version="0.1.0"
+  license="MIT OR Apache-2.0"
+  generationTool="HalfVehicleRoll build.rs"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="0">
+  <CoSimulation
+    modelIdentifier="HalfVehicleRoll"
+    canHandleVariableCommunicationStepSize="true"
+    canNotUseMemoryManagementFunctions="true"/>
+  <UnitDefinitions>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="rad/s"><BaseUnit rad="1" s="-1"/></Unit>
+    <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="kg"><BaseUnit kg="1"/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Calls that fail: bad arguments, wrong call order, invalid parameters"/>
+    <Category name="logStatusWarning" description="Calls that succeed with a warning"/>
+    <Category name="logCalls" description="Every FMI call with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="5" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="z0l" valueReference="1" causality="input" variability="continuous"
+      description="Road height under the left tyre, z_0l">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="z0r" valueReference="2" causality="input" variability="continuous"
+      description="Road height under the right tyre, z_0r">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="dz0l" valueReference="3" causality="input" variability="continuous"
+      description="Road height rate under the left tyre, dz_0l/dt (drives tyre damping c_t)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="dz0r" valueReference="4" causality="input" variability="continuous"
+      description="Road height rate under the right tyre, dz_0r/dt (drives tyre damping c_t)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="Fa_l" valueReference="5" causality="input" variability="continuous"
+      description="Actuator force at the left spring (y = +d), positive pushing body up and axle down">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="Fa_r" valueReference="6" causality="input" variability="continuous"
+      description="Actuator force at the right spring (y = -d), positive pushing body up and axle down">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="zv" valueReference="101" causality="output" variability="continuous"
+      description="Body heave at the centre of gravity, z_v">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="zv_dot" valueReference="102" causality="output" variability="continuous"
+      description="Body heave velocity, dz_v/dt">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="zv_ddot" valueReference="103" causality="output" variability="continuous"
+      description="Body heave acceleration, d2z_v/dt2">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="theta_v" valueReference="104" causality="output" variability="continuous"
+      description="Body roll angle, theta_v (positive lifts the left side)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="theta_v_dot" valueReference="105" causality="output" variability="continuous"
+      description="Body roll rate, dtheta_v/dt">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="theta_v_ddot" valueReference="106" causality="output" variability="continuous"
+      description="Body roll acceleration, d2theta_v/dt2">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="za" valueReference="107" causality="output" variability="continuous"
+      description="Axle heave, z_a">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="za_dot" valueReference="108" causality="output" variability="continuous"
+      description="Axle heave velocity, dz_a/dt">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="za_ddot" valueReference="109" causality="output" variability="continuous"
+      description="Axle heave acceleration, d2z_a/dt2">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="theta_a" valueReference="110" causality="output" variability="continuous"
+      description="Axle roll angle, theta_a">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="theta_a_dot" valueReference="111" causality="output" variability="continuous"
+      description="Axle roll rate, dtheta_a/dt">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="theta_a_ddot" valueReference="112" causality="output" variability="continuous"
+      description="Axle roll acceleration, d2theta_a/dt2">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="f1" valueReference="113" causality="output" variability="continuous"
+      description="Ride comfort f1 = |d2z_v/dt2|">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="f2l" valueReference="114" causality="output" variability="continuous"
+      description="Road holding, left f2l = |z_a - z_0l|">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="f2r" valueReference="115" causality="output" variability="continuous"
+      description="Road holding, right f2r = |z_a - z_0r|">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="f3" valueReference="116" causality="output" variability="continuous"
+      description="Suspension working space f3 = |z_v - z_a|">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="f4" valueReference="117" causality="output" variability="continuous"
+      description="Body roll f4 = |theta_v|">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="spring_defl_l" valueReference="118" causality="output" variability="continuous"
+      description="Left spring deflection z_v + d theta_v - z_a - d theta_a (positive: extension)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="spring_defl_r" valueReference="119" causality="output" variability="continuous"
+      description="Right spring deflection z_v - d theta_v - z_a + d theta_a (positive: extension)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="Fs_l" valueReference="120" causality="output" variability="continuous"
+      description="Left suspension force on the body F_s,l, spring, damper and actuator (positive: pushes body up)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="Fs_r" valueReference="121" causality="output" variability="continuous"
+      description="Right suspension force on the body F_s,r, spring, damper and actuator (positive: pushes body up)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="Ft_l" valueReference="122" causality="output" variability="continuous"
+      description="Left dynamic tyre force F_t,l = k_t (z_0l - z_a - b theta_a) + c_t (dz_0l - dz_a - b dtheta_a) (positive: pushes axle up)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="Ft_r" valueReference="123" causality="output" variability="continuous"
+      description="Right dynamic tyre force F_t,r = k_t (z_0r - z_a + b theta_a) + c_t (dz_0r - dz_a + b dtheta_a) (positive: pushes axle up)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="m_v" valueReference="201" causality="parameter" variability="tunable" initial="exact"
+      description="Sprung (body) mass m_v">
+      <Real unit="kg" start="2125"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="I_vx" valueReference="202" causality="parameter" variability="tunable" initial="exact"
+      description="Sprung-mass roll inertia I_vx">
+      <Real unit="kg.m2" start="744"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="m_a" valueReference="203" causality="parameter" variability="tunable" initial="exact"
+      description="Unsprung mass (axle with two wheels) m_a">
+      <Real unit="kg" start="232"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="I_ax" valueReference="204" causality="parameter" variability="tunable" initial="exact"
+      description="Unsprung-mass roll inertia I_ax">
+      <Real unit="kg.m2" start="45.08"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="k" valueReference="205" causality="parameter" variability="tunable" initial="exact"
+      description="Suspension spring stiffness k, each side">
+      <Real unit="N/m" start="55000"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="c" valueReference="206" causality="parameter" variability="tunable" initial="exact"
+      description="Suspension damping c, each side">
+      <Real unit="N.s/m" start="5700"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="k_t" valueReference="207" causality="parameter" variability="tunable" initial="exact"
+      description="Tyre stiffness k_t, each side">
+      <Real unit="N/m" start="200000"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="c_t" valueReference="208" causality="parameter" variability="tunable" initial="exact"
+      description="Tyre damping c_t, each side">
+      <Real unit="N.s/m" start="0"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="d" valueReference="209" causality="parameter" variability="tunable" initial="exact"
+      description="Half the lateral distance between the spring/damper units d (not published by the study: chosen to match its roll amplitude)">
+      <Real unit="m" start="0.47"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="b" valueReference="210" causality="parameter" variability="tunable" initial="exact"
+      description="Half track, half the lateral distance between the tyre contact points b (half of the Defender 110's 1.486 m track)">
+      <Real unit="m" start="0.743"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="zv_start" valueReference="301" causality="parameter" variability="fixed" initial="exact"
+      description="Initial body heave z_v(0), deviation from static equilibrium">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="theta_v_start" valueReference="302" causality="parameter" variability="fixed" initial="exact"
+      description="Initial body roll theta_v(0)">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="za_start" valueReference="303" causality="parameter" variability="fixed" initial="exact"
+      description="Initial axle heave z_a(0)">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="theta_a_start" valueReference="304" causality="parameter" variability="fixed" initial="exact"
+      description="Initial axle roll theta_a(0)">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="zv_dot_start" valueReference="305" causality="parameter" variability="fixed" initial="exact"
+      description="Initial body heave velocity dz_v/dt(0)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="theta_v_dot_start" valueReference="306" causality="parameter" variability="fixed" initial="exact"
+      description="Initial body roll rate dtheta_v/dt(0)">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="za_dot_start" valueReference="307" causality="parameter" variability="fixed" initial="exact"
+      description="Initial axle heave velocity dz_a/dt(0)">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="theta_a_dot_start" valueReference="308" causality="parameter" variability="fixed" initial="exact"
+      description="Initial axle roll rate dtheta_a/dt(0)">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="7" dependencies=""/> <!-- zv -->
+      <Unknown index="8" dependencies=""/> <!-- zv_dot -->
+      <Unknown index="9" dependencies="5 6"/> <!-- zv_ddot -->
+      <Unknown index="10" dependencies=""/> <!-- theta_v -->
+      <Unknown index="11" dependencies=""/> <!-- theta_v_dot -->
+      <Unknown index="12" dependencies="5 6"/> <!-- theta_v_ddot -->
+      <Unknown index="13" dependencies=""/> <!-- za -->
+      <Unknown index="14" dependencies=""/> <!-- za_dot -->
+      <Unknown index="15" dependencies="1 2 3 4 5 6"/> <!-- za_ddot -->
+      <Unknown index="16" dependencies=""/> <!-- theta_a -->
+      <Unknown index="17" dependencies=""/> <!-- theta_a_dot -->
+      <Unknown index="18" dependencies="1 2 3 4 5 6"/> <!-- theta_a_ddot -->
+      <Unknown index="19" dependencies="5 6"/> <!-- f1 -->
+      <Unknown index="20" dependencies="1"/> <!-- f2l -->
+      <Unknown index="21" dependencies="2"/> <!-- f2r -->
+      <Unknown index="22" dependencies=""/> <!-- f3 -->
+      <Unknown index="23" dependencies=""/> <!-- f4 -->
+      <Unknown index="24" dependencies=""/> <!-- spring_defl_l -->
+      <Unknown index="25" dependencies=""/> <!-- spring_defl_r -->
+      <Unknown index="26" dependencies="5"/> <!-- Fs_l -->
+      <Unknown index="27" dependencies="6"/> <!-- Fs_r -->
+      <Unknown index="28" dependencies="1 3"/> <!-- Ft_l -->
+      <Unknown index="29" dependencies="2 4"/> <!-- Ft_r -->
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="7"/> <!-- zv -->
+      <Unknown index="8"/> <!-- zv_dot -->
+      <Unknown index="9"/> <!-- zv_ddot -->
+      <Unknown index="10"/> <!-- theta_v -->
+      <Unknown index="11"/> <!-- theta_v_dot -->
+      <Unknown index="12"/> <!-- theta_v_ddot -->
+      <Unknown index="13"/> <!-- za -->
+      <Unknown index="14"/> <!-- za_dot -->
+      <Unknown index="15"/> <!-- za_ddot -->
+      <Unknown index="16"/> <!-- theta_a -->
+      <Unknown index="17"/> <!-- theta_a_dot -->
+      <Unknown index="18"/> <!-- theta_a_ddot -->
+      <Unknown index="19"/> <!-- f1 -->
+      <Unknown index="20"/> <!-- f2l -->
+      <Unknown index="21"/> <!-- f2r -->
+      <Unknown index="22"/> <!-- f3 -->
+      <Unknown index="23"/> <!-- f4 -->
+      <Unknown index="24"/> <!-- spring_defl_l -->
+      <Unknown index="25"/> <!-- spring_defl_r -->
+      <Unknown index="26"/> <!-- Fs_l -->
+      <Unknown index="27"/> <!-- Fs_r -->
+      <Unknown index="28"/> <!-- Ft_l -->
+      <Unknown index="29"/> <!-- Ft_r -->
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

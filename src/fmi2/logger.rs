@@ -1,0 +1,170 @@
+//! Messages to the importer's logger: formatted here in Rust, handed over as data behind a `"%s"`
+//! format, so a `%` in a message (or an instance name) can never be read as a conversion.
+
+use std::ffi::{c_char, CStr, CString};
+
+use fmi_sys::fmi2::{
+    fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2Error,
+    fmi2Status_fmi2OK, fmi2Status_fmi2Warning,
+};
+
+/// The categories of LogCategories, in its order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Category {
+    /// Failed calls; always reported, whatever the debug-logging settings, since a master that gets
+    /// `fmi2Error` without a reason leaves the user guessing.
+    StatusError,
+    StatusWarning,
+    /// Every FMI call with its arguments, for tracing a master's call sequence.
+    Calls,
+}
+
+impl Category {
+    const ALL: [Self; 3] = [Self::StatusError, Self::StatusWarning, Self::Calls];
+
+    fn name(self) -> &'static CStr {
+        match self {
+            Self::StatusError => c"logStatusError",
+            Self::StatusWarning => c"logStatusWarning",
+            Self::Calls => c"logCalls",
+        }
+    }
+
+    fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|c| c.name().to_str() == Ok(name))
+    }
+}
+
+/// The status of a call: the worst of everything it reported, ordered as FMI orders them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    Ok,
+    Warning,
+    Discard,
+    Error,
+}
+
+impl Status {
+    pub fn to_fmi(self) -> fmi2Status {
+        match self {
+            Self::Ok => fmi2Status_fmi2OK,
+            Self::Warning => fmi2Status_fmi2Warning,
+            Self::Discard => fmi2Status_fmi2Discard,
+            Self::Error => fmi2Status_fmi2Error,
+        }
+    }
+}
+
+/// The importer's logger callback with what it needs to be called.
+#[derive(Debug)]
+pub struct Logger {
+    callback: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    instance_name: CString,
+    /// Debug logging per category, in `Category::ALL` order.
+    enabled: [bool; 3],
+}
+
+impl Logger {
+    pub fn new(
+        callback: fmi2CallbackLogger,
+        environment: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Self { callback, environment, instance_name: c_string(instance_name), enabled: [logging_on; 3] }
+    }
+
+    pub fn instance_name(&self) -> &str {
+        self.instance_name.to_str().unwrap_or("?")
+    }
+
+    /// `fmi2SetDebugLogging`: no categories means all of them. Unknown names are returned so the
+    /// caller can warn about them; the known ones still take effect.
+    pub fn set_debug_logging<'a>(&mut self, on: bool, categories: &[&'a str]) -> Vec<&'a str> {
+        if categories.is_empty() {
+            self.enabled = [on; 3];
+            return Vec::new();
+        }
+        let mut unknown = Vec::new();
+        for &name in categories {
+            match Category::from_name(name) {
+                Some(category) => self.enabled[category as usize] = on,
+                None => unknown.push(name),
+            }
+        }
+        unknown
+    }
+
+    pub fn is_enabled(&self, category: Category) -> bool {
+        category == Category::StatusError || self.enabled[category as usize]
+    }
+
+    pub fn log(&self, status: Status, category: Category, message: &str) {
+        if !self.is_enabled(category) {
+            return;
+        }
+        if let Some(callback) = self.callback {
+            let message = c_string(message);
+            // SAFETY: the callback is the importer's fmi2CallbackLogger, given to fmi2Instantiate for
+            // this instance's lifetime; every pointer passed is a NUL-terminated string that outlives
+            // the call, and "%s" consumes exactly the one variadic argument passed.
+            unsafe {
+                callback(
+                    self.environment,
+                    self.instance_name.as_ptr(),
+                    status.to_fmi(),
+                    category.name().as_ptr(),
+                    c"%s".as_ptr(),
+                    message.as_ptr(),
+                );
+            }
+        }
+    }
+}
+
+/// A C string of `text`, with any interior NUL (which C would read as the end) made visible.
+fn c_string(text: &str) -> CString {
+    CString::new(text.replace('\0', "\\0")).unwrap_or_default()
+}
+
+/// Reads a C string argument; `None` for a null pointer.
+///
+/// # Safety
+/// `text` is null or points to a NUL-terminated string valid for the duration of the call.
+pub unsafe fn read_c_string<'a>(text: *const c_char) -> Option<std::borrow::Cow<'a, str>> {
+    if text.is_null() {
+        return None;
+    }
+    // SAFETY: non-null, and NUL-terminated and valid per this function's contract.
+    Some(unsafe { CStr::from_ptr(text) }.to_string_lossy())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::variables::LOG_CATEGORIES;
+
+    #[test]
+    fn categories_are_the_ones_the_model_description_declares() {
+        let names: Vec<&str> = Category::ALL.iter().map(|c| c.name().to_str().unwrap()).collect();
+        assert_eq!(names, LOG_CATEGORIES);
+    }
+
+    #[test]
+    fn errors_are_always_reported_and_debug_categories_follow_the_settings() {
+        let mut logger = Logger::new(None, std::ptr::null_mut(), "x", false);
+        assert!(logger.is_enabled(Category::StatusError));
+        assert!(!logger.is_enabled(Category::Calls));
+        assert_eq!(logger.set_debug_logging(true, &["logCalls", "nonsense"]), vec!["nonsense"]);
+        assert!(logger.is_enabled(Category::Calls));
+        assert!(!logger.is_enabled(Category::StatusWarning));
+        logger.set_debug_logging(true, &[]);
+        assert!(logger.is_enabled(Category::StatusWarning));
+    }
+
+    #[test]
+    fn interior_nul_does_not_truncate() {
+        assert_eq!(c_string("a\0b").to_str().unwrap(), "a\\0b");
+    }
+}

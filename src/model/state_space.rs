@@ -1,0 +1,287 @@
+//! The linear state-space form ẋ = A x + B u, y = C x + D u of the roll-plane model.
+//!
+//! Built from the geometry of the four force elements rather than transcribed term by term: each
+//! spring/damper acts along a row vector G (its deflection is G·q) and each tyre along H, so the
+//! stiffness matrix is Σ k GᵀG, the damping matrix Σ c GᵀG and the road enters through k_t Hᵀ and
+//! c_t Hᵀ. This is the shared reference's derivation, in matrix form; the tests check it against the
+//! scalar equations.
+
+use nalgebra::{Matrix4, RowVector4, SMatrix, SVector};
+
+use super::params::Parameters;
+
+/// Number of states: four positions then their four rates.
+pub const STATES: usize = 8;
+/// Number of inputs: road heights, road rates, actuator forces.
+pub const INPUTS: usize = 6;
+/// Number of linear output signals.
+pub const SIGNALS: usize = 21;
+
+pub type StateVector = SVector<f64, STATES>;
+pub type InputVector = SVector<f64, INPUTS>;
+
+/// Index of each state in [`StateVector`]: x = (z_v, θ_v, z_a, θ_a, ż_v, θ̇_v, ż_a, θ̇_a).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum State {
+    Zv,
+    ThetaV,
+    Za,
+    ThetaA,
+    ZvDot,
+    ThetaVDot,
+    ZaDot,
+    ThetaADot,
+}
+
+/// Index of each input in [`InputVector`]: u = (z_0l, z_0r, ż_0l, ż_0r, F_a,l, F_a,r).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Input {
+    RoadLeft,
+    RoadRight,
+    RoadRateLeft,
+    RoadRateRight,
+    ActuatorLeft,
+    ActuatorRight,
+}
+
+/// The linear output signals, rows of C and D.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Signal {
+    Zv,
+    ThetaV,
+    Za,
+    ThetaA,
+    ZvDot,
+    ThetaVDot,
+    ZaDot,
+    ThetaADot,
+    ZvDdot,
+    ThetaVDdot,
+    ZaDdot,
+    ThetaADdot,
+    /// z_a − z_0l, the study's road holding at the left wheel.
+    AxleOverRoadLeft,
+    /// z_a − z_0r.
+    AxleOverRoadRight,
+    /// z_v − z_a, the study's suspension working space.
+    BodyOverAxle,
+    /// z_v + dθ_v − z_a − dθ_a, positive in extension.
+    SpringDeflectionLeft,
+    /// z_v − dθ_v − z_a + dθ_a.
+    SpringDeflectionRight,
+    /// F_s,l: spring, damper and actuator force on the body at y = +d.
+    SuspensionForceLeft,
+    SuspensionForceRight,
+    /// F_t,l: dynamic tyre force on the axle at y = +b.
+    TyreForceLeft,
+    TyreForceRight,
+}
+
+/// ẋ = A x + B u, y = C x + D u.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StateSpace {
+    pub a: SMatrix<f64, STATES, STATES>,
+    pub b: SMatrix<f64, STATES, INPUTS>,
+    pub c: SMatrix<f64, SIGNALS, STATES>,
+    pub d: SMatrix<f64, SIGNALS, INPUTS>,
+}
+
+impl StateSpace {
+    pub fn new(p: &Parameters) -> Self {
+        // Where each element acts on q = (z_v, θ_v, z_a, θ_a), left side at y = +d / +b.
+        let spring_left = RowVector4::new(1.0, p.d, -1.0, -p.d);
+        let spring_right = RowVector4::new(1.0, -p.d, -1.0, p.d);
+        let tyre_left = RowVector4::new(0.0, 0.0, 1.0, p.b);
+        let tyre_right = RowVector4::new(0.0, 0.0, 1.0, -p.b);
+        let outer = |g: &RowVector4<f64>| g.transpose() * g;
+
+        let springs = outer(&spring_left) + outer(&spring_right);
+        let tyres = outer(&tyre_left) + outer(&tyre_right);
+        let stiffness = springs * p.k + tyres * p.k_t;
+        let damping = springs * p.c + tyres * p.c_t;
+        let inverse_mass =
+            Matrix4::from_diagonal(&nalgebra::Vector4::new(1.0 / p.m_v, 1.0 / p.i_vx, 1.0 / p.m_a, 1.0 / p.i_ax));
+        // Generalised force per unit input, columns in `Input` order.
+        let mut input_force = SMatrix::<f64, 4, INPUTS>::zeros();
+        input_force.set_column(Input::RoadLeft as usize, &(tyre_left.transpose() * p.k_t));
+        input_force.set_column(Input::RoadRight as usize, &(tyre_right.transpose() * p.k_t));
+        input_force.set_column(Input::RoadRateLeft as usize, &(tyre_left.transpose() * p.c_t));
+        input_force.set_column(Input::RoadRateRight as usize, &(tyre_right.transpose() * p.c_t));
+        input_force.set_column(Input::ActuatorLeft as usize, &spring_left.transpose());
+        input_force.set_column(Input::ActuatorRight as usize, &spring_right.transpose());
+
+        let mut a = SMatrix::<f64, STATES, STATES>::zeros();
+        a.fixed_view_mut::<4, 4>(0, 4).fill_with_identity();
+        a.fixed_view_mut::<4, 4>(4, 0).copy_from(&(-inverse_mass * stiffness));
+        a.fixed_view_mut::<4, 4>(4, 4).copy_from(&(-inverse_mass * damping));
+        let mut b = SMatrix::<f64, STATES, INPUTS>::zeros();
+        b.fixed_view_mut::<4, INPUTS>(4, 0).copy_from(&(inverse_mass * input_force));
+
+        let mut c = SMatrix::<f64, SIGNALS, STATES>::zeros();
+        let mut d = SMatrix::<f64, SIGNALS, INPUTS>::zeros();
+        c.fixed_view_mut::<STATES, STATES>(0, 0).fill_with_identity();
+        c.fixed_view_mut::<4, STATES>(Signal::ZvDdot as usize, 0).copy_from(&a.fixed_view::<4, STATES>(4, 0));
+        d.fixed_view_mut::<4, INPUTS>(Signal::ZvDdot as usize, 0).copy_from(&b.fixed_view::<4, INPUTS>(4, 0));
+
+        let mut row = |signal: Signal, position: RowVector4<f64>, rate: RowVector4<f64>, inputs: &[(Input, f64)]| {
+            c.fixed_view_mut::<1, 4>(signal as usize, 0).copy_from(&position);
+            c.fixed_view_mut::<1, 4>(signal as usize, 4).copy_from(&rate);
+            for &(input, gain) in inputs {
+                d[(signal as usize, input as usize)] = gain;
+            }
+        };
+        let zero = RowVector4::zeros();
+        let axle_heave = RowVector4::new(0.0, 0.0, 1.0, 0.0);
+        let body_over_axle = RowVector4::new(1.0, 0.0, -1.0, 0.0);
+        row(Signal::AxleOverRoadLeft, axle_heave, zero, &[(Input::RoadLeft, -1.0)]);
+        row(Signal::AxleOverRoadRight, axle_heave, zero, &[(Input::RoadRight, -1.0)]);
+        row(Signal::BodyOverAxle, body_over_axle, zero, &[]);
+        row(Signal::SpringDeflectionLeft, spring_left, zero, &[]);
+        row(Signal::SpringDeflectionRight, spring_right, zero, &[]);
+        row(Signal::SuspensionForceLeft, -spring_left * p.k, -spring_left * p.c, &[(Input::ActuatorLeft, 1.0)]);
+        row(Signal::SuspensionForceRight, -spring_right * p.k, -spring_right * p.c, &[(Input::ActuatorRight, 1.0)]);
+        row(
+            Signal::TyreForceLeft,
+            -tyre_left * p.k_t,
+            -tyre_left * p.c_t,
+            &[(Input::RoadLeft, p.k_t), (Input::RoadRateLeft, p.c_t)],
+        );
+        row(
+            Signal::TyreForceRight,
+            -tyre_right * p.k_t,
+            -tyre_right * p.c_t,
+            &[(Input::RoadRight, p.k_t), (Input::RoadRateRight, p.c_t)],
+        );
+        Self { a, b, c, d }
+    }
+
+    /// One output signal, y_i = C_i x + D_i u.
+    pub fn signal(&self, signal: Signal, x: &StateVector, u: &InputVector) -> f64 {
+        let i = signal as usize;
+        self.c.row(i).dot(&x.transpose()) + self.d.row(i).dot(&u.transpose())
+    }
+
+    /// The state derivative ẋ = A x + B u.
+    pub fn derivative(&self, x: &StateVector, u: &InputVector) -> StateVector {
+        self.a * x + self.b * u
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn state(values: [f64; 8]) -> StateVector {
+        StateVector::from_column_slice(&values)
+    }
+
+    /// The four equations of motion of the shared reference, written out term by term.
+    fn reference_accelerations(p: &Parameters, x: &StateVector, u: &InputVector) -> [f64; 4] {
+        let (zv, tv, za, ta, dzv, dtv, dza, dta) = (x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]);
+        let (z0l, z0r, dz0l, dz0r, fal, far) = (u[0], u[1], u[2], u[3], u[4], u[5]);
+        let fsl = -p.k * (zv + p.d * tv - za - p.d * ta) - p.c * (dzv + p.d * dtv - dza - p.d * dta) + fal;
+        let fsr = -p.k * (zv - p.d * tv - za + p.d * ta) - p.c * (dzv - p.d * dtv - dza + p.d * dta) + far;
+        let ftl = p.k_t * (z0l - za - p.b * ta) + p.c_t * (dz0l - dza - p.b * dta);
+        let ftr = p.k_t * (z0r - za + p.b * ta) + p.c_t * (dz0r - dza + p.b * dta);
+        [
+            (fsl + fsr) / p.m_v,
+            p.d * (fsl - fsr) / p.i_vx,
+            (-(fsl + fsr) + ftl + ftr) / p.m_a,
+            (-p.d * (fsl - fsr) + p.b * (ftl - ftr)) / p.i_ax,
+        ]
+    }
+
+    fn parameters_with_tyre_damping() -> Parameters {
+        Parameters { c_t: 150.0, ..Parameters::default() }
+    }
+
+    #[test]
+    fn matches_the_scalar_equations_of_motion() {
+        let p = parameters_with_tyre_damping();
+        let ss = StateSpace::new(&p);
+        let x = state([0.01, -0.02, 0.003, 0.004, 0.1, -0.2, 0.3, -0.4]);
+        let u = InputVector::from_column_slice(&[0.02, -0.01, 0.5, -0.7, 300.0, -120.0]);
+        let dx = ss.derivative(&x, &u);
+        let expected = reference_accelerations(&p, &x, &u);
+        for i in 0..4 {
+            assert_eq!(dx[i], x[i + 4], "position rate {i}");
+            assert!((dx[i + 4] - expected[i]).abs() <= 1e-12 * expected[i].abs().max(1.0), "acceleration {i}");
+        }
+        let accelerations = [Signal::ZvDdot, Signal::ThetaVDdot, Signal::ZaDdot, Signal::ThetaADdot];
+        for (signal, expected) in accelerations.into_iter().zip(expected) {
+            assert!((ss.signal(signal, &x, &u) - expected).abs() <= 1e-12 * expected.abs().max(1.0));
+        }
+    }
+
+    #[test]
+    fn force_and_deflection_signals_follow_their_definitions() {
+        let p = parameters_with_tyre_damping();
+        let ss = StateSpace::new(&p);
+        let x = state([0.01, -0.02, 0.003, 0.004, 0.1, -0.2, 0.3, -0.4]);
+        let u = InputVector::from_column_slice(&[0.02, -0.01, 0.5, -0.7, 300.0, -120.0]);
+        let defl_l = 0.01 + p.d * -0.02 - 0.003 - p.d * 0.004;
+        let rate_l = 0.1 + p.d * -0.2 - 0.3 - p.d * -0.4;
+        let expect = [
+            (Signal::AxleOverRoadLeft, 0.003 - 0.02),
+            (Signal::AxleOverRoadRight, 0.003 + 0.01),
+            (Signal::BodyOverAxle, 0.01 - 0.003),
+            (Signal::SpringDeflectionLeft, defl_l),
+            (Signal::SpringDeflectionRight, 0.01 - p.d * -0.02 - 0.003 + p.d * 0.004),
+            (Signal::SuspensionForceLeft, -p.k * defl_l - p.c * rate_l + 300.0),
+            (Signal::TyreForceRight, p.k_t * (-0.01 - 0.003 + p.b * 0.004) + p.c_t * (-0.7 - 0.3 + p.b * -0.4)),
+        ];
+        for (signal, value) in expect {
+            let got = ss.signal(signal, &x, &u);
+            assert!((got - value).abs() <= 1e-12 * value.abs().max(1.0), "{signal:?}: {got} != {value}");
+        }
+    }
+
+    /// With c = c_t = 0, heave and roll decouple into two undamped 2-DOF systems whose natural
+    /// frequencies have a closed form; the eigenvalues of A must be ±i times those.
+    #[test]
+    fn undamped_eigenvalues_are_the_closed_form_frequencies() {
+        let p = Parameters { c: 0.0, c_t: 0.0, ..Parameters::default() };
+        let two_dof = |m1: f64, m2: f64, k1: f64, k2: f64| {
+            // m1 ẍ1 = −k1 (x1 − x2); m2 ẍ2 = k1 (x1 − x2) − k2 x2
+            let (a, b) = (k1 / m1, (k1 + k2) / m2);
+            let disc = ((a + b).powi(2) - 4.0 * a * k2 / m2).sqrt();
+            [((a + b - disc) / 2.0).sqrt(), ((a + b + disc) / 2.0).sqrt()]
+        };
+        let heave = two_dof(p.m_v, p.m_a, 2.0 * p.k, 2.0 * p.k_t);
+        let roll = two_dof(p.i_vx, p.i_ax, 2.0 * p.k * p.d * p.d, 2.0 * p.k_t * p.b * p.b);
+        let mut expected: Vec<f64> = heave.iter().chain(&roll).copied().collect();
+        expected.sort_by(f64::total_cmp);
+
+        let eigen = StateSpace::new(&p).a.complex_eigenvalues();
+        let mut got: Vec<f64> = eigen.iter().filter(|l| l.im > 0.0).map(|l| l.im).collect();
+        got.sort_by(f64::total_cmp);
+        assert_eq!(got.len(), 4);
+        for (g, e) in got.iter().zip(&expected) {
+            assert!((g - e).abs() < 1e-8 * e, "{got:?} vs {expected:?}");
+        }
+        for l in eigen.iter() {
+            assert!(l.re.abs() < 1e-8, "undamped system has a decaying mode {l}");
+        }
+        // Body bounce is about 1 Hz, as for any passenger car.
+        let bounce_hz = heave[0] / (2.0 * std::f64::consts::PI);
+        assert!((0.9..1.3).contains(&bounce_hz), "body bounce {bounce_hz} Hz");
+    }
+
+    #[test]
+    fn static_equilibria_of_a_raised_and_tilted_road() {
+        let p = Parameters::default();
+        let ss = StateSpace::new(&p);
+        // ẋ = 0 at the equilibrium: the road raise Δ on both sides lifts everything by Δ; a left/right
+        // difference tilts body and axle by (z0l − z0r)/(2b).
+        let raise = 0.05;
+        let x = state([raise, 0.0, raise, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        let u = InputVector::from_column_slice(&[raise, raise, 0.0, 0.0, 0.0, 0.0]);
+        assert!(ss.derivative(&x, &u).norm() < 1e-9);
+        let (l, r) = (0.03, -0.01);
+        let tilt = (l - r) / (2.0 * p.b);
+        let mid = (l + r) / 2.0;
+        let x = state([mid, tilt, mid, tilt, 0.0, 0.0, 0.0, 0.0]);
+        let u = InputVector::from_column_slice(&[l, r, 0.0, 0.0, 0.0, 0.0]);
+        assert!(ss.derivative(&x, &u).norm() < 1e-9);
+    }
+}

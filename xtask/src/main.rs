@@ -1,0 +1,56 @@
+//! `cargo xtask COMMAND`: the project's commands around the packaged FMU.
+//!
+//! - `fmu`: build the release library and package `target/fmu/HalfVehicleRoll.fmu`.
+//! - `test`: package the FMU, run the Rust tests, then the Python (FMPy) tests on that FMU.
+
+mod fmu;
+mod prerequisites;
+mod test;
+
+use std::path::PathBuf;
+use std::process::{Command, ExitCode};
+
+/// A failure that ends the command with a message.
+pub type Result<T = ()> = std::result::Result<T, String>;
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("fmu") if args.len() == 1 => fmu::build().map(|path| println!("{}", path.display())),
+        Some("test") if args.len() == 1 => test::run(),
+        _ => Err(USAGE.to_string()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("xtask: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+const USAGE: &str = "usage: cargo xtask fmu | test
+  fmu    build the release library and package target/fmu/HalfVehicleRoll.fmu
+  test   package the FMU, then run every test: Rust, then Python (FMPy) on that FMU";
+
+/// The workspace root (this crate lives in `xtask/`).
+pub fn workspace_root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask is inside the workspace").to_path_buf()
+}
+
+/// The `cargo` that runs this command, so nested builds use the same toolchain.
+pub fn cargo() -> Command {
+    let mut command = Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()));
+    command.current_dir(workspace_root());
+    command
+}
+
+/// Runs `command` with inherited output; fails with `what` if it does not succeed.
+pub fn execute(command: &mut Command, what: &str) -> Result {
+    let status = command.status().map_err(|e| format!("{what}: cannot start {:?}: {e}", command.get_program()))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{what} failed ({status})"))
+    }
+}

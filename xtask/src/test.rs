@@ -1,0 +1,46 @@
+//! Every test: the Rust tests, then the Python tests on the FMU packaged by the same run.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::{cargo, execute, fmu, prerequisites, workspace_root, Result};
+
+/// The variable that tells every test which packaged FMU to load.
+const FMU_VARIABLE: &str = "HALFVEHICLEROLL_FMU";
+
+pub fn run() -> Result {
+    let fmu = fmu::build()?;
+    eprintln!("xtask: packaged {}", fmu.display());
+    execute(cargo().args(["test", "--workspace"]).env(FMU_VARIABLE, &fmu), "the Rust tests")?;
+    let python = python_environment()?;
+    let tests = workspace_root().join("tests/python");
+    execute(Command::new(&python).args(["-m", "pytest", "-q"]).arg(&tests).env(FMU_VARIABLE, &fmu), "the Python tests")
+}
+
+/// The virtual environment with the pinned requirements, created or refreshed when they changed.
+fn python_environment() -> Result<PathBuf> {
+    prerequisites::ensure_python_venv()?;
+    let root = workspace_root();
+    let venv = root.join("tests/python/.venv");
+    let python = venv.join("bin/python");
+    let requirements_file = root.join("tests/requirements.txt");
+    let requirements = read(&requirements_file)?;
+    let stamp = venv.join("requirements.installed");
+    if python.exists() && std::fs::read_to_string(&stamp).is_ok_and(|installed| installed == requirements) {
+        return Ok(python);
+    }
+    eprintln!("xtask: creating the Python environment {}", venv.display());
+    execute(Command::new("python3").args(["-m", "venv", "--clear"]).arg(&venv), "python3 -m venv")?;
+    execute(
+        Command::new(&python)
+            .args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check", "-r"])
+            .arg(&requirements_file),
+        "pip install -r tests/requirements.txt",
+    )?;
+    std::fs::write(&stamp, requirements).map_err(|e| format!("cannot write {}: {e}", stamp.display()))?;
+    Ok(python)
+}
+
+fn read(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))
+}
