@@ -183,9 +183,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         match guid.as_deref() {
             Some(g) if g == GUID => {}
-            other => {
+            None => return refuse("fmuGUID is NULL".into()),
+            Some(other) => {
                 return refuse(format!(
-                    "GUID {other:?} does not match this binary's {GUID}: the modelDescription.xml and the library are from different builds"
+                    "GUID \"{other}\" does not match this binary's {GUID}: the modelDescription.xml and the library are from different builds"
                 ))
             }
         }

@@ -11,9 +11,11 @@ use fmi_sys::fmi2::{
 /// The categories of LogCategories, in its order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Category {
-    /// Failed calls; always reported, whatever the debug-logging settings, since a master that gets
-    /// `fmi2Error` without a reason leaves the user guessing.
+    /// Failed calls. This and `StatusWarning` accompany every status other than `fmi2OK` and are
+    /// always reported, whatever the debug-logging settings: the standard expects the logger to
+    /// have told the user why, and a bare `fmi2Error` leaves the user guessing.
     StatusError,
+    /// Calls that succeed with `fmi2Warning` or return `fmi2Discard`.
     StatusWarning,
     /// Every FMI call with its arguments, for tracing a master's call sequence.
     Calls,
@@ -97,7 +99,7 @@ impl Logger {
     }
 
     pub fn is_enabled(&self, category: Category) -> bool {
-        category == Category::StatusError || self.enabled[category as usize]
+        category != Category::Calls || self.enabled[category as usize]
     }
 
     pub fn log(&self, status: Status, category: Category, message: &str) {
@@ -154,13 +156,13 @@ mod tests {
     #[test]
     fn errors_are_always_reported_and_debug_categories_follow_the_settings() {
         let mut logger = Logger::new(None, std::ptr::null_mut(), "x", false);
-        assert!(logger.is_enabled(Category::StatusError));
+        assert!(logger.is_enabled(Category::StatusError) && logger.is_enabled(Category::StatusWarning));
         assert!(!logger.is_enabled(Category::Calls));
         assert_eq!(logger.set_debug_logging(true, &["logCalls", "nonsense"]), vec!["nonsense"]);
         assert!(logger.is_enabled(Category::Calls));
-        assert!(!logger.is_enabled(Category::StatusWarning));
-        logger.set_debug_logging(true, &[]);
-        assert!(logger.is_enabled(Category::StatusWarning));
+        logger.set_debug_logging(false, &[]);
+        assert!(!logger.is_enabled(Category::Calls));
+        assert!(logger.is_enabled(Category::StatusError) && logger.is_enabled(Category::StatusWarning));
     }
 
     #[test]

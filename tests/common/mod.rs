@@ -1,0 +1,59 @@
+//! Helpers shared by the Rust integration tests: the packaged FMU's path, a logger that keeps
+//! messages per instance, and the sinusoidal test road.
+
+#![allow(dead_code)] // each test binary uses its own part of this module
+
+use std::path::PathBuf;
+use std::sync::{Mutex, Once};
+
+/// The FMU that `cargo xtask test` just packaged (or `target/fmu` after `cargo xtask fmu`).
+pub fn packaged_fmu() -> PathBuf {
+    let path = std::env::var_os("HALFVEHICLEROLL_FMU")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu/HalfVehicleRoll.fmu"));
+    assert!(path.exists(), "{} is missing: run `cargo xtask test` (or `cargo xtask fmu` first)", path.display());
+    path
+}
+
+/// One message that reached the FMI logger: (instance name, level, text).
+pub type Message = (String, log::Level, String);
+
+static MESSAGES: Mutex<Vec<Message>> = Mutex::new(Vec::new());
+
+/// fmi-sys' C logger formats the FMU's message and hands it to the `log` crate with the instance
+/// name as target; this keeps them so tests can assert on what the FMU said.
+struct Recorder;
+
+impl log::Log for Recorder {
+    fn enabled(&self, _: &log::Metadata) -> bool {
+        true
+    }
+    fn log(&self, record: &log::Record) {
+        if record.module_path() == Some("logger") {
+            let message = (record.target().to_string(), record.level(), record.args().to_string());
+            MESSAGES.lock().unwrap_or_else(|e| e.into_inner()).push(message);
+        }
+    }
+    fn flush(&self) {}
+}
+
+pub fn record_log_messages() {
+    static INSTALL: Once = Once::new();
+    INSTALL.call_once(|| {
+        log::set_boxed_logger(Box::new(Recorder)).expect("no other logger");
+        log::set_max_level(log::LevelFilter::Trace);
+    });
+}
+
+/// The messages logged so far by the instance called `instance_name`.
+pub fn messages_of(instance_name: &str) -> Vec<(log::Level, String)> {
+    let all = MESSAGES.lock().unwrap_or_else(|e| e.into_inner());
+    all.iter().filter(|(name, _, _)| name == instance_name).map(|(_, level, text)| (*level, text.clone())).collect()
+}
+
+/// The study's sinusoidal road at time t: (z0l, z0r, dz0l, dz0r).
+pub fn sinusoidal_road(t: f64) -> [f64; 4] {
+    let (h, omega) = (0.102, 2.0 * std::f64::consts::PI * 24.4 / 24.4);
+    let (c, s) = ((omega * t).cos(), (omega * t).sin());
+    [h / 2.0 * (c - 1.0), h * (c - 1.0), -h / 2.0 * omega * s, -h * omega * s]
+}
