@@ -16,6 +16,11 @@
   <CoSimulation
     modelIdentifier="HalfVehicleRoll"
     canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="true"
+    maxOutputDerivativeOrder="1"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="true"
     canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>

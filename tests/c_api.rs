@@ -274,16 +274,41 @@ fn steps_must_follow_each_other_within_the_stop_time() {
 }
 
 #[test]
-fn capabilities_not_claimed_are_errors_with_a_message() {
-    let fmu = Fmu::initialized("unclaimed");
-    let mut state: fmi2FMUstate = null_mut();
+fn bad_arguments_to_the_capability_functions_are_errors() {
+    let fmu = Fmu::initialized("capability-arguments");
+    let (z0l, zv) = (vr(Input::z0l), Output::zv.value_reference());
     unsafe {
-        assert_eq!(fmi2GetFMUstate(fmu.component, &mut state), ERROR);
-        fmu.assert_error_mentions(&["fmi2GetFMUstate", "canGetAndSetFMUstate"]);
+        let (order, value) = ([2], [0.1]);
+        assert_eq!(
+            fmi2SetRealInputDerivatives(fmu.component, [z0l].as_ptr(), 1, order.as_ptr(), value.as_ptr()),
+            ERROR
+        );
+        fmu.assert_error_mentions(&["fmi2SetRealInputDerivatives", "order 2", "z0l"]);
         assert_eq!(fmu.reset(), OK);
-        let (vr, order, value) = ([vr(Input::z0l)], [1], [0.1]);
-        assert_eq!(fmi2SetRealInputDerivatives(fmu.component, vr.as_ptr(), 1, order.as_ptr(), value.as_ptr()), ERROR);
-        fmu.assert_error_mentions(&["canInterpolateInputs"]);
+        let order = [1];
+        assert_eq!(fmi2SetRealInputDerivatives(fmu.component, [zv].as_ptr(), 1, order.as_ptr(), value.as_ptr()), ERROR);
+        fmu.assert_error_mentions(&["zv is not an input"]);
+        assert_eq!(fmu.reset(), OK);
+        assert_eq!(fmi2GetFMUstate(fmu.component, null_mut()), ERROR);
+        fmu.assert_error_mentions(&["fmi2GetFMUstate", "FMUstate is NULL"]);
+        let mut not_a_state = [0u64; 8];
+        assert_eq!(fmi2SetFMUstate(fmu.component, not_a_state.as_mut_ptr().cast()), ERROR);
+        fmu.assert_error_mentions(&["fmi2SetFMUstate", "not a state of this FMU"]);
+        let mut free_null: fmi2FMUstate = null_mut();
+        assert_eq!(fmi2FreeFMUstate(fmu.component, &mut free_null), OK, "freeing NULL is a no-op");
+        let mut result = [0.0];
+        let (unknown, known, seed) = ([z0l], [zv], [1.0]);
+        let status = fmi2GetDirectionalDerivative(
+            fmu.component,
+            unknown.as_ptr(),
+            1,
+            known.as_ptr(),
+            1,
+            seed.as_ptr(),
+            result.as_mut_ptr(),
+        );
+        assert_eq!(status, ERROR);
+        fmu.assert_error_mentions(&["z0l is not an output"]);
     }
 }
 

@@ -14,13 +14,16 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use fmi_sys::fmi2::*;
 
-use super::instance::{CallError, CallResult, Instance};
+use super::instance::{CallError, CallResult, Instance, Simulation};
 use super::logger::{read_c_string, Category, Logger, Status};
+use super::state_codec;
 use super::state_machine::Call;
 use crate::variables::{GUID, MODEL_IDENTIFIER};
 
 /// What `fmi2Instantiate` hands out: the instance behind a tag that marks it as live, so that a
-/// freed or foreign pointer is refused instead of used in most cases.
+/// freed or foreign pointer is refused instead of used in most cases. `repr(C)` puts the tag first,
+/// so checking it reads only the first 8 bytes behind a pointer.
+#[repr(C)]
 struct Handle {
     tag: u64,
     instance: Instance,
@@ -53,9 +56,9 @@ fn handle<'a>(c: fmi2Component) -> Option<&'a mut Handle> {
         return None;
     }
     // SAFETY: a non-null fmi2Component is, by the FMI contract, a pointer this library returned
-    // from fmi2Instantiate and has not freed; the tag check refuses most violations of that.
-    let handle = unsafe { &mut *c.cast::<Handle>() };
-    (handle.tag == LIVE).then_some(handle)
+    // from fmi2Instantiate and has not freed. The tag, first in the repr(C) Handle, is read alone
+    // before the whole is used, which refuses most violations of that contract.
+    unsafe { (c.cast::<u64>().read() == LIVE).then(|| &mut *c.cast::<Handle>()) }
 }
 
 /// Runs `f`, or gives `fallback` if it panics: nothing unwinds into the host.
@@ -104,10 +107,6 @@ unsafe fn write_out<T>(ptr: *mut T, value: T, what: &str) -> CallResult {
     // SAFETY: non-null and writable per this function's contract.
     unsafe { ptr.write(value) };
     Ok(())
-}
-
-fn unsupported(capability: &str) -> CallResult {
-    Err(CallError(format!("not supported: this FMU declares {capability}=\"false\"")))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -386,70 +385,154 @@ pub unsafe extern "C" fn fmi2SetString(
 const _: fmi2SetStringTYPE = Some(fmi2SetString);
 
 // ---------------------------------------------------------------------------------------------
-// FMU state, serialisation, directional derivatives: capabilities not claimed (yet)
+// FMU state and its serialisation, directional derivatives
 // ---------------------------------------------------------------------------------------------
 
+/// What `fmi2GetFMUstate` hands out, tagged like [`Handle`].
+#[repr(C)]
+struct SavedState {
+    tag: u64,
+    simulation: Simulation,
+}
+
+const SAVED: u64 = 0x4856_5223_5354_4154;
+
+/// The saved state behind an `fmi2FMUstate`, or an error for null and foreign pointers.
+fn saved_state<'a>(state: fmi2FMUstate) -> CallResult<&'a mut SavedState> {
+    if state.is_null() {
+        return Err(CallError("FMUstate is NULL".into()));
+    }
+    // SAFETY: a non-null fmi2FMUstate is, by the FMI contract, one this library handed out and has
+    // not freed; as for the Handle, the leading tag is read alone first.
+    unsafe { (state.cast::<u64>().read() == SAVED).then(|| &mut *state.cast::<SavedState>()) }
+        .ok_or_else(|| CallError("FMUstate is not a state of this FMU (or was freed)".into()))
+}
+
+/// Stores `simulation` in `*FMUstate`: in place when it already holds a state, else in a new one.
+///
+/// # Safety
+/// `FMUstate` is null or valid for reading and writing one pointer.
+unsafe fn store_state(FMUstate: *mut fmi2FMUstate, simulation: Simulation) -> CallResult {
+    // SAFETY: per this function's contract.
+    let slot = unsafe { FMUstate.as_mut() }.ok_or_else(|| CallError("FMUstate is NULL".into()))?;
+    if slot.is_null() {
+        *slot = Box::into_raw(Box::new(SavedState { tag: SAVED, simulation })).cast();
+    } else {
+        saved_state(*slot)?.simulation = simulation;
+    }
+    Ok(())
+}
+
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, _FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance(c, Call::GetFMUstate, |_| unsupported("canGetAndSetFMUstate"))
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    // SAFETY: the standard's contract: FMUstate points to one fmi2FMUstate.
+    with_instance(c, Call::GetFMUstate, |instance| unsafe { store_state(FMUstate, instance.simulation().clone()) })
 }
 const _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, _FMUstate: fmi2FMUstate) -> fmi2Status {
-    with_instance(c, Call::SetFMUstate, |_| unsupported("canGetAndSetFMUstate"))
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    with_instance(c, Call::SetFMUstate, |instance| {
+        instance.restore(&saved_state(FMUstate)?.simulation);
+        Ok(())
+    })
 }
 const _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, _FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance(c, Call::FreeFMUstate, |_| unsupported("canGetAndSetFMUstate"))
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    with_instance(c, Call::FreeFMUstate, |_| {
+        // SAFETY: the standard's contract: FMUstate points to one fmi2FMUstate.
+        let Some(slot) = (unsafe { FMUstate.as_mut() }) else { return Ok(()) };
+        if slot.is_null() {
+            return Ok(());
+        }
+        saved_state(*slot)?.tag = 0;
+        // SAFETY: the pointer came from Box::into_raw in store_state, and its tag was live and is
+        // now cleared, so it is freed once.
+        drop(unsafe { Box::from_raw(slot.cast::<SavedState>()) });
+        *slot = std::ptr::null_mut();
+        Ok(())
+    })
 }
 const _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: fmi2Component,
-    _FMUstate: fmi2FMUstate,
-    _size: *mut usize,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
 ) -> fmi2Status {
-    with_instance(c, Call::SerializedFMUstateSize, |_| unsupported("canSerializeFMUstate"))
+    with_instance(c, Call::SerializedFMUstateSize, |_| {
+        saved_state(FMUstate)?;
+        // SAFETY: the standard's contract: size points to one writable size_t.
+        unsafe { write_out(size, state_codec::SERIALIZED_LENGTH, "size") }
+    })
 }
 const _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: fmi2Component,
-    _FMUstate: fmi2FMUstate,
-    _serializedState: *mut fmi2Byte,
-    _size: usize,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
 ) -> fmi2Status {
-    with_instance(c, Call::SerializeFMUstate, |_| unsupported("canSerializeFMUstate"))
+    with_instance(c, Call::SerializeFMUstate, |_| {
+        let bytes = state_codec::encode(&saved_state(FMUstate)?.simulation);
+        if size < bytes.len() {
+            return Err(CallError(format!(
+                "size = {size}, but the state needs {} bytes (fmi2SerializedFMUstateSize)",
+                bytes.len()
+            )));
+        }
+        // SAFETY: the standard's contract: serializedState holds `size` writable bytes.
+        let buffer = unsafe { slice_mut(serializedState.cast::<u8>(), bytes.len(), "serializedState") }?;
+        buffer.copy_from_slice(&bytes);
+        Ok(())
+    })
 }
 const _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     c: fmi2Component,
-    _serializedState: *const fmi2Byte,
-    _size: usize,
-    _FMUstate: *mut fmi2FMUstate,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(c, Call::DeSerializeFMUstate, |_| unsupported("canSerializeFMUstate"))
+    with_instance(c, Call::DeSerializeFMUstate, |_| {
+        // SAFETY: the standard's contract: serializedState holds `size` readable bytes.
+        let bytes = unsafe { slice(serializedState.cast::<u8>(), size, "serializedState") }?;
+        let simulation = state_codec::decode(bytes).map_err(CallError)?;
+        // SAFETY: the standard's contract: FMUstate points to one fmi2FMUstate.
+        unsafe { store_state(FMUstate, simulation) }
+    })
 }
 const _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, Call::GetDirectionalDerivative, |_| unsupported("providesDirectionalDerivative"))
+    with_instance(c, Call::GetDirectionalDerivative, |instance| {
+        // SAFETY: the standard's contract: the unknown arrays hold nUnknown elements, the known ones nKnown.
+        let (unknowns, knowns, seed, result) = unsafe {
+            (
+                slice(vUnknown_ref, nUnknown, "vUnknown_ref[]")?,
+                slice(vKnown_ref, nKnown, "vKnown_ref[]")?,
+                slice(dvKnown, nKnown, "dvKnown[]")?,
+                slice_mut(dvUnknown, nUnknown, "dvUnknown[]")?,
+            )
+        };
+        instance.get_directional_derivative(unknowns, knowns, seed, result)
+    })
 }
 const _: fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
 
@@ -460,25 +543,35 @@ const _: fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *const fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, Call::SetRealInputDerivatives, |_| unsupported("canInterpolateInputs"))
+    with_instance(c, Call::SetRealInputDerivatives, |instance| {
+        // SAFETY: the standard's contract: vr, order and value hold nvr elements each.
+        let (references, orders, values) =
+            unsafe { (slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice(value, nvr, "value[]")?) };
+        instance
+            .trace(|| format!("fmi2SetRealInputDerivatives(vr={references:?}, order={orders:?}, value={values:?})"));
+        instance.set_input_derivatives(references, orders, values)
+    })
 }
 const _: fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, Call::GetRealOutputDerivatives, |_| {
-        Err(CallError("not supported: this FMU declares maxOutputDerivativeOrder=\"0\"".into()))
+    with_instance(c, Call::GetRealOutputDerivatives, |instance| {
+        // SAFETY: the standard's contract: vr, order and value hold nvr elements each.
+        let (references, orders, values) =
+            unsafe { (slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice_mut(value, nvr, "value[]")?) };
+        instance.get_output_derivatives(references, orders, values)
     })
 }
 const _: fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);

@@ -25,61 +25,88 @@ const TIME_TOLERANCE: f64 = 1e-9;
 
 /// An experiment's time frame, from `fmi2SetupExperiment`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Experiment {
-    start_time: f64,
-    stop_time: Option<f64>,
+pub struct Experiment {
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
 }
 
-/// Everything `fmi2SetReal` can change, so that a call is applied all at once or not at all.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Settable {
-    inputs: InputVector,
-    parameters: Parameters,
-    initial_state: StateVector,
+/// Everything that determines the instance's future: what `fmi2GetFMUstate` captures and
+/// `fmi2SerializeFMUstate` writes. The logger and the current call's status are not part of it.
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    pub phase: Phase,
+    pub experiment: Experiment,
+    pub time: f64,
+    pub inputs: InputVector,
+    /// Input time derivatives from `fmi2SetRealInputDerivatives`: over a step the inputs are the
+    /// ramp `inputs + input_slopes·t`. They stay until set again.
+    pub input_slopes: InputVector,
+    pub initial_state: StateVector,
+    pub model: HalfVehicle,
+}
+
+impl Simulation {
+    /// Just instantiated, with the start values of modelDescription.xml.
+    pub fn new() -> CallResult<Self> {
+        let mut parameters = Parameters::default();
+        let mut initial_state = StateVector::zeros();
+        for parameter in Parameter::ALL {
+            *slot(parameter, &mut parameters, &mut initial_state) = parameter.start();
+        }
+        let mut inputs = InputVector::zeros();
+        for input in Input::ALL {
+            inputs[model_input(input) as usize] = input.start();
+        }
+        let mut model = HalfVehicle::new(parameters).map_err(|e| CallError(format!("start values: {e}")))?;
+        model.set_state(initial_state);
+        Ok(Self {
+            phase: Phase::Instantiated,
+            experiment: Experiment { start_time: 0.0, stop_time: None },
+            time: 0.0,
+            inputs,
+            input_slopes: InputVector::zeros(),
+            initial_state,
+            model,
+        })
+    }
+}
+
+/// How an output is made from its linear signal: as it is, or its magnitude (the study's f1–f4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Shape {
+    Signed,
+    Magnitude,
+}
+
+impl Shape {
+    fn value(self, signal: f64) -> f64 {
+        match self {
+            Self::Signed => signal,
+            Self::Magnitude => signal.abs(),
+        }
+    }
+
+    /// The rate (or directional derivative) of the output from that of its signal: |s|' = sign(s)·s',
+    /// and at s = 0 the one-sided derivative in the direction of travel, |s'|.
+    fn rate(self, signal: f64, signal_rate: f64) -> f64 {
+        match self {
+            Self::Signed => signal_rate,
+            Self::Magnitude if signal == 0.0 => signal_rate.abs(),
+            Self::Magnitude => signal.signum() * signal_rate,
+        }
+    }
 }
 
 pub struct Instance {
     logger: Logger,
-    phase: Phase,
     /// The worst status reported during the current call.
     status: Status,
-    experiment: Experiment,
-    time: f64,
-    inputs: InputVector,
-    initial_state: StateVector,
-    model: HalfVehicle,
+    simulation: Simulation,
 }
 
 impl Instance {
     pub fn new(logger: Logger) -> CallResult<Self> {
-        let defaults = Self::defaults()?;
-        Ok(Self {
-            logger,
-            phase: Phase::Instantiated,
-            status: Status::Ok,
-            experiment: Experiment { start_time: 0.0, stop_time: None },
-            time: 0.0,
-            inputs: defaults.inputs,
-            initial_state: defaults.initial_state,
-            model: HalfVehicle::new(defaults.parameters).map_err(|e| CallError(format!("start values: {e}")))?,
-        })
-    }
-
-    /// The start values of modelDescription.xml.
-    fn defaults() -> CallResult<Settable> {
-        let mut values = Settable {
-            inputs: InputVector::zeros(),
-            parameters: Parameters::default(),
-            initial_state: StateVector::zeros(),
-        };
-        for input in Input::ALL {
-            values.inputs[model_input(input) as usize] = input.start();
-        }
-        for parameter in Parameter::ALL {
-            *slot(parameter, &mut values.parameters, &mut values.initial_state) = parameter.start();
-        }
-        values.parameters.validate().map_err(|e| CallError(format!("start values: {e}")))?;
-        Ok(values)
+        Ok(Self { logger, status: Status::Ok, simulation: Simulation::new()? })
     }
 
     pub fn logger(&self) -> &Logger {
@@ -87,14 +114,14 @@ impl Instance {
     }
 
     pub fn phase(&self) -> Phase {
-        self.phase
+        self.simulation.phase
     }
 
     /// Starts a call: checks that it is legal now and resets the call's status.
     pub fn begin(&mut self, call: Call) -> CallResult {
         self.status = Status::Ok;
-        if !call.is_allowed_in(self.phase) {
-            fail!("illegal call sequence: not allowed in state {}", self.phase.name());
+        if !call.is_allowed_in(self.phase()) {
+            fail!("illegal call sequence: not allowed in state {}", self.phase().name());
         }
         Ok(())
     }
@@ -105,7 +132,7 @@ impl Instance {
             Ok(()) => self.status,
             Err(CallError(message)) => {
                 self.logger.log(Status::Error, Category::StatusError, &format!("{}: {message}", call.name()));
-                self.phase = Phase::Error;
+                self.simulation.phase = Phase::Error;
                 Status::Error
             }
         }
@@ -140,37 +167,49 @@ impl Instance {
                 fail!("stopTime = {stop} must be finite and >= startTime = {start_time}");
             }
         }
-        self.experiment = Experiment { start_time, stop_time };
+        self.simulation.experiment = Experiment { start_time, stop_time };
         Ok(())
     }
 
     pub fn enter_initialization_mode(&mut self) {
-        self.time = self.experiment.start_time;
-        self.phase = Phase::InitializationMode;
+        self.simulation.time = self.simulation.experiment.start_time;
+        self.simulation.phase = Phase::InitializationMode;
     }
 
     pub fn exit_initialization_mode(&mut self) {
-        self.phase = Phase::StepComplete;
+        self.simulation.phase = Phase::StepComplete;
     }
 
     pub fn terminate(&mut self) {
-        self.phase = Phase::Terminated;
+        self.simulation.phase = Phase::Terminated;
     }
 
     /// Back to the just-instantiated state with the start values; debug-logging settings stay.
     pub fn reset(&mut self) -> CallResult {
-        let logger = std::mem::replace(&mut self.logger, Logger::new(None, std::ptr::null_mut(), "", false));
-        *self = Self::new(logger)?;
+        self.simulation = Simulation::new()?;
         Ok(())
     }
 
+    pub fn simulation(&self) -> &Simulation {
+        &self.simulation
+    }
+
+    /// `fmi2SetFMUstate`: everything that determines the future, as it was captured.
+    pub fn restore(&mut self, simulation: &Simulation) {
+        self.simulation.clone_from(simulation);
+    }
+
     pub fn get_real(&self, references: &[u32], values: &mut [f64]) -> CallResult {
+        let sim = &self.simulation;
         for (&vr, value) in references.iter().zip(values.iter_mut()) {
             *value = match resolve(vr)? {
-                Variable::Input(input) => self.inputs[model_input(input) as usize],
-                Variable::Output(output) => self.output(output),
+                Variable::Input(input) => sim.inputs[model_input(input) as usize],
+                Variable::Output(output) => {
+                    let (signal, shape) = output_signal(output);
+                    shape.value(sim.model.signal(signal, &sim.inputs))
+                }
                 Variable::Parameter(parameter) => {
-                    let (mut parameters, mut initial_state) = (*self.model.parameters(), self.initial_state);
+                    let (mut parameters, mut initial_state) = (*sim.model.parameters(), sim.initial_state);
                     *slot(parameter, &mut parameters, &mut initial_state)
                 }
             };
@@ -180,32 +219,114 @@ impl Instance {
 
     /// Applies all values or, if any is refused, none.
     pub fn set_real(&mut self, references: &[u32], values: &[f64]) -> CallResult {
-        let mut next =
-            Settable { inputs: self.inputs, parameters: *self.model.parameters(), initial_state: self.initial_state };
+        let sim = &mut self.simulation;
+        let (mut inputs, mut parameters, mut initial_state) = (sim.inputs, *sim.model.parameters(), sim.initial_state);
         for (&vr, &value) in references.iter().zip(values) {
             let variable = resolve(vr)?;
             if !value.is_finite() {
                 fail!("{} = {value} is not a finite number (value reference {vr})", variable.name());
             }
             match variable {
-                Variable::Input(input) => next.inputs[model_input(input) as usize] = value,
+                Variable::Input(input) => inputs[model_input(input) as usize] = value,
                 Variable::Output(output) => fail!("{} is an output: it cannot be set", output.name()),
                 Variable::Parameter(parameter) => {
-                    if self.phase == Phase::StepComplete && !parameter.is_tunable() {
+                    if sim.phase == Phase::StepComplete && !parameter.is_tunable() {
                         fail!(
                             "{} is a fixed parameter: it can be set only before fmi2ExitInitializationMode",
                             parameter.name()
                         );
                     }
-                    *slot(parameter, &mut next.parameters, &mut next.initial_state) = value;
+                    *slot(parameter, &mut parameters, &mut initial_state) = value;
                 }
             }
         }
-        self.model.set_parameters(next.parameters).map_err(|e| CallError(e.to_string()))?;
-        self.inputs = next.inputs;
-        if self.phase != Phase::StepComplete && next.initial_state != self.initial_state {
-            self.initial_state = next.initial_state;
-            self.model.set_state(next.initial_state);
+        sim.model.set_parameters(parameters).map_err(|e| CallError(e.to_string()))?;
+        sim.inputs = inputs;
+        if sim.phase != Phase::StepComplete && initial_state != sim.initial_state {
+            sim.initial_state = initial_state;
+            sim.model.set_state(initial_state);
+        }
+        Ok(())
+    }
+
+    /// `fmi2SetRealInputDerivatives`: first derivatives of inputs, all or none.
+    pub fn set_input_derivatives(&mut self, references: &[u32], orders: &[i32], values: &[f64]) -> CallResult {
+        let mut slopes = self.simulation.input_slopes;
+        for ((&vr, &order), &value) in references.iter().zip(orders).zip(values) {
+            let input = match resolve(vr)? {
+                Variable::Input(input) => input,
+                other => fail!("{} is not an input: only inputs have derivatives to set", other.name()),
+            };
+            if order != 1 {
+                fail!(
+                    "order {order} for {}: this FMU interpolates inputs linearly (maxInputDerivativeOrder 1)",
+                    input.name()
+                );
+            }
+            if !value.is_finite() {
+                fail!("the derivative of {} = {value} is not a finite number", input.name());
+            }
+            slopes[model_input(input) as usize] = value;
+        }
+        self.simulation.input_slopes = slopes;
+        Ok(())
+    }
+
+    /// `fmi2GetRealOutputDerivatives`: exact first time derivatives, with the inputs' slopes.
+    pub fn get_output_derivatives(&self, references: &[u32], orders: &[i32], values: &mut [f64]) -> CallResult {
+        let sim = &self.simulation;
+        let system = sim.model.system();
+        let state_rate = system.derivative(sim.model.state(), &sim.inputs);
+        for ((&vr, &order), value) in references.iter().zip(orders).zip(values.iter_mut()) {
+            let output = match resolve(vr)? {
+                Variable::Output(output) => output,
+                other => fail!("{} is not an output: only outputs have derivatives to get", other.name()),
+            };
+            if order != 1 {
+                fail!(
+                    "order {order} for {}: this FMU provides first derivatives (maxOutputDerivativeOrder 1)",
+                    output.name()
+                );
+            }
+            let (signal, shape) = output_signal(output);
+            let rate = system.signal(signal, &state_rate, &sim.input_slopes);
+            *value = shape.rate(sim.model.signal(signal, &sim.inputs), rate);
+        }
+        Ok(())
+    }
+
+    /// `fmi2GetDirectionalDerivative`: δy = ∂y/∂x δx + ∂y/∂u δu for output unknowns, with knowns that
+    /// are inputs or the outputs that are states (z_v … θ̇_a).
+    pub fn get_directional_derivative(
+        &self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        result: &mut [f64],
+    ) -> CallResult {
+        let (mut state_seed, mut input_seed) = (StateVector::zeros(), InputVector::zeros());
+        for (&vr, &delta) in knowns.iter().zip(seed) {
+            if !delta.is_finite() {
+                fail!("dvKnown for value reference {vr} = {delta} is not a finite number");
+            }
+            match resolve(vr)? {
+                Variable::Input(input) => input_seed[model_input(input) as usize] += delta,
+                Variable::Output(output) => match output_signal(output).0.as_state() {
+                    Some(state) => state_seed[state as usize] += delta,
+                    None => fail!("{} is not a state: knowns are inputs or the state outputs", output.name()),
+                },
+                Variable::Parameter(p) => fail!("{} is a parameter: knowns are inputs or the state outputs", p.name()),
+            }
+        }
+        let sim = &self.simulation;
+        for (&vr, value) in unknowns.iter().zip(result.iter_mut()) {
+            let output = match resolve(vr)? {
+                Variable::Output(output) => output,
+                other => fail!("{} is not an output: unknowns are outputs", other.name()),
+            };
+            let (signal, shape) = output_signal(output);
+            let variation = sim.model.system().signal(signal, &state_seed, &input_seed);
+            *value = shape.rate(sim.model.signal(signal, &sim.inputs), variation);
         }
         Ok(())
     }
@@ -218,57 +339,61 @@ impl Instance {
         }
     }
 
+    /// One exact step; the inputs follow their ramp to the new communication point.
     pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> CallResult {
+        let sim = &mut self.simulation;
         let t = current_communication_point;
         if !(step_size.is_finite() && step_size > 0.0) {
             fail!("communicationStepSize = {step_size} must be finite and > 0");
         }
-        let tolerance = TIME_TOLERANCE * self.time.abs().max(step_size).max(1.0);
-        if !t.is_finite() || (t - self.time).abs() > tolerance {
-            fail!("currentCommunicationPoint = {t} but the FMU is at time {}: steps must follow each other", self.time);
+        let tolerance = TIME_TOLERANCE * sim.time.abs().max(step_size).max(1.0);
+        if !t.is_finite() || (t - sim.time).abs() > tolerance {
+            fail!("currentCommunicationPoint = {t} but the FMU is at time {}: steps must follow each other", sim.time);
         }
         let end = t + step_size;
-        if let Some(stop) = self.experiment.stop_time {
+        if let Some(stop) = sim.experiment.stop_time {
             if end > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
                 fail!("a step to {end} passes the stopTime {stop} given to fmi2SetupExperiment");
             }
         }
-        self.model.step(step_size, &self.inputs, &InputVector::zeros()).map_err(|e| CallError(e.to_string()))?;
-        self.time = end;
+        sim.model.step(step_size, &sim.inputs, &sim.input_slopes).map_err(|e| CallError(e.to_string()))?;
+        sim.inputs += sim.input_slopes * step_size;
+        sim.time = end;
         Ok(())
     }
 
     pub fn time(&self) -> f64 {
-        self.time
+        self.simulation.time
     }
+}
 
-    fn output(&self, output: Output) -> f64 {
-        let signal = |s: Signal| self.model.signal(s, &self.inputs);
-        match output {
-            Output::zv => signal(Signal::Zv),
-            Output::zv_dot => signal(Signal::ZvDot),
-            Output::zv_ddot => signal(Signal::ZvDdot),
-            Output::theta_v => signal(Signal::ThetaV),
-            Output::theta_v_dot => signal(Signal::ThetaVDot),
-            Output::theta_v_ddot => signal(Signal::ThetaVDdot),
-            Output::za => signal(Signal::Za),
-            Output::za_dot => signal(Signal::ZaDot),
-            Output::za_ddot => signal(Signal::ZaDdot),
-            Output::theta_a => signal(Signal::ThetaA),
-            Output::theta_a_dot => signal(Signal::ThetaADot),
-            Output::theta_a_ddot => signal(Signal::ThetaADdot),
-            Output::f1 => signal(Signal::ZvDdot).abs(),
-            Output::f2l => signal(Signal::AxleOverRoadLeft).abs(),
-            Output::f2r => signal(Signal::AxleOverRoadRight).abs(),
-            Output::f3 => signal(Signal::BodyOverAxle).abs(),
-            Output::f4 => signal(Signal::ThetaV).abs(),
-            Output::spring_defl_l => signal(Signal::SpringDeflectionLeft),
-            Output::spring_defl_r => signal(Signal::SpringDeflectionRight),
-            Output::Fs_l => signal(Signal::SuspensionForceLeft),
-            Output::Fs_r => signal(Signal::SuspensionForceRight),
-            Output::Ft_l => signal(Signal::TyreForceLeft),
-            Output::Ft_r => signal(Signal::TyreForceRight),
-        }
+/// Which linear signal each output is, and how it is shaped from it.
+fn output_signal(output: Output) -> (Signal, Shape) {
+    use Shape::{Magnitude, Signed};
+    match output {
+        Output::zv => (Signal::Zv, Signed),
+        Output::zv_dot => (Signal::ZvDot, Signed),
+        Output::zv_ddot => (Signal::ZvDdot, Signed),
+        Output::theta_v => (Signal::ThetaV, Signed),
+        Output::theta_v_dot => (Signal::ThetaVDot, Signed),
+        Output::theta_v_ddot => (Signal::ThetaVDdot, Signed),
+        Output::za => (Signal::Za, Signed),
+        Output::za_dot => (Signal::ZaDot, Signed),
+        Output::za_ddot => (Signal::ZaDdot, Signed),
+        Output::theta_a => (Signal::ThetaA, Signed),
+        Output::theta_a_dot => (Signal::ThetaADot, Signed),
+        Output::theta_a_ddot => (Signal::ThetaADdot, Signed),
+        Output::f1 => (Signal::ZvDdot, Magnitude),
+        Output::f2l => (Signal::AxleOverRoadLeft, Magnitude),
+        Output::f2r => (Signal::AxleOverRoadRight, Magnitude),
+        Output::f3 => (Signal::BodyOverAxle, Magnitude),
+        Output::f4 => (Signal::ThetaV, Magnitude),
+        Output::spring_defl_l => (Signal::SpringDeflectionLeft, Signed),
+        Output::spring_defl_r => (Signal::SpringDeflectionRight, Signed),
+        Output::Fs_l => (Signal::SuspensionForceLeft, Signed),
+        Output::Fs_r => (Signal::SuspensionForceRight, Signed),
+        Output::Ft_l => (Signal::TyreForceLeft, Signed),
+        Output::Ft_r => (Signal::TyreForceRight, Signed),
     }
 }
 
@@ -289,7 +414,11 @@ fn model_input(input: Input) -> model::Input {
 }
 
 /// Where each FMU parameter lives: in the model's parameters or in the initial state.
-fn slot<'a>(parameter: Parameter, parameters: &'a mut Parameters, initial: &'a mut StateVector) -> &'a mut f64 {
+pub(super) fn slot<'a>(
+    parameter: Parameter,
+    parameters: &'a mut Parameters,
+    initial: &'a mut StateVector,
+) -> &'a mut f64 {
     use model::State;
     match parameter {
         Parameter::m_v => &mut parameters.m_v,
@@ -323,7 +452,13 @@ mod tests {
 
     #[test]
     fn start_values_in_the_xml_are_the_models_defaults() {
-        assert_eq!(Instance::defaults().unwrap().parameters, Parameters::default());
+        assert_eq!(Simulation::new().unwrap().model.parameters(), &Parameters::default());
+    }
+
+    fn output_value(fmu: &Instance, output: Output) -> f64 {
+        let mut value = [0.0];
+        fmu.get_real(&[output.value_reference()], &mut value).unwrap();
+        value[0]
     }
 
     /// ModelStructure/Outputs is true: an output depends directly on exactly the inputs whose D
@@ -332,19 +467,19 @@ mod tests {
     fn declared_direct_dependencies_are_the_feedthrough_of_the_model() {
         let mut fmu = instance();
         let damped = Parameters { c_t: 300.0, ..Parameters::default() };
-        fmu.model.set_parameters(damped).unwrap();
-        fmu.model.set_state(StateVector::from_column_slice(&[0.01, -0.02, 0.03, 0.01, 0.1, 0.2, -0.3, 0.4]));
+        fmu.simulation.model.set_parameters(damped).unwrap();
+        fmu.simulation.model.set_state(StateVector::from_column_slice(&[0.01, -0.02, 0.03, 0.01, 0.1, 0.2, -0.3, 0.4]));
         for output in Output::ALL {
-            let base = fmu.output(output);
+            let base = output_value(&fmu, output);
             let mut found = Vec::new();
             for input in Input::ALL {
                 let i = model_input(input) as usize;
-                let saved = fmu.inputs[i];
-                fmu.inputs[i] += 1e-3;
-                if fmu.output(output) != base {
+                let saved = fmu.simulation.inputs[i];
+                fmu.simulation.inputs[i] += 1e-3;
+                if output_value(&fmu, output) != base {
                     found.push(input);
                 }
-                fmu.inputs[i] = saved;
+                fmu.simulation.inputs[i] = saved;
             }
             assert_eq!(found, output.direct_inputs(), "{}", output.name());
         }

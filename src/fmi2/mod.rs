@@ -4,4 +4,5 @@
 pub mod exports;
 pub mod instance;
 pub mod logger;
+pub mod state_codec;
 pub mod state_machine;

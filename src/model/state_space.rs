@@ -77,6 +77,15 @@ pub enum Signal {
     TyreForceRight,
 }
 
+impl Signal {
+    /// The state this signal is, for the first eight (C's first rows are the identity).
+    pub fn as_state(self) -> Option<State> {
+        use State::*;
+        const STATES_IN_ORDER: [State; STATES] = [Zv, ThetaV, Za, ThetaA, ZvDot, ThetaVDot, ZaDot, ThetaADot];
+        STATES_IN_ORDER.get(self as usize).copied()
+    }
+}
+
 /// ẋ = A x + B u, y = C x + D u.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StateSpace {
@@ -155,7 +164,8 @@ impl StateSpace {
         Self { a, b, c, d }
     }
 
-    /// One output signal, y_i = C_i x + D_i u.
+    /// One output signal, y_i = C_i x + D_i u. Being linear, the same gives its rate from (ẋ, u̇)
+    /// and its variation from (δx, δu).
     pub fn signal(&self, signal: Signal, x: &StateVector, u: &InputVector) -> f64 {
         let i = signal as usize;
         self.c.row(i).dot(&x.transpose()) + self.d.row(i).dot(&u.transpose())
@@ -189,6 +199,24 @@ mod tests {
             (-(fsl + fsr) + ftl + ftr) / p.m_a,
             (-p.d * (fsl - fsr) + p.b * (ftl - ftr)) / p.i_ax,
         ]
+    }
+
+    #[test]
+    fn the_first_signals_are_the_states() {
+        let ss = StateSpace::new(&Parameters::default());
+        let signals = [Signal::Zv, Signal::ThetaADot, Signal::ZvDdot, Signal::TyreForceRight];
+        for signal in signals {
+            match signal.as_state() {
+                Some(state) => {
+                    let mut unit = StateVector::zeros();
+                    unit[state as usize] = 1.0;
+                    assert_eq!(ss.c.row(signal as usize).transpose(), unit, "{signal:?}");
+                    assert_eq!(ss.d.row(signal as usize).norm(), 0.0);
+                }
+                None => assert!(signal as usize >= STATES, "{signal:?}"),
+            }
+        }
+        assert_eq!(Signal::ThetaADot.as_state(), Some(State::ThetaADot));
     }
 
     fn parameters_with_tyre_damping() -> Parameters {

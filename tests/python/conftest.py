@@ -56,3 +56,25 @@ def make_slave(unzipdir, model_description):
     yield make
     for slave in made:
         slave.free()
+
+
+@pytest.fixture
+def fmpy_input_derivatives(monkeypatch):
+    """Works around a bug in FMPy 0.3.32: `Input.__init__` allocates the buffer for the input
+    derivatives with room for exactly 9 values (`derivatives=(value_type * 9)()` in
+    fmpy/simulation.py), so `simulate_fmu(..., set_input_derivatives=True)` raises
+    "ValueError: Can only assign sequence of same size" for any FMU with another number of
+    continuous inputs (this one has 6). The fixture resizes that buffer to the inputs after FMPy
+    built it; what FMPy then calls on the FMU is unchanged. test_input_interpolation checks that
+    the bug is still there, so the workaround goes when the pin moves past it."""
+    import fmpy.simulation
+
+    original = fmpy.simulation.Input.__init__
+
+    def init(self, *args, **kwargs):
+        original(self, *args, **kwargs)
+        self.continuous = [
+            info._replace(derivatives=(info.values._type_ * len(info.vrs))()) for info in self.continuous
+        ]
+
+    monkeypatch.setattr(fmpy.simulation.Input, "__init__", init)
