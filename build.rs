@@ -308,6 +308,9 @@ fn generate(md: &ModelDescription, guid: &str) -> String {
     let _ = writeln!(out, "pub const GUID: &str = {guid:?};");
     let _ = writeln!(out, "/// The modelIdentifier, the name of the shared library and of its functions' prefix.");
     let _ = writeln!(out, "pub const MODEL_IDENTIFIER: &str = {MODEL_IDENTIFIER:?};");
+    let max_vr = md.variables.iter().map(|v| v.value_reference).max().unwrap_or(0);
+    let _ = writeln!(out, "/// The largest value reference, for tables indexed by value reference.");
+    let _ = writeln!(out, "pub const MAX_VALUE_REFERENCE: u32 = {max_vr};");
     let _ = writeln!(out, "/// The log categories declared in LogCategories, in order.");
     let _ = writeln!(out, "pub const LOG_CATEGORIES: &[&str] = &{:?};", md.log_categories);
 
@@ -376,17 +379,16 @@ fn generate(md: &ModelDescription, guid: &str) -> String {
     let _ =
         writeln!(out, "pub enum Variable {{\n    Input(Input),\n    Output(Output),\n    Parameter(Parameter),\n}}");
     let _ = writeln!(out, "\nimpl Variable {{");
-    let _ = writeln!(out, "    /// The variable with this value reference, if the FMU has one.");
+    let _ =
+        writeln!(out, "    /// The variable with this value reference, if the FMU has one. Runs of consecutive value");
+    let _ =
+        writeln!(out, "    /// references become one range arm and an index, which keeps this cheap on the hot path.");
     let _ = writeln!(out, "    pub const fn from_value_reference(vr: u32) -> Option<Self> {{\n        match vr {{");
-    let mut by_vr: Vec<&Variable> = md.variables.iter().collect();
-    by_vr.sort_by_key(|v| v.value_reference);
-    for v in by_vr {
-        let kind = match v.causality {
-            Causality::Input => "Input",
-            Causality::Output => "Output",
-            Causality::Parameter => "Parameter",
-        };
-        let _ = writeln!(out, "            {} => Some(Self::{kind}({kind}::{})),", v.value_reference, v.name);
+    for run in value_reference_runs(md) {
+        let kind = format!("{:?}", run.causality);
+        let (first, last) = (run.first_reference, run.first_reference + run.length as u32 - 1);
+        let offset = if run.first_index == 0 { String::new() } else { format!(" + {}", run.first_index) };
+        let _ = writeln!(out, "            {first}..={last} => Some(Self::{kind}({kind}::ALL[(vr - {first}) as usize{offset}])),");
     }
     let _ = writeln!(out, "            _ => None,\n        }}\n    }}");
     let _ = writeln!(out, "    /// The variable's name in modelDescription.xml.");
@@ -395,6 +397,46 @@ fn generate(md: &ModelDescription, guid: &str) -> String {
         "    pub const fn name(self) -> &'static str {{\n        match self {{\n            Self::Input(v) => v.name(),\n            Self::Output(v) => v.name(),\n            Self::Parameter(v) => v.name(),\n        }}\n    }}\n}}"
     );
     out
+}
+
+/// Consecutive value references of one causality whose variables are consecutive in its enum.
+struct ValueReferenceRun {
+    causality: Causality,
+    first_reference: u32,
+    first_index: usize,
+    length: usize,
+}
+
+fn value_reference_runs(md: &ModelDescription) -> Vec<ValueReferenceRun> {
+    let mut index_in_enum = BTreeMap::new();
+    let mut counts = BTreeMap::new();
+    for v in &md.variables {
+        let count = counts.entry(v.causality).or_insert(0usize);
+        index_in_enum.insert(v.name.as_str(), *count);
+        *count += 1;
+    }
+    let mut by_reference: Vec<&Variable> = md.variables.iter().collect();
+    by_reference.sort_by_key(|v| v.value_reference);
+    let mut runs: Vec<ValueReferenceRun> = Vec::new();
+    for v in by_reference {
+        let index = index_in_enum[v.name.as_str()];
+        match runs.last_mut() {
+            Some(run)
+                if run.causality == v.causality
+                    && run.first_reference + run.length as u32 == v.value_reference
+                    && run.first_index + run.length == index =>
+            {
+                run.length += 1
+            }
+            _ => runs.push(ValueReferenceRun {
+                causality: v.causality,
+                first_reference: v.value_reference,
+                first_index: index,
+                length: 1,
+            }),
+        }
+    }
+    runs
 }
 
 fn emit_table(

@@ -2,7 +2,7 @@
 //! Safe Rust: the exports hand it checked slices and strings, and it answers with `Result`.
 
 use crate::model::{self, HalfVehicle, InputVector, Parameters, Signal, StateVector};
-use crate::variables::{Input, Output, Parameter, Variable};
+use crate::variables::{Input, Output, Parameter, Variable, MAX_VALUE_REFERENCE};
 
 use super::logger::{Category, Logger, Status};
 use super::state_machine::{Call, Phase};
@@ -127,15 +127,19 @@ impl Instance {
     }
 
     /// Ends a call: the worst status it reported, or `fmi2Error` (and the error state) if it failed.
+    #[inline]
     pub fn finish(&mut self, call: Call, result: CallResult) -> Status {
         match result {
             Ok(()) => self.status,
-            Err(CallError(message)) => {
-                self.logger.log(Status::Error, Category::StatusError, &format!("{}: {message}", call.name()));
-                self.simulation.phase = Phase::Error;
-                Status::Error
-            }
+            Err(error) => self.fail(call, error),
         }
+    }
+
+    #[cold]
+    fn fail(&mut self, call: Call, CallError(message): CallError) -> Status {
+        self.logger.log(Status::Error, Category::StatusError, &format!("{}: {message}", call.name()));
+        self.simulation.phase = Phase::Error;
+        Status::Error
     }
 
     /// Reports a warning or discard: the call goes on, and returns at least this status.
@@ -145,6 +149,7 @@ impl Instance {
     }
 
     /// Logs a call with its arguments when `logCalls` is on; the text is built only then.
+    #[inline]
     pub fn trace(&self, text: impl FnOnce() -> String) {
         if self.logger.is_enabled(Category::Calls) {
             self.logger.log(Status::Ok, Category::Calls, &text());
@@ -201,26 +206,38 @@ impl Instance {
 
     pub fn get_real(&self, references: &[u32], values: &mut [f64]) -> CallResult {
         let sim = &self.simulation;
+        let state = sim.model.state();
+        // The four accelerations together, once per call, when the first is asked for.
+        let mut accelerations = None;
         for (&vr, value) in references.iter().zip(values.iter_mut()) {
-            *value = match resolve(vr)? {
-                Variable::Input(input) => sim.inputs[model_input(input) as usize],
-                Variable::Output(output) => {
-                    let (signal, shape) = output_signal(output);
-                    shape.value(sim.model.signal(signal, &sim.inputs))
+            let reader = READERS.get(vr as usize).copied().flatten();
+            *value = match reader.ok_or_else(|| unknown_value_reference(vr))? {
+                Reader::Input(i) => sim.inputs[i],
+                Reader::State(i, shape) => shape.value(state[i]),
+                Reader::Acceleration(i, shape) => {
+                    shape.value(accelerations.get_or_insert_with(|| sim.model.accelerations(&sim.inputs))[i])
                 }
-                Variable::Parameter(parameter) => {
-                    let (mut parameters, mut initial_state) = (*sim.model.parameters(), sim.initial_state);
-                    *slot(parameter, &mut parameters, &mut initial_state)
-                }
+                Reader::Signal(signal, shape) => shape.value(sim.model.signal(signal, &sim.inputs)),
+                Reader::Parameter(parameter) => self.parameter(parameter),
             };
         }
         Ok(())
     }
 
+    /// Out of line: inlined, its copies of the parameters get hoisted into every `get_real`.
+    #[inline(never)]
+    fn parameter(&self, parameter: Parameter) -> f64 {
+        let (mut parameters, mut initial_state) = (*self.simulation.model.parameters(), self.simulation.initial_state);
+        *slot(parameter, &mut parameters, &mut initial_state)
+    }
+
     /// Applies all values or, if any is refused, none.
     pub fn set_real(&mut self, references: &[u32], values: &[f64]) -> CallResult {
         let sim = &mut self.simulation;
-        let (mut inputs, mut parameters, mut initial_state) = (sim.inputs, *sim.model.parameters(), sim.initial_state);
+        let mut inputs = sim.inputs;
+        // Inputs are set before every step; only a parameter set pays for copying, validating and
+        // rebuilding the parameters.
+        let mut changed_parameters: Option<(Parameters, StateVector)> = None;
         for (&vr, &value) in references.iter().zip(values) {
             let variable = resolve(vr)?;
             if !value.is_finite() {
@@ -236,16 +253,20 @@ impl Instance {
                             parameter.name()
                         );
                     }
-                    *slot(parameter, &mut parameters, &mut initial_state) = value;
+                    let (parameters, initial_state) =
+                        changed_parameters.get_or_insert((*sim.model.parameters(), sim.initial_state));
+                    *slot(parameter, parameters, initial_state) = value;
                 }
             }
         }
-        sim.model.set_parameters(parameters).map_err(|e| CallError(e.to_string()))?;
-        sim.inputs = inputs;
-        if sim.phase != Phase::StepComplete && initial_state != sim.initial_state {
-            sim.initial_state = initial_state;
-            sim.model.set_state(initial_state);
+        if let Some((parameters, initial_state)) = changed_parameters {
+            sim.model.set_parameters(parameters).map_err(|e| CallError(e.to_string()))?;
+            if sim.phase != Phase::StepComplete && initial_state != sim.initial_state {
+                sim.initial_state = initial_state;
+                sim.model.set_state(initial_state);
+            }
         }
+        sim.inputs = inputs;
         Ok(())
     }
 
@@ -368,7 +389,7 @@ impl Instance {
 }
 
 /// Which linear signal each output is, and how it is shaped from it.
-fn output_signal(output: Output) -> (Signal, Shape) {
+const fn output_signal(output: Output) -> (Signal, Shape) {
     use Shape::{Magnitude, Signed};
     match output {
         Output::zv => (Signal::Zv, Signed),
@@ -398,11 +419,53 @@ fn output_signal(output: Output) -> (Signal, Shape) {
 }
 
 fn resolve(vr: u32) -> CallResult<Variable> {
-    Variable::from_value_reference(vr).ok_or_else(|| CallError(format!("unknown value reference {vr}")))
+    Variable::from_value_reference(vr).ok_or_else(|| unknown_value_reference(vr))
 }
 
+fn unknown_value_reference(vr: u32) -> CallError {
+    CallError(format!("unknown value reference {vr}"))
+}
+
+/// How `fmi2GetReal` reads a variable: the mappings below, resolved at compile time into a table
+/// indexed by value reference, so that a read on the master's hot path is one load and one branch.
+#[derive(Clone, Copy, Debug)]
+enum Reader {
+    Input(usize),
+    State(usize, Shape),
+    Acceleration(usize, Shape),
+    Signal(Signal, Shape),
+    Parameter(Parameter),
+}
+
+const fn reader(variable: Variable) -> Reader {
+    match variable {
+        Variable::Input(input) => Reader::Input(model_input(input) as usize),
+        Variable::Output(output) => {
+            let (signal, shape) = output_signal(output);
+            match (signal.as_state(), signal.as_acceleration()) {
+                (Some(state), _) => Reader::State(state as usize, shape),
+                (None, Some(i)) => Reader::Acceleration(i, shape),
+                (None, None) => Reader::Signal(signal, shape),
+            }
+        }
+        Variable::Parameter(parameter) => Reader::Parameter(parameter),
+    }
+}
+
+const READERS: [Option<Reader>; MAX_VALUE_REFERENCE as usize + 1] = {
+    let mut table = [None; MAX_VALUE_REFERENCE as usize + 1];
+    let mut vr = 0;
+    while vr < table.len() {
+        if let Some(variable) = Variable::from_value_reference(vr as u32) {
+            table[vr] = Some(reader(variable));
+        }
+        vr += 1;
+    }
+    table
+};
+
 /// Where each FMU input goes in the model's input vector.
-fn model_input(input: Input) -> model::Input {
+const fn model_input(input: Input) -> model::Input {
     match input {
         Input::z0l => model::Input::RoadLeft,
         Input::z0r => model::Input::RoadRight,

@@ -44,6 +44,11 @@ impl Discretization {
         }
     }
 
+    /// The state after one step from `x` with inputs `u` held over the step: x ← Φx + Γ₀u.
+    pub fn step_held(&self, x: &StateVector, u: &InputVector) -> StateVector {
+        self.phi * x + self.gamma_hold * u
+    }
+
     /// The state after one step from `x` with inputs `u + u_slope·t` over the step.
     pub fn step(&self, x: &StateVector, u: &InputVector, u_slope: &InputVector) -> StateVector {
         self.phi * x + self.gamma_hold * u + self.gamma_ramp * u_slope
@@ -60,13 +65,19 @@ const CACHED_STEP_SIZES: usize = 4;
 pub struct DiscretizationCache {
     entries: [Option<(u64, Discretization)>; CACHED_STEP_SIZES],
     oldest: usize,
+    /// Where the last hit was: masters mostly repeat one step size, so look there first.
+    last: usize,
 }
 
 impl DiscretizationCache {
     /// The discretisation for step size `h`, computed on a miss (replacing the oldest entry).
     pub fn get(&mut self, system: &StateSpace, h: f64) -> &Discretization {
         let key = h.to_bits();
-        let slot = match self.entries.iter().position(|e| e.as_ref().is_some_and(|(k, _)| *k == key)) {
+        let holds = |entry: &Option<(u64, Discretization)>| entry.as_ref().is_some_and(|(k, _)| *k == key);
+        let slot = match Some(self.last)
+            .filter(|&i| holds(&self.entries[i]))
+            .or_else(|| self.entries.iter().position(holds))
+        {
             Some(slot) => slot,
             None => {
                 let slot = self.oldest;
@@ -75,6 +86,7 @@ impl DiscretizationCache {
                 slot
             }
         };
+        self.last = slot;
         match &self.entries[slot] {
             Some((_, discretization)) => discretization,
             None => unreachable!("slot {slot} was just filled"),

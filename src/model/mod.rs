@@ -76,11 +76,23 @@ impl HalfVehicle {
         if !(h.is_finite() && h > 0.0) {
             return Err(InvalidStep(h));
         }
-        self.state = self.cache.get(&self.system, h).step(&self.state, u, u_slope);
+        let exact = self.cache.get(&self.system, h);
+        // Held inputs skip the ramp term: that is a third of the arithmetic of a step.
+        self.state = if u_slope == &InputVector::zeros() {
+            exact.step_held(&self.state, u)
+        } else {
+            exact.step(&self.state, u, u_slope)
+        };
         Ok(())
     }
 
+    /// (z̈_v, θ̈_v, z̈_a, θ̈_a) at the current state with inputs `u`.
+    pub fn accelerations(&self, u: &InputVector) -> nalgebra::Vector4<f64> {
+        self.system.accelerations(&self.state, u)
+    }
+
     /// An output signal at the current state with inputs `u`.
+    #[inline]
     pub fn signal(&self, signal: Signal, u: &InputVector) -> f64 {
         self.system.signal(signal, &self.state, u)
     }

@@ -6,7 +6,7 @@
 //! c_t Hᵀ. This is the shared reference's derivation, in matrix form; the tests check it against the
 //! scalar equations.
 
-use nalgebra::{Matrix4, RowVector4, SMatrix, SVector};
+use nalgebra::{Matrix4, RowVector4, SMatrix, SVector, Vector4};
 
 use super::params::Parameters;
 
@@ -79,10 +79,25 @@ pub enum Signal {
 
 impl Signal {
     /// The state this signal is, for the first eight (C's first rows are the identity).
-    pub fn as_state(self) -> Option<State> {
+    pub const fn as_state(self) -> Option<State> {
         use State::*;
         const STATES_IN_ORDER: [State; STATES] = [Zv, ThetaV, Za, ThetaA, ZvDot, ThetaVDot, ZaDot, ThetaADot];
-        STATES_IN_ORDER.get(self as usize).copied()
+        let i = self as usize;
+        if i < STATES {
+            Some(STATES_IN_ORDER[i])
+        } else {
+            None
+        }
+    }
+
+    /// Where this signal is in [`StateSpace::accelerations`], for the four accelerations.
+    pub const fn as_acceleration(self) -> Option<usize> {
+        let (i, first) = (self as usize, Signal::ZvDdot as usize);
+        if i >= first && i < first + 4 {
+            Some(i - first)
+        } else {
+            None
+        }
     }
 }
 
@@ -93,6 +108,15 @@ pub struct StateSpace {
     pub b: SMatrix<f64, STATES, INPUTS>,
     pub c: SMatrix<f64, SIGNALS, STATES>,
     pub d: SMatrix<f64, SIGNALS, INPUTS>,
+    /// Cᵀ and Dᵀ: nalgebra stores matrices by column, so these hold each signal's row of C and D
+    /// contiguously, which makes [`StateSpace::signal`] two short dense dot products (it is on the
+    /// master's hot path: once per output read).
+    c_rows: SMatrix<f64, STATES, SIGNALS>,
+    d_rows: SMatrix<f64, INPUTS, SIGNALS>,
+    /// The lower halves of A and B (the accelerations' rows), owned so that their product is
+    /// nalgebra's unrolled fixed-size kernel rather than its generic one for views.
+    a_accelerations: SMatrix<f64, 4, STATES>,
+    b_accelerations: SMatrix<f64, 4, INPUTS>,
 }
 
 impl StateSpace {
@@ -161,19 +185,39 @@ impl StateSpace {
             -tyre_right * p.c_t,
             &[(Input::RoadRight, p.k_t), (Input::RoadRateRight, p.c_t)],
         );
-        Self { a, b, c, d }
+        Self {
+            a_accelerations: a.fixed_view::<4, STATES>(4, 0).into_owned(),
+            b_accelerations: b.fixed_view::<4, INPUTS>(4, 0).into_owned(),
+            c_rows: c.transpose(),
+            d_rows: d.transpose(),
+            a,
+            b,
+            c,
+            d,
+        }
     }
 
     /// One output signal, y_i = C_i x + D_i u. Being linear, the same gives its rate from (ẋ, u̇)
     /// and its variation from (δx, δu).
+    #[inline]
     pub fn signal(&self, signal: Signal, x: &StateVector, u: &InputVector) -> f64 {
+        if let Some(state) = signal.as_state() {
+            return x[state as usize];
+        }
         let i = signal as usize;
-        self.c.row(i).dot(&x.transpose()) + self.d.row(i).dot(&u.transpose())
+        self.c_rows.column(i).dot(x) + self.d_rows.column(i).dot(u)
     }
 
     /// The state derivative ẋ = A x + B u.
     pub fn derivative(&self, x: &StateVector, u: &InputVector) -> StateVector {
         self.a * x + self.b * u
+    }
+
+    /// (z̈_v, θ̈_v, z̈_a, θ̈_a): the lower half of ẋ, one 4×14 product where the four acceleration
+    /// signals one by one would be four scattered dot products (a master reads them every step).
+    #[inline]
+    pub fn accelerations(&self, x: &StateVector, u: &InputVector) -> Vector4<f64> {
+        self.a_accelerations * x + self.b_accelerations * u
     }
 }
 
@@ -217,6 +261,21 @@ mod tests {
             }
         }
         assert_eq!(Signal::ThetaADot.as_state(), Some(State::ThetaADot));
+    }
+
+    #[test]
+    fn accelerations_are_the_acceleration_signals() {
+        let ss = StateSpace::new(&parameters_with_tyre_damping());
+        let x = state([0.01, -0.02, 0.003, 0.004, 0.1, -0.2, 0.3, -0.4]);
+        let u = InputVector::from_column_slice(&[0.02, -0.01, 0.5, -0.7, 300.0, -120.0]);
+        let all = ss.accelerations(&x, &u);
+        let signals = [Signal::ZvDdot, Signal::ThetaVDdot, Signal::ZaDdot, Signal::ThetaADdot];
+        for (i, signal) in signals.into_iter().enumerate() {
+            assert_eq!(signal.as_acceleration(), Some(i));
+            assert!((all[i] - ss.signal(signal, &x, &u)).abs() <= 1e-12 * all[i].abs().max(1.0));
+        }
+        assert_eq!(Signal::ThetaADot.as_acceleration(), None);
+        assert_eq!(Signal::AxleOverRoadLeft.as_acceleration(), None);
     }
 
     fn parameters_with_tyre_damping() -> Parameters {

@@ -1,0 +1,98 @@
+//! Once a step size has been seen, a communication step — set the inputs, fmi2DoStep, read the
+//! outputs — allocates nothing: a counting global allocator proves it.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::ffi::CString;
+use std::ptr::null;
+
+use fmi_sys::fmi2::*;
+use halfvehicleroll::fmi2::exports::*;
+use halfvehicleroll::variables::{Input, Output, GUID};
+
+/// Counts the allocations made by the current thread (the test harness's other threads allocate
+/// at will and must not be counted).
+struct CountingAllocator;
+
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+// SAFETY: defers every operation to the system allocator unchanged; only counts.
+unsafe impl GlobalAlloc for CountingAllocator {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.with(|count| count.set(count.get() + 1));
+        // SAFETY: the caller's contract is passed on unchanged.
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: the caller's contract is passed on unchanged.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.with(|count| count.set(count.get() + 1));
+        // SAFETY: the caller's contract is passed on unchanged.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: CountingAllocator = CountingAllocator;
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
+
+#[test]
+fn a_communication_step_allocates_nothing_once_its_step_size_was_seen() {
+    let (name, guid) = (CString::new("allocations").unwrap(), CString::new(GUID).unwrap());
+    let road = [Input::z0l, Input::z0r].map(Input::value_reference);
+    let states = [
+        Output::zv,
+        Output::zv_dot,
+        Output::zv_ddot,
+        Output::theta_v,
+        Output::theta_v_dot,
+        Output::theta_v_ddot,
+        Output::za,
+        Output::za_dot,
+        Output::za_ddot,
+        Output::theta_a,
+        Output::theta_a_dot,
+        Output::theta_a_ddot,
+    ]
+    .map(Output::value_reference);
+    let mut outputs = [0.0; 12];
+    // SAFETY: a live component and arrays of the announced lengths throughout.
+    unsafe {
+        let c = fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 0);
+        assert!(!c.is_null());
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2Status_fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2Status_fmi2OK);
+        let mut t = 0.0;
+        let mut step = |h: f64, t: &mut f64| {
+            let values = [0.01 * (*t).sin(), -0.02 * (*t).cos()];
+            assert_eq!(fmi2SetReal(c, road.as_ptr(), 2, values.as_ptr()), fmi2Status_fmi2OK);
+            assert_eq!(fmi2DoStep(c, *t, h, 1), fmi2Status_fmi2OK);
+            assert_eq!(fmi2GetReal(c, states.as_ptr(), 12, outputs.as_mut_ptr()), fmi2Status_fmi2OK);
+            *t += h;
+        };
+        // Warm-up: the first step at each size computes and caches its discretisation.
+        for h in [1e-3, 2e-3] {
+            step(h, &mut t);
+        }
+        let before = allocations();
+        for i in 0..2000 {
+            step(if i % 2 == 0 { 1e-3 } else { 2e-3 }, &mut t);
+        }
+        assert_eq!(allocations() - before, 0, "allocations in 2000 steady-state steps");
+        // The counter does count: instantiating allocates.
+        let before = allocations();
+        let other = fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 0);
+        assert!(allocations() > before);
+        fmi2FreeInstance(other);
+        fmi2FreeInstance(c);
+    }
+}
