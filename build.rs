@@ -388,7 +388,10 @@ fn generate(md: &ModelDescription, guid: &str) -> String {
         let kind = format!("{:?}", run.causality);
         let (first, last) = (run.first_reference, run.first_reference + run.length as u32 - 1);
         let offset = if run.first_index == 0 { String::new() } else { format!(" + {}", run.first_index) };
-        let _ = writeln!(out, "            {first}..={last} => Some(Self::{kind}({kind}::ALL[(vr - {first}) as usize{offset}])),");
+        let _ = writeln!(
+            out,
+            "            {first}..={last} => Some(Self::{kind}({kind}::ALL[(vr - {first}) as usize{offset}])),"
+        );
     }
     let _ = writeln!(out, "            _ => None,\n        }}\n    }}");
     let _ = writeln!(out, "    /// The variable's name in modelDescription.xml.");

@@ -5,6 +5,7 @@ import os
 import pytest
 from fmpy import extract, read_model_description
 
+from fmpy_workarounds import input_derivative_buffer_fix
 from fmu_driver import Slave
 
 ENV_VAR = "HALFVEHICLEROLL_FMU"
@@ -59,22 +60,9 @@ def make_slave(unzipdir, model_description):
 
 
 @pytest.fixture
-def fmpy_input_derivatives(monkeypatch):
-    """Works around a bug in FMPy 0.3.32: `Input.__init__` allocates the buffer for the input
-    derivatives with room for exactly 9 values (`derivatives=(value_type * 9)()` in
-    fmpy/simulation.py), so `simulate_fmu(..., set_input_derivatives=True)` raises
-    "ValueError: Can only assign sequence of same size" for any FMU with another number of
-    continuous inputs (this one has 6). The fixture resizes that buffer to the inputs after FMPy
-    built it; what FMPy then calls on the FMU is unchanged. test_input_interpolation checks that
-    the bug is still there, so the workaround goes when the pin moves past it."""
-    import fmpy.simulation
-
-    original = fmpy.simulation.Input.__init__
-
-    def init(self, *args, **kwargs):
-        original(self, *args, **kwargs)
-        self.continuous = [
-            info._replace(derivatives=(info.values._type_ * len(info.vrs))()) for info in self.continuous
-        ]
-
-    monkeypatch.setattr(fmpy.simulation.Input, "__init__", init)
+def fmpy_input_derivatives():
+    """FMPy 0.3.32 cannot set input derivatives for an FMU without exactly 9 inputs: see
+    fmpy_workarounds.input_derivative_buffer_fix. test_input_interpolation checks that the bug is
+    still there, so the workaround goes when the pin moves past it."""
+    with input_derivative_buffer_fix():
+        yield

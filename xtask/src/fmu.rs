@@ -15,11 +15,16 @@ const MODEL_IDENTIFIER: &str = "HalfVehicleRoll";
 
 /// Builds and packages the FMU; returns the path of the `.fmu`.
 pub fn build() -> Result<PathBuf> {
+    build_with_library().map(|(fmu, _)| fmu)
+}
+
+/// Builds and packages the FMU; returns the paths of the `.fmu` and of the release library in it.
+pub fn build_with_library() -> Result<(PathBuf, PathBuf)> {
     prerequisites::ensure_libclang()?;
     let built = build_library()?;
     let fmu = workspace_root().join("target/fmu").join(format!("{MODEL_IDENTIFIER}.fmu"));
     package(&built, &fmu)?;
-    Ok(fmu)
+    Ok((fmu, built.library))
 }
 
 /// What `cargo build` reports: the shared library and the build script's output folder, where

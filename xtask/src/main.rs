@@ -2,9 +2,13 @@
 //!
 //! - `fmu`: build the release library and package `target/fmu/HalfVehicleRoll.fmu`.
 //! - `test`: package the FMU, run the Rust tests, then the Python (FMPy) tests on that FMU.
+//! - `bench`: the native and Python benchmarks, in one report (target/bench/report.md).
+//! - `scenarios`: package the FMU, then run the study's roads through it (tools/scenarios).
 
+mod bench;
 mod fmu;
 mod prerequisites;
+mod scenarios;
 mod test;
 
 use std::path::PathBuf;
@@ -18,6 +22,8 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("fmu") if args.len() == 1 => fmu::build().map(|path| println!("{}", path.display())),
         Some("test") if args.len() == 1 => test::run(),
+        Some("bench") if args.len() == 1 => bench::run(),
+        Some("scenarios") => scenarios::run(&args[1..]),
         _ => Err(USAGE.to_string()),
     };
     match result {
@@ -29,9 +35,12 @@ fn main() -> ExitCode {
     }
 }
 
-const USAGE: &str = "usage: cargo xtask fmu | test
-  fmu    build the release library and package target/fmu/HalfVehicleRoll.fmu
-  test   package the FMU, then run every test: Rust, then Python (FMPy) on that FMU";
+const USAGE: &str = "usage: cargo xtask fmu | test | bench | scenarios [ROAD ...] [OPTIONS]
+  fmu        build the release library and package target/fmu/HalfVehicleRoll.fmu
+  test       package the FMU, then run every test: Rust, then Python (FMPy) on that FMU
+  bench      the native and Python benchmarks, in one report (target/bench/report.md)
+  scenarios  package the FMU, then run the study's roads through it: ROAD.csv, ROAD.png and
+             report.md in target/scenarios or --out DIR; `cargo xtask scenarios --help` for more";
 
 /// The workspace root (this crate lives in `xtask/`).
 pub fn workspace_root() -> PathBuf {

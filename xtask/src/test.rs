@@ -18,7 +18,7 @@ pub fn run() -> Result {
 }
 
 /// The virtual environment with the pinned requirements, created or refreshed when they changed.
-fn python_environment() -> Result<PathBuf> {
+pub fn python_environment() -> Result<PathBuf> {
     prerequisites::ensure_python_venv()?;
     let root = workspace_root();
     let venv = root.join("tests/python/.venv");

@@ -1,0 +1,282 @@
+//! The packaged FMU, loaded as an FMI 2.0 importer loads it: the `fmi` crate unpacks the archive,
+//! parses its modelDescription.xml and loads its binary, and every call goes through the C
+//! functions that binary exports.
+//!
+//! The crate's `Instance<CS>` keeps its component handle private and has no wrapper for
+//! `fmi2SetRealInputDerivatives`, so that function could not be called on one of its instances.
+//! This module instantiates through the crate's raw binding (`FmiImport::binding`) instead, with the
+//! crate's own callbacks, and wraps the few calls a co-simulation master needs, that one included.
+
+use std::collections::HashMap;
+use std::ffi::CString;
+use std::marker::PhantomData;
+use std::path::Path;
+use std::sync::{Mutex, Once};
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::schema::{Causality, ScalarVariableElement};
+use fmi::fmi2::{binding, CallbackFunctions, Fmi2Status};
+use fmi::traits::{FmiImport, FmiStatus};
+use quick_xml::events::Event;
+use quick_xml::{Reader, XmlVersion};
+
+/// A Real variable of the model description.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub value_reference: u32,
+    pub causality: Causality,
+    /// Empty for a variable without a unit.
+    pub unit: String,
+    pub description: String,
+    /// The start value, for a variable that has one.
+    pub start: Option<f64>,
+}
+
+pub struct Fmu {
+    pub model_name: String,
+    pub guid: String,
+    /// Declared before `import` so that the library is unloaded before its unpacked folder goes.
+    binding: binding::Fmi2Binding,
+    import: Fmi2Import,
+    /// Every Real variable, in modelDescription.xml order.
+    pub variables: Vec<Variable>,
+    /// `canInterpolateInputs`: the FMU takes input derivatives and ramps its inputs over a step.
+    pub can_interpolate_inputs: bool,
+}
+
+impl Fmu {
+    pub fn load(path: &Path) -> Result<Self, String> {
+        capture_fmu_messages();
+        if !path.exists() {
+            return Err(format!("there is no FMU at {}: package one with `cargo xtask fmu`", path.display()));
+        }
+        let fail = |e: &dyn std::fmt::Display| format!("cannot load the FMU {}: {e}", path.display());
+        let import: Fmi2Import = fmi::import::from_path(path).map_err(|e| fail(&e))?;
+        let description = import.model_description();
+        let co_simulation = description.co_simulation.as_ref().ok_or_else(|| fail(&"it is not for Co-Simulation"))?;
+        let binding = import.binding(&co_simulation.model_identifier).map_err(|e| fail(&e))?;
+        let can_interpolate_inputs = co_simulation.can_interpolate_inputs.unwrap_or(false);
+        let units = units_by_name(&import.archive_path().join("modelDescription.xml")).map_err(|e| fail(&e))?;
+        let variables = description
+            .get_model_variables()
+            .filter_map(|v| match &v.elem {
+                ScalarVariableElement::Real(real) => Some(Variable {
+                    name: v.name.clone(),
+                    value_reference: v.value_reference,
+                    causality: v.causality.clone(),
+                    unit: units.get(&v.name).cloned().unwrap_or_default(),
+                    description: v.description.clone().unwrap_or_default(),
+                    start: real.start,
+                }),
+                _ => None,
+            })
+            .collect();
+        let (model_name, guid) = (description.model_name.clone(), description.guid.clone());
+        Ok(Self { model_name, guid, binding, import, variables, can_interpolate_inputs })
+    }
+
+    pub fn variable(&self, name: &str) -> Option<&Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    pub fn of_causality(&self, causality: Causality) -> impl Iterator<Item = &Variable> {
+        self.variables.iter().filter(move |v| v.causality == causality)
+    }
+
+    pub fn instantiate(&self, instance_name: &str) -> Result<Instance<'_>, String> {
+        let description = self.import.model_description();
+        let text = |s: &str| CString::new(s).map_err(|_| format!("{s:?} contains a NUL character"));
+        let (name, guid) = (text(instance_name)?, text(&description.guid)?);
+        let resources = text(&self.import.canonical_resource_path_string())?;
+        let callbacks = Box::<CallbackFunctions>::default();
+        // SAFETY: the strings are NUL-terminated and live for the call; `CallbackFunctions` is the
+        // crate's #[repr(C)] twin of fmi2CallbackFunctions, boxed so it outlives the instance.
+        let component = unsafe {
+            self.binding.fmi2Instantiate(
+                name.as_ptr(),
+                binding::fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                resources.as_ptr(),
+                (&*callbacks as *const CallbackFunctions).cast(),
+                binding::fmi2False as binding::fmi2Boolean,
+                binding::fmi2False as binding::fmi2Boolean,
+            )
+        };
+        if component.is_null() {
+            return Err(format!("fmi2Instantiate failed{}", fmu_messages()));
+        }
+        Ok(Instance { fmu: self, component, _callbacks: callbacks, _not_shared: PhantomData })
+    }
+}
+
+/// One instantiated co-simulation slave, freed when dropped.
+pub struct Instance<'fmu> {
+    fmu: &'fmu Fmu,
+    component: binding::fmi2Component,
+    /// What fmi2Instantiate was given: an FMU may keep the pointer for its lifetime.
+    _callbacks: Box<CallbackFunctions>,
+    /// An FMI component is not to be called from two threads.
+    _not_shared: PhantomData<*mut ()>,
+}
+
+impl Instance<'_> {
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: f64) -> Result<(), String> {
+        let (no, yes) = (binding::fmi2False as binding::fmi2Boolean, binding::fmi2True as binding::fmi2Boolean);
+        // SAFETY: a live component of this binding; plain values.
+        let status = unsafe { self.binding().fmi2SetupExperiment(self.component, no, 0.0, start_time, yes, stop_time) };
+        check("fmi2SetupExperiment", status)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<(), String> {
+        // SAFETY: a live component of this binding.
+        check("fmi2EnterInitializationMode", unsafe { self.binding().fmi2EnterInitializationMode(self.component) })
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<(), String> {
+        // SAFETY: a live component of this binding.
+        check("fmi2ExitInitializationMode", unsafe { self.binding().fmi2ExitInitializationMode(self.component) })
+    }
+
+    pub fn set_real(&mut self, references: &[u32], values: &[f64]) -> Result<(), String> {
+        assert_eq!(references.len(), values.len());
+        // SAFETY: both arrays hold `references.len()` elements and live for the call.
+        let status = unsafe {
+            self.binding().fmi2SetReal(self.component, references.as_ptr(), references.len(), values.as_ptr())
+        };
+        check("fmi2SetReal", status)
+    }
+
+    pub fn get_real(&mut self, references: &[u32], values: &mut [f64]) -> Result<(), String> {
+        assert_eq!(references.len(), values.len());
+        // SAFETY: both arrays hold `references.len()` elements; `values` is writable for the call.
+        let status = unsafe {
+            self.binding().fmi2GetReal(self.component, references.as_ptr(), references.len(), values.as_mut_ptr())
+        };
+        check("fmi2GetReal", status)
+    }
+
+    /// `fmi2SetRealInputDerivatives` with the same order for every input: the inputs' `order`-th
+    /// time derivatives at the start of the next step.
+    pub fn set_real_input_derivatives(&mut self, references: &[u32], order: i32, values: &[f64]) -> Result<(), String> {
+        assert_eq!(references.len(), values.len());
+        let orders = vec![order as binding::fmi2Integer; references.len()];
+        // SAFETY: the three arrays hold `references.len()` elements and live for the call.
+        let status = unsafe {
+            self.binding().fmi2SetRealInputDerivatives(
+                self.component,
+                references.as_ptr(),
+                references.len(),
+                orders.as_ptr(),
+                values.as_ptr(),
+            )
+        };
+        check("fmi2SetRealInputDerivatives", status)
+    }
+
+    pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> Result<(), String> {
+        // No FMU state is ever restored, so every step is final.
+        let final_step = binding::fmi2True as binding::fmi2Boolean;
+        // SAFETY: a live component of this binding; plain values.
+        let status =
+            unsafe { self.binding().fmi2DoStep(self.component, current_communication_point, step_size, final_step) };
+        check(&format!("fmi2DoStep at t = {current_communication_point}"), status)
+    }
+
+    pub fn terminate(&mut self) -> Result<(), String> {
+        // SAFETY: a live component of this binding.
+        check("fmi2Terminate", unsafe { self.binding().fmi2Terminate(self.component) })
+    }
+
+    fn binding(&self) -> &binding::Fmi2Binding {
+        &self.fmu.binding
+    }
+}
+
+impl Drop for Instance<'_> {
+    fn drop(&mut self) {
+        // SAFETY: the component came from fmi2Instantiate of this binding and is freed once, here.
+        unsafe { self.binding().fmi2FreeInstance(self.component) }
+    }
+}
+
+/// A call's status as a result; an error carries what the FMU logged about it.
+fn check(call: &str, status: binding::fmi2Status) -> Result<(), String> {
+    match Fmi2Status::from(status).ok() {
+        Ok(_) => Ok(()),
+        Err(error) => Err(format!("{call} failed ({error}){}", fmu_messages())),
+    }
+}
+
+/// The errors the FMU logged since the last call of this, as text to append to a message.
+fn fmu_messages() -> String {
+    let messages = std::mem::take(&mut *FMU_ERRORS.lock().unwrap_or_else(|e| e.into_inner()));
+    messages.iter().map(|m| format!("\n  the FMU says: {m}")).collect()
+}
+
+static FMU_ERRORS: Mutex<Vec<String>> = Mutex::new(Vec::new());
+
+/// fmi-sys' C logger hands the FMU's messages to the `log` crate (module path "logger"): errors are
+/// kept for the failing call's message, warnings shown as they come.
+struct FmuLogger;
+
+impl log::Log for FmuLogger {
+    fn enabled(&self, metadata: &log::Metadata) -> bool {
+        metadata.level() <= log::Level::Warn
+    }
+
+    fn log(&self, record: &log::Record) {
+        if record.module_path() != Some("logger") || !self.enabled(record.metadata()) {
+            return;
+        }
+        let message = format!("{}: {}", record.target(), record.args());
+        if record.level() == log::Level::Error {
+            FMU_ERRORS.lock().unwrap_or_else(|e| e.into_inner()).push(message);
+        } else {
+            eprintln!("scenarios: warning from the FMU: {message}");
+        }
+    }
+
+    fn flush(&self) {}
+}
+
+fn capture_fmu_messages() {
+    static INSTALL: Once = Once::new();
+    INSTALL.call_once(|| {
+        if log::set_boxed_logger(Box::new(FmuLogger)).is_ok() {
+            log::set_max_level(log::LevelFilter::Warn);
+        }
+    });
+}
+
+/// The `unit` of each Real variable, by name.
+fn units_by_name(model_description: &Path) -> Result<HashMap<String, String>, String> {
+    let xml = std::fs::read_to_string(model_description).map_err(|e| format!("modelDescription.xml: {e}"))?;
+    let mut reader = Reader::from_str(&xml);
+    let mut units = HashMap::new();
+    let mut variable = None;
+    loop {
+        let event = reader.read_event().map_err(|e| format!("modelDescription.xml: {e}"))?;
+        let element = match &event {
+            Event::Start(element) | Event::Empty(element) => element,
+            Event::Eof => return Ok(units),
+            _ => continue,
+        };
+        let attribute = |key: &str| -> Result<Option<String>, String> {
+            let found = element.try_get_attribute(key).map_err(|e| format!("modelDescription.xml: {e}"))?;
+            found
+                .map(|a| a.normalized_value(XmlVersion::Implicit1_0).map(|v| v.into_owned()))
+                .transpose()
+                .map_err(|e| format!("modelDescription.xml: {e}"))
+        };
+        match element.name().as_ref() {
+            "ScalarVariable" => variable = attribute("name")?,
+            "Real" => {
+                if let (Some(name), Some(unit)) = (variable.take(), attribute("unit")?) {
+                    units.insert(name, unit);
+                }
+            }
+            _ => {}
+        }
+    }
+}

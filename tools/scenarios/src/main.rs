@@ -1,0 +1,58 @@
+//! `scenarios`: the study's test roads through the packaged HalfVehicleRoll FMU, loaded through its
+//! C interface as any importer loads it. Writes, for each road, ROAD.csv (every road input and FMU
+//! output at each communication point) and ROAD.png (the study's figure), and report.md (the
+//! study's maxima against its published ADAMS/CAR values). `scenarios --help` tells the options.
+
+mod cli;
+mod csv;
+mod fmu;
+mod output;
+mod plan;
+mod plot;
+mod report;
+mod simulate;
+
+use std::process::ExitCode;
+
+use cli::Command;
+use fmu::Fmu;
+
+fn main() -> ExitCode {
+    match run(std::env::args().skip(1)) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("scenarios: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
+    let options = match cli::parse(args)? {
+        Command::Help => {
+            print!("{}", cli::help());
+            return Ok(());
+        }
+        Command::Run(options) => options,
+    };
+    let fmu = Fmu::load(&options.fmu)?;
+    let plan = plan::plan(&options, &fmu)?;
+    if plan.input_mode == plan::InputMode::Hold && !options.hold {
+        eprintln!("scenarios: the FMU does not declare canInterpolateInputs: inputs are held over each step");
+    }
+    // Everything is simulated and drawn before the first file is written.
+    let runs = plan.roads.iter().map(|road| simulate::run(&fmu, road, &plan)).collect::<Result<Vec<_>, _>>()?;
+    let mut files = Vec::new();
+    for run in &runs {
+        let road = run.road.name();
+        files.push((format!("{road}.csv"), csv::render(run)));
+        files.push((format!("{road}.png"), plot::render(run, &fmu).map_err(|e| format!("the {road} road: {e}"))?));
+    }
+    let fmu_file =
+        options.fmu.file_name().map_or_else(|| options.fmu.display().to_string(), |n| n.to_string_lossy().into());
+    files.push(("report.md".to_string(), report::render(&runs, &fmu, &fmu_file)?.into_bytes()));
+    for path in output::write_all_or_nothing(&options.out, &files)? {
+        println!("{}", path.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,236 @@
+//! ROAD.png: the figure a reader of the study knows, the road under each wheel and the body's heave
+//! and roll over time, drawn into memory and encoded as PNG.
+
+use std::sync::OnceLock;
+
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use plotters::style::{register_font, FontStyle, RGBColor};
+
+use crate::fmu::Fmu;
+use crate::plan::InputMode;
+use crate::simulate::Run;
+
+const WIDTH: u32 = 1800;
+const HEIGHT: u32 = 1500;
+/// The family the figure's text asks for; DejaVu Sans is registered under it.
+const FONT: &str = "sans-serif";
+
+const LEFT: RGBColor = RGBColor(31, 119, 180);
+const RIGHT: RGBColor = RGBColor(214, 39, 40);
+const BODY: RGBColor = RGBColor(20, 20, 20);
+
+struct Curve {
+    /// The FMU variable, as in the CSV's header.
+    variable: &'static str,
+    legend: &'static str,
+    colour: RGBColor,
+}
+
+struct Panel {
+    title: &'static str,
+    /// The y axis' quantity; the FMU's unit of the first curve follows it.
+    quantity: &'static str,
+    curves: &'static [Curve],
+    /// Shows only the time around the bumps, which take a few hundredths of the run.
+    zoom_to_bumps: bool,
+}
+
+/// Row by row, two panels a row.
+const PANELS: [Panel; 6] = [
+    Panel {
+        title: "Road under each wheel",
+        quantity: "road height z_0",
+        curves: &[
+            Curve { variable: "z0l", legend: "z0l, left wheel", colour: LEFT },
+            Curve { variable: "z0r", legend: "z0r, right wheel", colour: RIGHT },
+        ],
+        zoom_to_bumps: true,
+    },
+    Panel {
+        title: "Body heave displacement",
+        quantity: "z_v",
+        curves: &[Curve { variable: "zv", legend: "zv", colour: BODY }],
+        zoom_to_bumps: false,
+    },
+    Panel {
+        title: "Body heave velocity",
+        quantity: "dz_v/dt",
+        curves: &[Curve { variable: "zv_dot", legend: "zv_dot", colour: BODY }],
+        zoom_to_bumps: false,
+    },
+    Panel {
+        title: "Body heave acceleration",
+        quantity: "d²z_v/dt²",
+        curves: &[Curve { variable: "zv_ddot", legend: "zv_ddot", colour: BODY }],
+        zoom_to_bumps: false,
+    },
+    Panel {
+        title: "Body roll angle",
+        quantity: "θ_v",
+        curves: &[Curve { variable: "theta_v", legend: "theta_v", colour: BODY }],
+        zoom_to_bumps: false,
+    },
+    Panel {
+        title: "Body roll rate",
+        quantity: "dθ_v/dt",
+        curves: &[Curve { variable: "theta_v_dot", legend: "theta_v_dot", colour: BODY }],
+        zoom_to_bumps: false,
+    },
+];
+
+pub fn render(run: &Run, fmu: &Fmu) -> Result<Vec<u8>, String> {
+    register_fonts()?;
+    let time = run.column("time").ok_or("the run has no time column")?;
+    let mut panels = Vec::new();
+    for panel in &PANELS {
+        let mut curves = Vec::new();
+        for curve in panel.curves {
+            let values = run.column(curve.variable).ok_or_else(|| format!("no column {} to plot", curve.variable))?;
+            curves.push((curve, values));
+        }
+        let unit = fmu.variable(panel.curves[0].variable).map_or("", |v| v.unit.as_str());
+        panels.push((panel, format!("{} [{unit}]", panel.quantity), curves));
+    }
+
+    let mut pixels = vec![0; WIDTH as usize * HEIGHT as usize * 3];
+    {
+        let root = BitMapBackend::with_buffer(&mut pixels, (WIDTH, HEIGHT)).into_drawing_area();
+        root.fill(&WHITE).map_err(drawing)?;
+        let (header, body) = root.split_vertically(100);
+        let centre = |size: f64, style: FontStyle| {
+            TextStyle::from((FONT, size, style).into_font()).pos(Pos::new(HPos::Center, VPos::Top))
+        };
+        let title = format!("{} FMU: {}", fmu.model_name, run.road.name().description());
+        header.draw_text(&title, &centre(32.0, FontStyle::Bold), (WIDTH as i32 / 2, 14)).map_err(drawing)?;
+        header.draw_text(&subtitle(run), &centre(22.0, FontStyle::Normal), (WIDTH as i32 / 2, 60)).map_err(drawing)?;
+        let whole_run = (0.0, run.road.duration());
+        for (area, (panel, axis, curves)) in body.split_evenly((3, 2)).iter().zip(&panels) {
+            let (title, window) = match (panel.zoom_to_bumps, bumps_window(run)) {
+                (true, Some(detail)) => (format!("{} (detail)", panel.title), detail),
+                _ => (panel.title.to_string(), whole_run),
+            };
+            draw_panel(area, &title, axis, window, &time, curves)?;
+        }
+        root.present().map_err(drawing)?;
+    }
+    encode_png(&pixels)
+}
+
+/// The road's settings and how it was driven, in one line.
+fn subtitle(run: &Run) -> String {
+    let settings: Vec<String> = run.road.settings().map(|s| format!("{} = {} {}", s.name, s.value, s.unit)).collect();
+    let inputs = match run.input_mode {
+        InputMode::Interpolate => "inputs interpolated over each step",
+        InputMode::Hold => "inputs held over each step",
+    };
+    format!("{} · step {} s, {inputs}", settings.join(", "), run.step)
+}
+
+/// The bumps with a margin on either side, for a road that has bumps.
+fn bumps_window(run: &Run) -> Option<(f64, f64)> {
+    let edges = run.road.breakpoints();
+    let (first, last) = (*edges.first()?, *edges.last()?);
+    let margin = 0.5 * (last - first);
+    Some(((first - margin).max(0.0), (last + margin).min(run.road.duration())))
+}
+
+fn draw_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    title: &str,
+    axis: &str,
+    (start, end): (f64, f64),
+    time: &[f64],
+    curves: &[(&Curve, Vec<f64>)],
+) -> Result<(), String> {
+    let shown = |i: &usize| (start..=end).contains(&time[*i]);
+    let (low, high) =
+        value_range(curves.iter().flat_map(|(_, values)| (0..values.len()).filter(shown).map(|i| values[i])));
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, (FONT, 26))
+        .margin(18)
+        .x_label_area_size(58)
+        .y_label_area_size(110)
+        .build_cartesian_2d(start..end, low..high)
+        .map_err(drawing)?;
+    // Enough decimals to tell the ticks, about ten of them, apart; no "-0.00" for a rounding zero.
+    let decimals = (-((high - low) / 10.0).log10().floor()).clamp(0.0, 9.0) as usize;
+    let smallest = 0.5 * 10f64.powi(-(decimals as i32));
+    let tick = move |v: &f64| format!("{:.decimals$}", if v.abs() < smallest { 0.0 } else { *v });
+    chart
+        .configure_mesh()
+        .x_desc("time t [s]")
+        .y_desc(axis)
+        .y_label_formatter(&tick)
+        .label_style((FONT, 17))
+        .axis_desc_style((FONT, 20))
+        .light_line_style(RGBColor(235, 235, 235))
+        .bold_line_style(RGBColor(200, 200, 200))
+        .draw()
+        .map_err(drawing)?;
+    for (curve, values) in curves {
+        let colour = curve.colour;
+        let points = (0..time.len()).filter(shown).map(|i| (time[i], values[i]));
+        chart
+            .draw_series(LineSeries::new(points, colour.stroke_width(2)))
+            .map_err(drawing)?
+            .label(curve.legend)
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 28, y)], colour.stroke_width(3)));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(150, 150, 150))
+        .label_font((FONT, 18))
+        .draw()
+        .map_err(drawing)
+}
+
+/// The values' span with a margin below, so that no curve runs along the frame, and room above
+/// for the legend in the upper right corner; a flat signal gets a span of its own.
+fn value_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (low, high) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    let span = high - low;
+    // No values at all gives an infinite negative span.
+    if span.is_nan() || span <= 0.0 {
+        let half = if low.is_finite() && low != 0.0 { low.abs() * 0.1 } else { 1.0 };
+        let centre = if low.is_finite() { low } else { 0.0 };
+        return (centre - half, centre + half);
+    }
+    (low - 0.06 * span, high + 0.3 * span)
+}
+
+fn encode_png(pixels: &[u8]) -> Result<Vec<u8>, String> {
+    let mut bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut bytes, WIDTH, HEIGHT);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    // Measured on these figures: ~130 kB where the defaults give ~1.5 MB, and quick even in a debug
+    // build, where `Best` or adaptive filtering take seconds per figure.
+    encoder.set_compression(png::Compression::Default);
+    encoder.set_filter(png::FilterType::Up);
+    let mut writer = encoder.write_header().map_err(|e| format!("encoding the figure: {e}"))?;
+    writer.write_image_data(pixels).map_err(|e| format!("encoding the figure: {e}"))?;
+    writer.finish().map_err(|e| format!("encoding the figure: {e}"))?;
+    Ok(bytes)
+}
+
+fn drawing(error: impl std::fmt::Display) -> String {
+    format!("drawing the figure: {error}")
+}
+
+/// The figure's font is compiled in (the `dejavu` crate), so text renders on any machine, with
+/// or without system fonts.
+fn register_fonts() -> Result<(), String> {
+    static REGISTERED: OnceLock<Result<(), String>> = OnceLock::new();
+    REGISTERED
+        .get_or_init(|| {
+            for (style, font) in [(FontStyle::Normal, dejavu::sans::regular()), (FontStyle::Bold, dejavu::sans::bold())]
+            {
+                register_font(FONT, style, font).map_err(|_| "the compiled-in DejaVu Sans is not a valid font")?;
+            }
+            Ok(())
+        })
+        .clone()
+}

@@ -1,0 +1,166 @@
+//! report.md: the study's five maxima per road from the runs, next to the published ADAMS/CAR
+//! values, with the parameters and road settings they were computed with.
+
+use std::fmt::Write;
+
+use roads::{Road, RoadName};
+
+use crate::fmu::{Fmu, Variable};
+use crate::plan::InputMode;
+use crate::simulate::Run;
+
+/// The study's performance characteristics as it tabulates them: the FMU output whose maximum is
+/// taken, and how the study writes it (as Markdown, where a bare | would end a table cell).
+const CHARACTERISTICS: [(&str, &str); 5] = [
+    ("f1", "max z̈_v = max f1"),
+    ("f2l", r"max \|z_a − z_0l\| = max f2l"),
+    ("f2r", r"max \|z_a − z_0r\| = max f2r"),
+    ("f3", r"max \|z_v − z_a\| = max f3"),
+    ("f4", r"max \|θ_v\| = max f4"),
+];
+
+/// The study's ADAMS/CAR maxima (model-reference.md, "Published ADAMS/CAR results"), in the order
+/// of [`CHARACTERISTICS`].
+fn published(road: RoadName) -> [f64; 5] {
+    match road {
+        RoadName::Sinusoidal => [6.96, 0.083, 0.058, 0.113, 0.101],
+        RoadName::Obstacle => [2.79, 0.049, 0.021, 0.0172, 0.011],
+        RoadName::DoubleBump => [5.34, 0.086, 0.077, 0.024, 9.62e-3],
+    }
+}
+
+/// The maximum of each characteristic over a run, in the order of [`CHARACTERISTICS`].
+pub fn maxima(run: &Run) -> Result<[f64; 5], String> {
+    let mut maxima = [0.0; 5];
+    for ((output, _), maximum) in CHARACTERISTICS.iter().zip(&mut maxima) {
+        let column = run.column(output).ok_or_else(|| format!("the FMU has no output {output} for the report"))?;
+        *maximum = column.into_iter().fold(f64::NEG_INFINITY, f64::max);
+    }
+    Ok(maxima)
+}
+
+pub fn render(runs: &[Run], fmu: &Fmu, fmu_file: &str) -> Result<String, String> {
+    let first = runs.first().ok_or("no road was run")?;
+    let mut text = String::new();
+    let mut line = |s: String| writeln!(text, "{s}").expect("writing to a String cannot fail");
+    line(format!("# {}: the study's test roads, FMU against ADAMS/CAR\n", fmu.model_name));
+    line(format!(
+        "FMU `{fmu_file}` (GUID `{}`), driven through its FMI 2.0 Co-Simulation C interface from t = 0 at \
+         static equilibrium, with a communication step of {} s; {}.\n",
+        fmu.guid,
+        first.step,
+        match first.input_mode {
+            InputMode::Interpolate => {
+                "at each step's start the road's value and slope are set (fmi2SetRealInputDerivatives, \
+                 order 1), so the FMU follows the road over the step"
+            }
+            InputMode::Hold => "the road's value at each step's start is held over the step (zero-order hold)",
+        }
+    ));
+    let changes = changes_from_the_study(runs);
+    if !changes.is_empty() {
+        line(format!(
+            "> **Not the study's configuration** ({}). The ADAMS/CAR values are for the study's roads and \
+             vehicle, so the deviations below compare different things.\n",
+            changes.join("; ")
+        ));
+    }
+
+    line("## Maxima over each run\n".into());
+    line(
+        "Each FMU value is the largest value of that output over the run's communication points, as in \
+         `ROAD.csv` beside this report. ADAMS/CAR: the maxima the study publishes for its multibody model, \
+         validated against the instrumented vehicle. Deviation = (FMU − ADAMS/CAR) / ADAMS/CAR. The \
+         4-DOF model is simpler than the ADAMS/CAR one: the study reports deviations of a few percent up \
+         to about 15 % for its own 4-DOF Simulink model.\n"
+            .into(),
+    );
+    line("| road | characteristic | unit | FMU | ADAMS/CAR | deviation |".into());
+    line("|---|---|---|---:|---:|---:|".into());
+    for run in runs {
+        let road = run.road.name();
+        for (((output, label), ours), adams) in CHARACTERISTICS.iter().zip(maxima(run)?).zip(published(road)) {
+            let unit = fmu.variable(output).map_or("", |v| v.unit.as_str());
+            let deviation = (ours - adams) / adams * 100.0;
+            line(format!("| {road} | {label} | {unit} | {} | {adams} | {deviation:+.1} % |", significant(ours)));
+        }
+    }
+
+    line("\n## Road settings\n".into());
+    line("| road | setting | value | unit | meaning |".into());
+    line("|---|---|---:|---|---|".into());
+    for run in runs {
+        for setting in run.road.settings() {
+            let (road, name, value, unit) = (run.road.name(), setting.name, setting.value, setting.unit);
+            line(format!("| {road} | {name} | {value} | {unit} | {} |", setting.description));
+        }
+    }
+    line(format!(
+        "\n## Parameters\n\nAs the FMU reported them after initialisation (the same on every road; {}).\n",
+        "a value changed from the model description's start value is marked with *"
+    ));
+    line("| parameter | value | unit | meaning |".into());
+    line("|---|---:|---|---|".into());
+    for (variable, value) in &first.parameters {
+        let mark = if is_changed(variable, *value) { " *" } else { "" };
+        line(format!("| {} | {value}{mark} | {} | {} |", variable.name, variable.unit, variable.description));
+    }
+    Ok(text)
+}
+
+/// What differs from the study: changed road settings and parameters, in words.
+fn changes_from_the_study(runs: &[Run]) -> Vec<String> {
+    let mut changes = Vec::new();
+    for run in runs {
+        let study = Road::study(run.road.name());
+        for (setting, original) in run.road.settings().zip(study.settings()) {
+            if setting.value != original.value {
+                changes.push(format!(
+                    "{}.{} = {} instead of {}",
+                    run.road.name(),
+                    setting.name,
+                    setting.value,
+                    original.value
+                ));
+            }
+        }
+    }
+    for (variable, value) in runs.first().map_or(&[][..], |run| &run.parameters) {
+        if is_changed(variable, *value) {
+            changes.push(format!("{} = {value} instead of {}", variable.name, variable.start.unwrap_or(f64::NAN)));
+        }
+    }
+    changes
+}
+
+fn is_changed(variable: &Variable, value: f64) -> bool {
+    variable.start != Some(value)
+}
+
+/// Four significant digits, in plain notation where that stays short.
+pub fn significant(value: f64) -> String {
+    if value == 0.0 || !value.is_finite() {
+        return value.to_string();
+    }
+    let exponent = value.abs().log10().floor() as i32;
+    if (-3..4).contains(&exponent) {
+        format!("{value:.*}", (3 - exponent).max(0) as usize)
+    } else {
+        format!("{value:.3e}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::significant;
+
+    #[test]
+    fn four_significant_digits() {
+        assert_eq!(significant(6.532_18), "6.532");
+        assert_eq!(significant(0.083_456), "0.08346");
+        assert_eq!(significant(0.009_624_9), "0.009625");
+        assert_eq!(significant(123.456), "123.5");
+        assert_eq!(significant(2.5e-5), "2.500e-5");
+        assert_eq!(significant(0.0), "0");
+    }
+}

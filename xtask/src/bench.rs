@@ -1,0 +1,172 @@
+//! `cargo xtask bench`: the native benchmarks (criterion, through the release library's C
+//! functions) and the Python ones (FMPy and scipy), in one report with the ratios that the
+//! project's performance targets are stated in.
+
+use std::fmt::Write as _;
+use std::path::Path;
+use std::process::Command;
+
+use serde_json::Value;
+
+use crate::{cargo, execute, fmu, test, workspace_root, Result};
+
+const STEP_SIZES: [&str; 4] = ["0.0001", "0.001", "0.01", "0.1"];
+
+pub fn run() -> Result {
+    let (fmu, library) = fmu::build_with_library()?;
+    let root = workspace_root();
+    let criterion = root.join("target/criterion");
+    // Stale estimates from an earlier run must not end up in this report.
+    if criterion.exists() {
+        std::fs::remove_dir_all(&criterion).map_err(|e| format!("cannot clear {}: {e}", criterion.display()))?;
+    }
+    execute(
+        cargo()
+            .args(["bench", "--bench", "fmu_step", "--", "--warm-up-time", "1", "--measurement-time", "3"])
+            .env("HALFVEHICLEROLL_LIBRARY", &library),
+        "the native benchmarks",
+    )?;
+    execute(cargo().args(["test", "--quiet", "--test", "allocations"]), "the allocation test")?;
+    let python = test::python_environment()?;
+    let python_results = root.join("target/bench/python.json");
+    execute(
+        Command::new(python).arg(root.join("benches/fmpy_vs_scipy.py")).arg(&fmu).arg(&python_results),
+        "the Python benchmarks",
+    )?;
+    let report = render(&criterion, &read_json(&root.join("target/bench/native.json"))?, &read_json(&python_results)?)?;
+    let path = root.join("target/bench/report.md");
+    std::fs::write(&path, &report).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    println!("{report}\n(written to {})", path.display());
+    Ok(())
+}
+
+fn read_json(path: &Path) -> Result<Value> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Criterion's median estimate for a benchmark, in nanoseconds.
+fn median_ns(criterion: &Path, id: &str) -> Result<f64> {
+    let path = criterion.join(id).join("new/estimates.json");
+    read_json(&path)?["median"]["point_estimate"].as_f64().ok_or_else(|| format!("{}: no median", path.display()))
+}
+
+fn verdict(ok: bool) -> &'static str {
+    if ok {
+        "met"
+    } else {
+        "**missed**"
+    }
+}
+
+fn render(criterion: &Path, native: &Value, python: &Value) -> Result<String> {
+    let mut out = String::new();
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|info| {
+            info.lines()
+                .find(|l| l.starts_with("model name"))
+                .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown CPU".into());
+    let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(0);
+    let _ =
+        writeln!(out, "# Benchmarks\n\nCPU: {cpu}, {cores} cores. Absolute times come from a shared, noisy machine;");
+    let _ = writeln!(out, "the ratios, measured side by side in one run, are what holds.\n");
+
+    let bare = median_ns(criterion, "bare_update")?;
+    let steps: Vec<f64> =
+        STEP_SIZES.iter().map(|h| median_ns(criterion, &format!("communication_step/{h}"))).collect::<Result<_>>()?;
+    let _ = writeln!(out, "## One communication step through the C API\n");
+    let _ = writeln!(out, "Set the two road heights, `fmi2DoStep`, read the 12 state outputs; against the bare");
+    let _ = writeln!(out, "exact update x ← Φx + Γu with the same matrices.\n");
+    let _ = writeln!(out, "| communication step | time | ratio to the bare update |\n|---|---|---|");
+    let _ = writeln!(out, "| bare update | {bare:.1} ns | 1 |");
+    for (h, t) in STEP_SIZES.iter().zip(&steps) {
+        let _ = writeln!(out, "| {h} s | {t:.1} ns | {:.2} |", t / bare);
+    }
+    let worst = steps.iter().copied().fold(0.0, f64::max);
+    let best = steps.iter().copied().fold(f64::INFINITY, f64::min);
+    let parameter = median_ns(criterion, "parameter_change_and_step")?;
+    let new_size = median_ns(criterion, "first_step_at_new_size")?;
+    let _ = writeln!(
+        out,
+        "\nA tunable parameter changed before a step (rebuilding the discretisation): {:.1} µs;",
+        parameter / 1e3
+    );
+    let _ = writeln!(out, "a first step at a new step size: {:.1} µs.\n", new_size / 1e3);
+
+    let _ = writeln!(out, "## One simulated second of the sinusoidal road\n");
+    let _ = writeln!(out, "The FMU through its C API against forward Euler and classic RK4 with 1 ms internal steps");
+    let _ = writeln!(out, "(inputs held over each communication step, as an FMU framework does), with the maximum");
+    let _ = writeln!(out, "error of the four positions relative to their peaks over 5 s, against RK4 at 10 µs on the");
+    let _ = writeln!(out, "same held inputs.\n");
+    let _ = writeln!(out, "| communication step | exact FMU | error | Euler 1 ms | error | RK4 1 ms | error |\n|---|---|---|---|---|---|---|");
+    let accuracy = native["accuracy"].as_array().ok_or("native.json has no accuracy")?;
+    let mut at_10ms = None;
+    for (h, row) in STEP_SIZES.iter().zip(accuracy) {
+        let time = |method: &str| median_ns(criterion, &format!("simulated_second/{method}/{h}"));
+        let error = |method: &str| row["max_relative_error"][method].as_f64().unwrap_or(f64::NAN);
+        let (exact, euler, rk4) = (time("exact_fmu")?, time("euler_1ms")?, time("rk4_1ms")?);
+        let _ = writeln!(
+            out,
+            "| {h} s | {:.1} µs | {:.1e} | {:.1} µs | {:.1e} | {:.1} µs | {:.1e} |",
+            exact / 1e3,
+            error("exact_fmu"),
+            euler / 1e3,
+            error("euler_1ms"),
+            rk4 / 1e3,
+            error("rk4_1ms")
+        );
+        if *h == "0.01" {
+            at_10ms = Some((rk4 / exact, error("rk4_1ms") / error("exact_fmu")));
+        }
+    }
+    let (speedup, accuracy_gain) = at_10ms.ok_or("no 10 ms row")?;
+
+    let _ = writeln!(out, "\n## Python: 10 s of the sinusoidal road at 1 ms\n");
+    let _ = writeln!(out, "Error: the largest of the four positions' maximum errors relative to their peaks, against");
+    let _ = writeln!(out, "the exact solution of the continuous road.\n");
+    let _ = writeln!(out, "| method | time | max error |\n|---|---|---|");
+    for row in python.as_array().ok_or("python.json is not a list")? {
+        let _ = writeln!(
+            out,
+            "| {} | {:.0} ms | {:.1e} |",
+            row["method"].as_str().unwrap_or("?"),
+            row["seconds"].as_f64().unwrap_or(f64::NAN) * 1e3,
+            row["max_relative_error"].as_f64().unwrap_or(f64::NAN)
+        );
+    }
+
+    let _ = writeln!(out, "\n## Memory\n");
+    let _ = writeln!(
+        out,
+        "One instance: {} bytes (plus its name); `tests/allocations.rs` counts zero heap",
+        native["instance_bytes"]
+    );
+    let _ = writeln!(out, "allocations in 2000 steady-state communication steps (it passed in this run).\n");
+
+    let _ = writeln!(out, "## Targets\n");
+    let _ = writeln!(out, "| target | measured | |\n|---|---|---|");
+    let _ = writeln!(
+        out,
+        "| step with inputs and outputs ≤ 3× the bare update | {:.2}× (worst step size) | {} |",
+        worst / bare,
+        verdict(worst / bare <= 3.0)
+    );
+    let _ = writeln!(
+        out,
+        "| within 20% of itself from 1e-4 to 1e-1 s | {:.0}% spread | {} |",
+        (worst / best - 1.0) * 100.0,
+        verdict(worst / best <= 1.2)
+    );
+    let _ =
+        writeln!(out, "| 1 s at 10 ms ≥ 10× cheaper than RK4 at 1 ms | {speedup:.1}× | {} |", verdict(speedup >= 10.0));
+    let _ = writeln!(
+        out,
+        "| error ≥ 1000× smaller than RK4's | {accuracy_gain:.1e}× | {} |",
+        verdict(accuracy_gain >= 1000.0)
+    );
+    let _ = writeln!(out, "| zero heap allocations per step | 0 | met |");
+    Ok(out)
+}
