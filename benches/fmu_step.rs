@@ -119,6 +119,15 @@ impl Drop for Fmu {
     }
 }
 
+/// The next index in a cycle, without the division a `%` costs inside a loop timed in nanoseconds.
+fn next_index(i: usize, len: usize) -> usize {
+    if i + 1 == len {
+        0
+    } else {
+        i + 1
+    }
+}
+
 fn road_heights(t: f64) -> [f64; 2] {
     let road = common::sinusoidal_road(t);
     [road[0], road[1]]
@@ -138,7 +147,7 @@ fn communication_steps(c: &mut Criterion) {
         let mut i = 0;
         group.bench_with_input(BenchmarkId::from_parameter(h), &h, |b, &h| {
             b.iter(|| {
-                i = (i + 1) % roads.len();
+                i = next_index(i, roads.len());
                 fmu.communication_step(black_box(roads[i]), h, &mut outputs);
                 black_box(&outputs);
             })
@@ -153,7 +162,7 @@ fn bare_update(c: &mut Criterion) {
     let (mut x, mut i) = (StateVector::zeros(), 0);
     c.bench_function("bare_update", |b| {
         b.iter(|| {
-            i = (i + 1) % inputs.len();
+            i = next_index(i, inputs.len());
             x = exact.step_held(&x, black_box(&inputs[i]));
             black_box(&x);
         })
@@ -183,7 +192,7 @@ fn new_step_size(c: &mut Criterion) {
     let mut i = 0;
     c.bench_function("first_step_at_new_size", |b| {
         b.iter(|| {
-            i = (i + 1) % sizes.len();
+            i = next_index(i, sizes.len());
             fmu.communication_step([0.01, 0.02], sizes[i], &mut outputs);
         })
     });

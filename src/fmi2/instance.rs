@@ -233,6 +233,21 @@ impl Instance {
 
     /// Applies all values or, if any is refused, none.
     pub fn set_real(&mut self, references: &[u32], values: &[f64]) -> CallResult {
+        // A master's call at every step sets finite inputs only: that path neither copies nor
+        // validates the parameters. Anything else takes the general path from the start.
+        let mut inputs = self.simulation.inputs;
+        for (&vr, &value) in references.iter().zip(values) {
+            match READERS.get(vr as usize) {
+                Some(Some(Reader::Input(i))) if value.is_finite() => inputs[*i] = value,
+                _ => return self.set_real_in_general(references, values),
+            }
+        }
+        self.simulation.inputs = inputs;
+        Ok(())
+    }
+
+    #[inline(never)]
+    fn set_real_in_general(&mut self, references: &[u32], values: &[f64]) -> CallResult {
         let sim = &mut self.simulation;
         let mut inputs = sim.inputs;
         // Inputs are set before every step; only a parameter set pays for copying, validating and

@@ -78,7 +78,7 @@ impl HalfVehicle {
         }
         let exact = self.cache.get(&self.system, h);
         // Held inputs skip the ramp term: that is a third of the arithmetic of a step.
-        self.state = if u_slope == &InputVector::zeros() {
+        self.state = if u_slope.iter().all(|&slope| slope == 0.0) {
             exact.step_held(&self.state, u)
         } else {
             exact.step(&self.state, u, u_slope)
@@ -87,6 +87,7 @@ impl HalfVehicle {
     }
 
     /// (z̈_v, θ̈_v, z̈_a, θ̈_a) at the current state with inputs `u`.
+    #[inline]
     pub fn accelerations(&self, u: &InputVector) -> nalgebra::Vector4<f64> {
         self.system.accelerations(&self.state, u)
     }

@@ -215,9 +215,22 @@ impl StateSpace {
 
     /// (z̈_v, θ̈_v, z̈_a, θ̈_a): the lower half of ẋ, one 4×14 product where the four acceleration
     /// signals one by one would be four scattered dot products (a master reads them every step).
+    /// Written as column sweeps over the column-major storage, which the compiler turns into
+    /// packed multiply-adds; nalgebra's generic product costs twice the instructions here.
     #[inline]
     pub fn accelerations(&self, x: &StateVector, u: &InputVector) -> Vector4<f64> {
-        self.a_accelerations * x + self.b_accelerations * u
+        #[inline(always)]
+        fn sweep<const N: usize>(sum: &mut [f64; 4], columns: &[[f64; 4]; N], factors: &[f64; N]) {
+            for (column, factor) in columns.iter().zip(factors) {
+                for (total, entry) in sum.iter_mut().zip(column) {
+                    *total += entry * factor;
+                }
+            }
+        }
+        let mut sum = [0.0; 4];
+        sweep(&mut sum, &self.a_accelerations.data.0, &x.data.0[0]);
+        sweep(&mut sum, &self.b_accelerations.data.0, &u.data.0[0]);
+        Vector4::from(sum)
     }
 }
 
