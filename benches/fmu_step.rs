@@ -24,21 +24,6 @@ const STEP_SIZES: [f64; 4] = [1e-4, 1e-3, 1e-2, 1e-1];
 /// The fixed internal step of the baseline integrators (the study's Simulink step).
 const BASELINE_STEP: f64 = 1e-3;
 
-const STATE_OUTPUTS: [Output; 12] = [
-    Output::zv,
-    Output::zv_dot,
-    Output::zv_ddot,
-    Output::theta_v,
-    Output::theta_v_dot,
-    Output::theta_v_ddot,
-    Output::za,
-    Output::za_dot,
-    Output::za_ddot,
-    Output::theta_a,
-    Output::theta_a_dot,
-    Output::theta_a_ddot,
-];
-
 type SetReal = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Real) -> fmi2Status;
 type GetReal = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Real) -> fmi2Status;
 type DoStep = unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status;
@@ -90,7 +75,7 @@ impl Fmu {
             component,
             time: 0.0,
             road_vrs: [Input::z0l, Input::z0r].map(Input::value_reference),
-            output_vrs: STATE_OUTPUTS.map(Output::value_reference),
+            output_vrs: common::MOTION_OUTPUTS.map(Output::value_reference),
         }
     }
 

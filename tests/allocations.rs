@@ -1,6 +1,8 @@
 //! Once a step size has been seen, a communication step — set the inputs, fmi2DoStep, read the
 //! outputs — allocates nothing: a counting global allocator proves it.
 
+mod common;
+
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::ffi::CString;
@@ -49,21 +51,7 @@ fn allocations() -> usize {
 fn a_communication_step_allocates_nothing_once_its_step_size_was_seen() {
     let (name, guid) = (CString::new("allocations").unwrap(), CString::new(GUID).unwrap());
     let road = [Input::z0l, Input::z0r].map(Input::value_reference);
-    let states = [
-        Output::zv,
-        Output::zv_dot,
-        Output::zv_ddot,
-        Output::theta_v,
-        Output::theta_v_dot,
-        Output::theta_v_ddot,
-        Output::za,
-        Output::za_dot,
-        Output::za_ddot,
-        Output::theta_a,
-        Output::theta_a_dot,
-        Output::theta_a_ddot,
-    ]
-    .map(Output::value_reference);
+    let states = common::MOTION_OUTPUTS.map(Output::value_reference);
     let mut outputs = [0.0; 12];
     // SAFETY: a live component and arrays of the announced lengths throughout.
     unsafe {

@@ -6,6 +6,25 @@
 use std::path::PathBuf;
 use std::sync::{Mutex, Once};
 
+use halfvehicleroll::variables::Output;
+
+/// The 12 outputs that are the four degrees of freedom with their rates and accelerations: what a
+/// master reads every step in the benchmarks.
+pub const MOTION_OUTPUTS: [Output; 12] = [
+    Output::zv,
+    Output::zv_dot,
+    Output::zv_ddot,
+    Output::theta_v,
+    Output::theta_v_dot,
+    Output::theta_v_ddot,
+    Output::za,
+    Output::za_dot,
+    Output::za_ddot,
+    Output::theta_a,
+    Output::theta_a_dot,
+    Output::theta_a_ddot,
+];
+
 /// The FMU that `cargo xtask test` just packaged (or `target/fmu` after `cargo xtask fmu`).
 pub fn packaged_fmu() -> PathBuf {
     let path = std::env::var_os("HALFVEHICLEROLL_FMU")
