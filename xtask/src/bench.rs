@@ -8,7 +8,7 @@ use std::process::Command;
 
 use serde_json::Value;
 
-use crate::{cargo, execute, fmu, test, workspace_root, Result};
+use crate::{bench_sweep, cargo, execute, fmu, test, workspace_root, Result};
 
 const STEP_SIZES: [&str; 4] = ["0.0001", "0.001", "0.01", "0.1"];
 
@@ -30,10 +30,12 @@ pub fn run() -> Result {
     let python = test::python_environment()?;
     let python_results = root.join("target/bench/python.json");
     execute(
-        Command::new(python).arg(root.join("benches/fmpy_vs_scipy.py")).arg(&fmu).arg(&python_results),
+        Command::new(&python).arg(root.join("benches/fmpy_vs_scipy.py")).arg(&fmu).arg(&python_results),
         "the Python benchmarks",
     )?;
-    let report = render(&criterion, &read_json(&root.join("target/bench/native.json"))?, &read_json(&python_results)?)?;
+    let sweep = bench_sweep::measure(&fmu, &python)?;
+    let native = read_json(&root.join("target/bench/native.json"))?;
+    let report = render(&criterion, &native, &read_json(&python_results)?, &sweep)?;
     let path = root.join("target/bench/report.md");
     std::fs::write(&path, &report).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     println!("{report}\n(written to {})", path.display());
@@ -59,7 +61,7 @@ fn verdict(ok: bool) -> &'static str {
     }
 }
 
-fn render(criterion: &Path, native: &Value, python: &Value) -> Result<String> {
+fn render(criterion: &Path, native: &Value, python: &Value, sweep: &bench_sweep::Rates) -> Result<String> {
     let mut out = String::new();
     let cpu = std::fs::read_to_string("/proc/cpuinfo")
         .ok()
@@ -138,7 +140,9 @@ fn render(criterion: &Path, native: &Value, python: &Value) -> Result<String> {
         );
     }
 
-    let _ = writeln!(out, "\n## Memory\n");
+    let _ = writeln!(out);
+    out += &bench_sweep::section(sweep);
+    let _ = writeln!(out, "## Memory\n");
     let _ = writeln!(
         out,
         "One instance: {} bytes (plus its name); `tests/allocations.rs` counts zero heap",
@@ -168,5 +172,6 @@ fn render(criterion: &Path, native: &Value, python: &Value) -> Result<String> {
         verdict(accuracy_gain >= 1000.0)
     );
     let _ = writeln!(out, "| zero heap allocations per step | 0 | met |");
+    out += &bench_sweep::target_row(sweep, verdict);
     Ok(out)
 }

@@ -4,12 +4,14 @@
 //! - `test`: package the FMU, run the Rust tests, then the Python (FMPy) tests on that FMU.
 //! - `bench`: the native and Python benchmarks, in one report (target/bench/report.md).
 //! - `scenarios`: package the FMU, then run the study's roads through it (tools/scenarios).
+//! - `sweep`, `optimize`: package the FMU, then explore suspension designs with it (tools/sweep).
 
 mod bench;
+mod bench_sweep;
 mod fmu;
 mod prerequisites;
-mod scenarios;
 mod test;
+mod tools;
 
 use std::path::PathBuf;
 use std::process::{Command, ExitCode};
@@ -23,7 +25,9 @@ fn main() -> ExitCode {
         Some("fmu") if args.len() == 1 => fmu::build().map(|path| println!("{}", path.display())),
         Some("test") if args.len() == 1 => test::run(),
         Some("bench") if args.len() == 1 => bench::run(),
-        Some("scenarios") => scenarios::run(&args[1..]),
+        Some("scenarios") => tools::run(&tools::SCENARIOS, &args[1..]),
+        Some("sweep") => tools::run(&tools::SWEEP, &args[1..]),
+        Some("optimize") => tools::run(&tools::OPTIMIZE, &args[1..]),
         _ => Err(USAGE.to_string()),
     };
     match result {
@@ -35,12 +39,18 @@ fn main() -> ExitCode {
     }
 }
 
-const USAGE: &str = "usage: cargo xtask fmu | test | bench | scenarios [ROAD ...] [OPTIONS]
+const USAGE: &str =
+    "usage: cargo xtask fmu | test | bench | scenarios [ROAD ...] [OPTIONS] | sweep OPTIONS | optimize OPTIONS
   fmu        build the release library and package target/fmu/HalfVehicleRoll.fmu
   test       package the FMU, then run every test: Rust, then Python (FMPy) on that FMU
   bench      the native and Python benchmarks, in one report (target/bench/report.md)
   scenarios  package the FMU, then run the study's roads through it: ROAD.csv, ROAD.png and
-             report.md in target/scenarios or --out DIR; `cargo xtask scenarios --help` for more";
+             report.md in target/scenarios or --out DIR; `cargo xtask scenarios --help` for more
+  sweep      package the FMU, then a full-factorial design of experiments over FMU parameters, e.g.
+             --road sinusoidal --vary k=40000:80000:9 --vary c=2000:10000:9: sweep.csv and sweep.png
+             (the comfort/road-holding Pareto front) in target/sweep or --out DIR; --help for more
+  optimize   package the FMU, then a bounded optimisation, e.g. --road sinusoidal --vary k=40000:80000
+             --vary c=2000:10000 --objective \"f1+10*f3\" --constraint \"f3<=0.12\"; --help for more";
 
 /// The workspace root (this crate lives in `xtask/`).
 pub fn workspace_root() -> PathBuf {

@@ -2,6 +2,9 @@
 
 use std::path::PathBuf;
 
+use fmu_runner::cli::flag_and_value;
+use fmu_runner::settings::parse_assignment;
+pub use fmu_runner::settings::Assignment;
 use roads::{Road, RoadName};
 
 /// The study's communication step, and the FMU's DefaultExperiment stepSize.
@@ -18,12 +21,6 @@ pub struct Options {
     pub step: f64,
     /// Hold each input constant over a step even where the FMU could interpolate it.
     pub hold: bool,
-}
-
-#[derive(Clone, Debug, PartialEq)]
-pub struct Assignment {
-    pub name: String,
-    pub value: String,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -44,11 +41,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
     };
     let mut args = args.into_iter();
     while let Some(arg) = args.next() {
-        // `--flag VALUE` and `--flag=VALUE` alike.
-        let (flag, inline_value) = match arg.split_once('=') {
-            Some((flag, value)) if arg.starts_with("--") => (flag.to_string(), Some(value.to_string())),
-            _ => (arg.clone(), None),
-        };
+        let (flag, inline_value) = flag_and_value(&arg);
         let mut value = |what: &str| {
             inline_value.clone().or_else(|| args.next()).ok_or_else(|| format!("{flag} needs {what}\n\n{USAGE}"))
         };
@@ -82,15 +75,6 @@ fn parse_step(text: &str) -> Result<f64, String> {
     match text.trim().parse::<f64>() {
         Ok(step) if step.is_finite() && step > 0.0 => Ok(step),
         _ => Err(format!("--step {text}: the communication step must be a number of seconds > 0")),
-    }
-}
-
-fn parse_assignment(text: &str) -> Result<Assignment, String> {
-    match text.split_once('=') {
-        Some((name, value)) if !name.trim().is_empty() => {
-            Ok(Assignment { name: name.trim().to_string(), value: value.trim().to_string() })
-        }
-        _ => Err(format!("--set {text}: expected NAME=VALUE, e.g. --set c=4000 or --set obstacle.V=10")),
     }
 }
 

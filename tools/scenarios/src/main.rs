@@ -5,8 +5,6 @@
 
 mod cli;
 mod csv;
-mod fmu;
-mod output;
 mod plan;
 mod plot;
 mod report;
@@ -15,16 +13,10 @@ mod simulate;
 use std::process::ExitCode;
 
 use cli::Command;
-use fmu::Fmu;
+use fmu_runner::{output, Fmu};
 
 fn main() -> ExitCode {
-    match run(std::env::args().skip(1)) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(message) => {
-            eprintln!("scenarios: {message}");
-            ExitCode::FAILURE
-        }
-    }
+    fmu_runner::cli::main("scenarios", run)
 }
 
 fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
@@ -37,7 +29,7 @@ fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
     };
     let fmu = Fmu::load(&options.fmu)?;
     let plan = plan::plan(&options, &fmu)?;
-    if plan.input_mode == plan::InputMode::Hold && !options.hold {
+    if plan.input_mode == fmu_runner::drive::InputMode::Hold && !options.hold {
         eprintln!("scenarios: the FMU does not declare canInterpolateInputs: inputs are held over each step");
     }
     // Everything is simulated and drawn before the first file is written.

@@ -1,20 +1,17 @@
 //! ROAD.png: the figure a reader of the study knows, the road under each wheel and the body's heave
 //! and roll over time, drawn into memory and encoded as PNG.
 
-use std::sync::OnceLock;
+use figure::plotters::prelude::*;
+use figure::plotters::style::text_anchor::{HPos, Pos, VPos};
+use figure::plotters::style::{FontStyle, RGBColor};
+use figure::{drawing, house_style, padded_range, render_png, tick_label, FONT};
+use fmu_runner::drive::InputMode;
+use fmu_runner::Fmu;
 
-use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
-use plotters::style::{register_font, FontStyle, RGBColor};
-
-use crate::fmu::Fmu;
-use crate::plan::InputMode;
 use crate::simulate::Run;
 
 const WIDTH: u32 = 1800;
 const HEIGHT: u32 = 1500;
-/// The family the figure's text asks for; DejaVu Sans is registered under it.
-const FONT: &str = "sans-serif";
 
 const LEFT: RGBColor = RGBColor(31, 119, 180);
 const RIGHT: RGBColor = RGBColor(214, 39, 40);
@@ -80,7 +77,6 @@ const PANELS: [Panel; 6] = [
 ];
 
 pub fn render(run: &Run, fmu: &Fmu) -> Result<Vec<u8>, String> {
-    register_fonts()?;
     let time = run.column("time").ok_or("the run has no time column")?;
     let mut panels = Vec::new();
     for panel in &PANELS {
@@ -93,10 +89,7 @@ pub fn render(run: &Run, fmu: &Fmu) -> Result<Vec<u8>, String> {
         panels.push((panel, format!("{} [{unit}]", panel.quantity), curves));
     }
 
-    let mut pixels = vec![0; WIDTH as usize * HEIGHT as usize * 3];
-    {
-        let root = BitMapBackend::with_buffer(&mut pixels, (WIDTH, HEIGHT)).into_drawing_area();
-        root.fill(&WHITE).map_err(drawing)?;
+    render_png(WIDTH, HEIGHT, |root| {
         let (header, body) = root.split_vertically(100);
         let centre = |size: f64, style: FontStyle| {
             TextStyle::from((FONT, size, style).into_font()).pos(Pos::new(HPos::Center, VPos::Top))
@@ -112,9 +105,8 @@ pub fn render(run: &Run, fmu: &Fmu) -> Result<Vec<u8>, String> {
             };
             draw_panel(area, &title, axis, window, &time, curves)?;
         }
-        root.present().map_err(drawing)?;
-    }
-    encode_png(&pixels)
+        Ok(())
+    })
 }
 
 /// The road's settings and how it was driven, in one line.
@@ -136,7 +128,7 @@ fn bumps_window(run: &Run) -> Option<(f64, f64)> {
 }
 
 fn draw_panel<DB: DrawingBackend>(
-    area: &DrawingArea<DB, plotters::coord::Shift>,
+    area: &DrawingArea<DB, figure::plotters::coord::Shift>,
     title: &str,
     axis: &str,
     (start, end): (f64, f64),
@@ -144,8 +136,10 @@ fn draw_panel<DB: DrawingBackend>(
     curves: &[(&Curve, Vec<f64>)],
 ) -> Result<(), String> {
     let shown = |i: &usize| (start..=end).contains(&time[*i]);
-    let (low, high) =
-        value_range(curves.iter().flat_map(|(_, values)| (0..values.len()).filter(shown).map(|i| values[i])));
+    // A margin below, so that no curve runs along the frame, and room above for the legend in the
+    // upper right corner.
+    let values = curves.iter().flat_map(|(_, values)| (0..values.len()).filter(shown).map(|i| values[i]));
+    let (low, high) = padded_range(values, 0.06, 0.3);
     let mut chart = ChartBuilder::on(area)
         .caption(title, (FONT, 26))
         .margin(18)
@@ -153,19 +147,11 @@ fn draw_panel<DB: DrawingBackend>(
         .y_label_area_size(110)
         .build_cartesian_2d(start..end, low..high)
         .map_err(drawing)?;
-    // Enough decimals to tell the ticks, about ten of them, apart; no "-0.00" for a rounding zero.
-    let decimals = (-((high - low) / 10.0).log10().floor()).clamp(0.0, 9.0) as usize;
-    let smallest = 0.5 * 10f64.powi(-(decimals as i32));
-    let tick = move |v: &f64| format!("{:.decimals$}", if v.abs() < smallest { 0.0 } else { *v });
-    chart
-        .configure_mesh()
+    let tick = tick_label(high - low);
+    house_style(&mut chart.configure_mesh())
         .x_desc("time t [s]")
         .y_desc(axis)
         .y_label_formatter(&tick)
-        .label_style((FONT, 17))
-        .axis_desc_style((FONT, 20))
-        .light_line_style(RGBColor(235, 235, 235))
-        .bold_line_style(RGBColor(200, 200, 200))
         .draw()
         .map_err(drawing)?;
     for (curve, values) in curves {
@@ -185,52 +171,4 @@ fn draw_panel<DB: DrawingBackend>(
         .label_font((FONT, 18))
         .draw()
         .map_err(drawing)
-}
-
-/// The values' span with a margin below, so that no curve runs along the frame, and room above
-/// for the legend in the upper right corner; a flat signal gets a span of its own.
-fn value_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (low, high) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
-    let span = high - low;
-    // No values at all gives an infinite negative span.
-    if span.is_nan() || span <= 0.0 {
-        let half = if low.is_finite() && low != 0.0 { low.abs() * 0.1 } else { 1.0 };
-        let centre = if low.is_finite() { low } else { 0.0 };
-        return (centre - half, centre + half);
-    }
-    (low - 0.06 * span, high + 0.3 * span)
-}
-
-fn encode_png(pixels: &[u8]) -> Result<Vec<u8>, String> {
-    let mut bytes = Vec::new();
-    let mut encoder = png::Encoder::new(&mut bytes, WIDTH, HEIGHT);
-    encoder.set_color(png::ColorType::Rgb);
-    encoder.set_depth(png::BitDepth::Eight);
-    // Measured on these figures: ~130 kB where the defaults give ~1.5 MB, and quick even in a debug
-    // build, where `Best` or adaptive filtering take seconds per figure.
-    encoder.set_compression(png::Compression::Default);
-    encoder.set_filter(png::FilterType::Up);
-    let mut writer = encoder.write_header().map_err(|e| format!("encoding the figure: {e}"))?;
-    writer.write_image_data(pixels).map_err(|e| format!("encoding the figure: {e}"))?;
-    writer.finish().map_err(|e| format!("encoding the figure: {e}"))?;
-    Ok(bytes)
-}
-
-fn drawing(error: impl std::fmt::Display) -> String {
-    format!("drawing the figure: {error}")
-}
-
-/// The figure's font is compiled in (the `dejavu` crate), so text renders on any machine, with
-/// or without system fonts.
-fn register_fonts() -> Result<(), String> {
-    static REGISTERED: OnceLock<Result<(), String>> = OnceLock::new();
-    REGISTERED
-        .get_or_init(|| {
-            for (style, font) in [(FontStyle::Normal, dejavu::sans::regular()), (FontStyle::Bold, dejavu::sans::bold())]
-            {
-                register_font(FONT, style, font).map_err(|_| "the compiled-in DejaVu Sans is not a valid font")?;
-            }
-            Ok(())
-        })
-        .clone()
 }

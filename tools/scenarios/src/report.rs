@@ -5,8 +5,10 @@ use std::fmt::Write;
 
 use roads::{Road, RoadName};
 
-use crate::fmu::{Fmu, Variable};
-use crate::plan::InputMode;
+use fmu_runner::drive::InputMode;
+use fmu_runner::output::significant;
+use fmu_runner::{Fmu, Variable};
+
 use crate::simulate::Run;
 
 /// The study's performance characteristics as it tabulates them: the FMU output whose maximum is
@@ -135,32 +137,4 @@ fn changes_from_the_study(runs: &[Run]) -> Vec<String> {
 
 fn is_changed(variable: &Variable, value: f64) -> bool {
     variable.start != Some(value)
-}
-
-/// Four significant digits, in plain notation where that stays short.
-pub fn significant(value: f64) -> String {
-    if value == 0.0 || !value.is_finite() {
-        return value.to_string();
-    }
-    let exponent = value.abs().log10().floor() as i32;
-    if (-3..4).contains(&exponent) {
-        format!("{value:.*}", (3 - exponent).max(0) as usize)
-    } else {
-        format!("{value:.3e}")
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::significant;
-
-    #[test]
-    fn four_significant_digits() {
-        assert_eq!(significant(6.532_18), "6.532");
-        assert_eq!(significant(0.083_456), "0.08346");
-        assert_eq!(significant(0.009_624_9), "0.009625");
-        assert_eq!(significant(123.456), "123.5");
-        assert_eq!(significant(2.5e-5), "2.500e-5");
-        assert_eq!(significant(0.0), "0");
-    }
 }

@@ -7,11 +7,12 @@
 //! This module instantiates through the crate's raw binding (`FmiImport::binding`) instead, with the
 //! crate's own callbacks, and wraps the few calls a co-simulation master needs, that one included.
 
+use std::cell::RefCell;
 use std::collections::HashMap;
 use std::ffi::CString;
 use std::marker::PhantomData;
 use std::path::Path;
-use std::sync::{Mutex, Once};
+use std::sync::Once;
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::schema::{Causality, ScalarVariableElement};
@@ -106,7 +107,7 @@ impl Fmu {
         if component.is_null() {
             return Err(format!("fmi2Instantiate failed{}", fmu_messages()));
         }
-        Ok(Instance { fmu: self, component, _callbacks: callbacks, _not_shared: PhantomData })
+        Ok(Instance { fmu: self, component, _callbacks: callbacks, orders: Vec::new(), _not_shared: PhantomData })
     }
 }
 
@@ -116,6 +117,8 @@ pub struct Instance<'fmu> {
     component: binding::fmi2Component,
     /// What fmi2Instantiate was given: an FMU may keep the pointer for its lifetime.
     _callbacks: Box<CallbackFunctions>,
+    /// The orders given to fmi2SetRealInputDerivatives, kept so that a step allocates nothing.
+    orders: Vec<binding::fmi2Integer>,
     /// An FMI component is not to be called from two threads.
     _not_shared: PhantomData<*mut ()>,
 }
@@ -160,14 +163,16 @@ impl Instance<'_> {
     /// time derivatives at the start of the next step.
     pub fn set_real_input_derivatives(&mut self, references: &[u32], order: i32, values: &[f64]) -> Result<(), String> {
         assert_eq!(references.len(), values.len());
-        let orders = vec![order as binding::fmi2Integer; references.len()];
+        if self.orders.len() != references.len() || self.orders.first() != Some(&order) {
+            self.orders = vec![order as binding::fmi2Integer; references.len()];
+        }
         // SAFETY: the three arrays hold `references.len()` elements and live for the call.
         let status = unsafe {
-            self.binding().fmi2SetRealInputDerivatives(
+            self.fmu.binding.fmi2SetRealInputDerivatives(
                 self.component,
                 references.as_ptr(),
                 references.len(),
-                orders.as_ptr(),
+                self.orders.as_ptr(),
                 values.as_ptr(),
             )
         };
@@ -180,7 +185,15 @@ impl Instance<'_> {
         // SAFETY: a live component of this binding; plain values.
         let status =
             unsafe { self.binding().fmi2DoStep(self.component, current_communication_point, step_size, final_step) };
-        check(&format!("fmi2DoStep at t = {current_communication_point}"), status)
+        // The call's name is formatted only on failure: this runs thousands of times per run.
+        check_lazily(|| format!("fmi2DoStep at t = {current_communication_point}"), status)
+    }
+
+    /// `fmi2Reset`: back to the just-instantiated state with the start values, ready for another
+    /// run (fmi2SetupExperiment, parameters, initialisation) without a new instance.
+    pub fn reset(&mut self) -> Result<(), String> {
+        // SAFETY: a live component of this binding.
+        check("fmi2Reset", unsafe { self.binding().fmi2Reset(self.component) })
     }
 
     pub fn terminate(&mut self) -> Result<(), String> {
@@ -202,19 +215,31 @@ impl Drop for Instance<'_> {
 
 /// A call's status as a result; an error carries what the FMU logged about it.
 fn check(call: &str, status: binding::fmi2Status) -> Result<(), String> {
+    check_lazily(|| call.to_string(), status)
+}
+
+fn check_lazily(call: impl FnOnce() -> String, status: binding::fmi2Status) -> Result<(), String> {
+    if status == binding::fmi2Status_fmi2OK {
+        return Ok(());
+    }
     match Fmi2Status::from(status).ok() {
         Ok(_) => Ok(()),
-        Err(error) => Err(format!("{call} failed ({error}){}", fmu_messages())),
+        Err(error) => Err(format!("{} failed ({error}){}", call(), fmu_messages())),
     }
 }
 
-/// The errors the FMU logged since the last call of this, as text to append to a message.
+/// The errors the FMU logged on this thread since the last call of this, as text to append to a
+/// message.
 fn fmu_messages() -> String {
-    let messages = std::mem::take(&mut *FMU_ERRORS.lock().unwrap_or_else(|e| e.into_inner()));
+    let messages = FMU_ERRORS.with(|errors| std::mem::take(&mut *errors.borrow_mut()));
     messages.iter().map(|m| format!("\n  the FMU says: {m}")).collect()
 }
 
-static FMU_ERRORS: Mutex<Vec<String>> = Mutex::new(Vec::new());
+thread_local! {
+    /// The FMU logs an error synchronously, from the call that fails and so on the thread that
+    /// made it: kept per thread, each worker's messages stay with its own calls.
+    static FMU_ERRORS: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
+}
 
 /// fmi-sys' C logger hands the FMU's messages to the `log` crate (module path "logger"): errors are
 /// kept for the failing call's message, warnings shown as they come.
@@ -231,9 +256,9 @@ impl log::Log for FmuLogger {
         }
         let message = format!("{}: {}", record.target(), record.args());
         if record.level() == log::Level::Error {
-            FMU_ERRORS.lock().unwrap_or_else(|e| e.into_inner()).push(message);
+            FMU_ERRORS.with(|errors| errors.borrow_mut().push(message));
         } else {
-            eprintln!("scenarios: warning from the FMU: {message}");
+            eprintln!("warning from the FMU: {message}");
         }
     }
 

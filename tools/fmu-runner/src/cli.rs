@@ -1,0 +1,41 @@
+//! What the tools' command lines share.
+
+use std::io::Write;
+use std::process::ExitCode;
+
+/// `--flag VALUE` and `--flag=VALUE` alike: the flag, and its value if given inline.
+pub fn flag_and_value(arg: &str) -> (String, Option<String>) {
+    match arg.split_once('=') {
+        Some((flag, value)) if arg.starts_with("--") => (flag.to_string(), Some(value.to_string())),
+        _ => (arg.to_string(), None),
+    }
+}
+
+/// A tool's `main`: runs `run` on the command line's arguments; a failure is printed as
+/// `TOOL: message` and ends the process with a non-zero status.
+pub fn main(tool: &str, run: impl FnOnce(std::iter::Skip<std::env::Args>) -> Result<(), String>) -> ExitCode {
+    match run(std::env::args().skip(1)) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("{tool}: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Prints `text` to standard output; a reader that has gone (`| head`) ends nothing but the print.
+pub fn print(text: &str) {
+    let _ = std::io::stdout().lock().write_all(text.as_bytes());
+}
+
+#[cfg(test)]
+mod tests {
+    use super::flag_and_value;
+
+    #[test]
+    fn a_flag_with_or_without_its_value() {
+        assert_eq!(flag_and_value("--out=o=p"), ("--out".into(), Some("o=p".into())));
+        assert_eq!(flag_and_value("--out"), ("--out".into(), None));
+        assert_eq!(flag_and_value("k=1"), ("k=1".into(), None), "a word that is not a flag stays whole");
+    }
+}

@@ -1,0 +1,31 @@
+//! What the tools around the packaged HalfVehicleRoll FMU share: loading it through its C
+//! interface as any importer does ([`fmu`]), driving a road through an instance ([`drive`]),
+//! resolving `--set NAME=VALUE` ([`settings`]) and writing results all or nothing ([`output`]).
+
+pub mod cli;
+pub mod drive;
+pub mod fmu;
+pub mod output;
+pub mod settings;
+pub mod testing;
+
+use std::path::PathBuf;
+
+pub use fmu::{Fmu, Instance, Variable};
+
+/// The variable that points the tests, Rust and Python, at the packaged FMU.
+pub const FMU_VARIABLE: &str = "HALFVEHICLEROLL_FMU";
+
+/// For the tools' tests: the FMU that `cargo xtask test` packaged (or `cargo xtask fmu`, into
+/// target/fmu), or the one `HALFVEHICLEROLL_FMU` names. Panics with what to do if it is missing.
+pub fn packaged_fmu() -> PathBuf {
+    let path = std::env::var_os(FMU_VARIABLE)
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target/fmu/HalfVehicleRoll.fmu"));
+    assert!(
+        path.exists(),
+        "{} is missing: package it with `cargo xtask fmu` (or point {FMU_VARIABLE} at an FMU)",
+        path.display()
+    );
+    path
+}

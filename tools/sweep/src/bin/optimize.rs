@@ -1,0 +1,225 @@
+//! `optimize`: a bounded optimisation of an objective of the study's characteristics, under
+//! constraints, over parameters of the packaged HalfVehicleRoll FMU on one of the study's roads.
+//! Prints the optimum, its characteristics and a comparison with the study's default design.
+//! `optimize --help` tells the options.
+
+use std::process::ExitCode;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use fmu_runner::output::significant;
+use fmu_runner::Fmu;
+use indicatif::{ProgressBar, ProgressStyle};
+use sweep::cli;
+use sweep::grid::parse_bounds;
+use sweep::objective::{self, Constraint, Objective, Problem};
+use sweep::optimize::{optimize, Settings};
+use sweep::study::{Characteristics, Study, CHARACTERISTICS};
+
+const USAGE: &str = "usage: optimize --road ROAD --vary NAME=LOW:HIGH [--vary ...] --objective EXPRESSION
+                [--constraint CONSTRAINT ...] [OPTIONS]
+  --vary NAME=LOW:HIGH  an FMU parameter to optimise (by its modelDescription.xml name: k, c, k_t, ...)
+                        between LOW and HIGH; repeat for more parameters
+  --objective EXPR      what to minimise: numbers and characteristics with + - * / and parentheses,
+                        e.g. \"f1+10*f3\" or \"rms/2 + f2/0.08\"
+  --constraint C        EXPR <= EXPR or EXPR >= EXPR, e.g. \"f3<=0.12\"; may be repeated
+  --seed N              the particle swarm's seed (default 0): the same command finds the same optimum
+  --particles N         the swarm's size (default 24)
+  --iterations N        the swarm's iterations (default 30), before Nelder-Mead polishes its best";
+
+const DETAILS: &str = "
+Characteristics, each over one run of the road from static equilibrium, as `sweep` computes them:
+  f1   max |z̈_v| (ride comfort), m/s2           f2l  max |z_a − z_0l| (road holding, left), m
+  f2r  max |z_a − z_0r| (road holding, right), m f2   the larger of f2l and f2r, m
+  f3   max |z_v − z_a| (working space), m        f4   max |θ_v| (body roll), rad
+  rms  RMS of z̈_v over the run, m/s2
+(the sweep's column names max_f1 ... rms_zv_ddot are accepted too).
+
+Method: a particle swarm (argmin's ParticleSwarm, its generator seeded with --seed) searches the box
+of --vary bounds; Nelder-Mead (argmin's NelderMead) then polishes the swarm's best design on the box
+mapped onto all of R^n by x = LOW + (HIGH − LOW)(1 + sin u)/2, so no design tried leaves the bounds.
+The swarm's particles run in parallel, one FMU instance per thread.
+
+Constraints are handled by the feasibility rules (Deb), a rejection method: every design that
+breaks a constraint ranks below every design that keeps them all, and among those that break them
+the one with the smaller total violation ranks higher (each constraint's excess relative to its
+bound, summed). Both methods only compare designs, so there is no penalty weight to tune and the
+optimum keeps every constraint exactly, unless no design tried could (then it is reported as
+infeasible, with the smallest violation found).
+
+Before anything runs, the FMU is asked to accept each bound of each parameter (and each --set).
+The result is printed as a table: the optimum, the study's default design (the model
+description's start values of the varied parameters, with the --set values) and the change.
+";
+
+fn main() -> ExitCode {
+    fmu_runner::cli::main("optimize", run)
+}
+
+fn whole(flag: &str, text: &str, at_least: u64) -> Result<u64, String> {
+    match text.trim().parse::<u64>() {
+        Ok(n) if n >= at_least => Ok(n),
+        _ => Err(format!("{flag} {text}: expected a whole number >= {at_least}")),
+    }
+}
+
+fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
+    let mut settings = Settings::default();
+    let (mut objective, mut constraints) = (None, Vec::new());
+    let usage = format!("{USAGE}\n{}", cli::COMMON_OPTIONS);
+    let parsed = cli::parse(args, &usage, DETAILS, |flag, value| {
+        match flag {
+            "--objective" => objective = Some(Objective::parse(&value("an expression")?)?),
+            "--constraint" => constraints.push(Constraint::parse(&value("a constraint")?)?),
+            "--seed" => settings.seed = whole(flag, &value("a number")?, 0)?,
+            "--particles" => settings.particles = whole(flag, &value("a number")?, 2)? as usize,
+            "--iterations" => settings.iterations = whole(flag, &value("a number")?, 1)?,
+            _ => return Ok(false),
+        }
+        Ok(true)
+    })?;
+    let Some(options) = parsed else { return Ok(()) };
+    let objective = objective.ok_or_else(|| {
+        format!("what to minimise? give --objective EXPRESSION of {}, e.g. \"f1+10*f3\"", objective::names())
+    })?;
+    let problem = Problem { objective, constraints };
+    let bounds = options.varies.iter().map(|text| parse_bounds(text)).collect::<Result<Vec<_>, _>>()?;
+    if bounds.is_empty() {
+        return Err("nothing to optimise: give at least one --vary NAME=LOW:HIGH".into());
+    }
+    for (i, b) in bounds.iter().enumerate() {
+        if let Some(earlier) = bounds[..i].iter().find(|e| e.name == b.name) {
+            return Err(format!("{} is varied twice (--vary {} and --vary {})", b.name, earlier.text, b.text));
+        }
+    }
+    let fmu = Fmu::load(&options.fmu)?;
+    let names: Vec<(&str, &str)> = bounds.iter().map(|b| (b.name.as_str(), b.text.as_str())).collect();
+    let study = Study::new(&fmu, options.road, &options.assignments, &names, options.step)?;
+    let ends: Vec<[f64; 2]> = bounds.iter().map(|b| [b.low, b.high]).collect();
+    let axes: Vec<(&str, &[f64])> = bounds.iter().zip(&ends).map(|(b, e)| (b.text.as_str(), &e[..])).collect();
+    // The box's corners, every combination of the bounds.
+    let corners = (0..1usize << bounds.len().min(16))
+        .map(|mask| bounds.iter().enumerate().map(|(i, b)| if mask >> i & 1 == 1 { b.high } else { b.low }).collect());
+    study.validate(&axes, corners)?;
+
+    let default_point = study.default_point()?;
+    let default = study.run_all(1, &|_| default_point.clone(), 1, &ProgressBar::hidden())?[0];
+    let progress = ProgressBar::new_spinner();
+    progress.set_style(
+        ProgressStyle::with_template("{spinner} [{elapsed_precise}] {pos} runs, {per_sec}")
+            .map_err(|e| e.to_string())?,
+    );
+    let runs = AtomicUsize::new(0);
+    let evaluate = |points: &[Vec<f64>]| {
+        runs.fetch_add(points.len(), Ordering::Relaxed);
+        study.run_all(points.len(), &|i| points[i].clone(), options.threads, &progress)
+    };
+    let started = Instant::now();
+    let range: Vec<(f64, f64)> = bounds.iter().map(|b| (b.low, b.high)).collect();
+    let outcome = optimize(&range, &problem, &evaluate, settings)?;
+    progress.finish_and_clear();
+    let seconds = started.elapsed().as_secs_f64();
+
+    let mut text = report(&study, &problem, &outcome.point, &outcome.characteristics, &default_point, &default);
+    text += &format!(
+        "\n{} runs in {seconds:.1} s: a swarm of {} particles over {} iterations ({} runs, seed {}), then \
+         Nelder-Mead ({} runs) from the swarm's best, {}.\n",
+        runs.load(Ordering::Relaxed),
+        settings.particles,
+        settings.iterations,
+        outcome.swarm_evaluations,
+        settings.seed,
+        outcome.polish_evaluations,
+        describe(&study, &outcome.swarm_point)
+    );
+    fmu_runner::cli::print(&text);
+    Ok(())
+}
+
+/// A parameter's value: whole numbers where they are large (stiffnesses, dampings), else four
+/// significant digits.
+fn parameter(value: f64) -> String {
+    if value.abs() >= 1000.0 {
+        format!("{value:.0}")
+    } else {
+        significant(value)
+    }
+}
+
+fn describe(study: &Study, point: &[f64]) -> String {
+    let parts: Vec<String> =
+        study.varied.iter().zip(point).map(|(v, &x)| format!("{} = {} {}", v.name, parameter(x), v.unit)).collect();
+    parts.join(", ")
+}
+
+/// The optimum beside the default design, as a Markdown table.
+fn report(
+    study: &Study,
+    problem: &Problem,
+    optimum: &[f64],
+    at_optimum: &Characteristics,
+    default_point: &[f64],
+    at_default: &Characteristics,
+) -> String {
+    let mut text = format!(
+        "Optimum on the {} road ({} s, step {} s): minimise {}",
+        study.road.name(),
+        study.road.duration(),
+        study.step,
+        problem.objective.text
+    );
+    if !problem.constraints.is_empty() {
+        let constraints: Vec<&str> = problem.constraints.iter().map(|c| c.text.as_str()).collect();
+        text += &format!(" subject to {}", constraints.join(", "));
+    }
+    let study_road = roads::Road::study(study.road.name());
+    let changed = study.road.settings().zip(study_road.settings()).filter(|(s, original)| s.value != original.value);
+    let mut fixed: Vec<String> = changed.map(|(s, _)| format!("{} = {} {}", s.name, s.value, s.unit)).collect();
+    fixed.extend(study.fixed.iter().map(|(v, x)| format!("{} = {x} {}", v.name, v.unit)));
+    if !fixed.is_empty() {
+        text += &format!(", with {}", fixed.join(", "));
+    }
+    text += "\n\n| | optimum | study's default | change |\n|---|---:|---:|---:|\n";
+    let change = |new: f64, old: f64| {
+        if old == 0.0 {
+            "".to_string()
+        } else {
+            format!("{:+.1} %", (new - old) / old.abs() * 100.0)
+        }
+    };
+    for ((variable, &new), &old) in study.varied.iter().zip(optimum).zip(default_point) {
+        let name = format!("{} [{}]", variable.name, variable.unit);
+        text += &format!("| {name} | {} | {} | {} |\n", parameter(new), parameter(old), change(new, old));
+    }
+    for (i, characteristic) in CHARACTERISTICS.iter().enumerate() {
+        let (new, old) = (at_optimum.0[i], at_default.0[i]);
+        // A bare | would end a Markdown table's cell.
+        let meaning = characteristic.meaning.replace('|', "\\|");
+        let name = format!("{} = {meaning} [{}]", characteristic.name, study.unit(characteristic));
+        text += &format!("| {name} | {} | {} | {} |\n", significant(new), significant(old), change(new, old));
+    }
+    let (new, old) = (problem.objective.value(at_optimum), problem.objective.value(at_default));
+    text += &format!(
+        "| objective {} | {} | {} | {} |\n",
+        problem.objective.text,
+        significant(new),
+        significant(old),
+        change(new, old)
+    );
+    if !problem.constraints.is_empty() {
+        let verdict = |c: &Characteristics| {
+            let broken: Vec<&str> =
+                problem.constraints.iter().filter(|k| k.violation(c) > 0.0).map(|k| k.text.as_str()).collect();
+            if broken.is_empty() {
+                "all kept".to_string()
+            } else {
+                format!("breaks {}", broken.join(", "))
+            }
+        };
+        text += &format!("| constraints | {} | {} | |\n", verdict(at_optimum), verdict(at_default));
+    }
+    if problem.violation(at_optimum) > 0.0 {
+        text += "\nNo design tried keeps every constraint: the optimum shown breaks them the least.\n";
+    }
+    text
+}

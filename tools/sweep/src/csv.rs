@@ -1,0 +1,45 @@
+//! sweep.csv: a header, then one line per run in the order of the grid.
+
+use std::fmt::Write;
+
+use crate::study::{Characteristics, CHARACTERISTICS};
+
+/// Columns: `run` (the grid index), each varied parameter by name, the characteristics (see
+/// [`CHARACTERISTICS`]), then `pareto`, 1 for a run on the front of the figure's trade-off. Every
+/// number in its shortest form that reads back to the same f64 (`{:e}`): lossless, and the same
+/// runs give the same bytes.
+pub fn render(parameters: &[&str], points: &[Vec<f64>], runs: &[Characteristics], on_front: &[bool]) -> Vec<u8> {
+    let mut text = String::from("run");
+    for name in parameters.iter().copied().chain(CHARACTERISTICS.iter().map(|c| c.column)) {
+        text.push(',');
+        text.push_str(name);
+    }
+    text.push_str(",pareto\n");
+    for (index, ((point, run), &front)) in points.iter().zip(runs).zip(on_front).enumerate() {
+        write!(text, "{index}").expect("writing to a String cannot fail");
+        for value in point.iter().chain(&run.0) {
+            write!(text, ",{value:e}").expect("writing to a String cannot fail");
+        }
+        writeln!(text, ",{}", u8::from(front)).expect("writing to a String cannot fail");
+    }
+    text.into_bytes()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_line_per_run_in_shortest_round_trip_form() {
+        let runs =
+            [Characteristics([6.5, 0.08, 0.06, 0.1, 0.09, 2.0]), Characteristics([1.0, 2.0, 3.0, 4.0, 5.0, 0.1])];
+        let points = [vec![40000.0, 0.5], vec![45000.0, 1e-7]];
+        let text = String::from_utf8(render(&["k", "d"], &points, &runs, &[true, false])).unwrap();
+        assert_eq!(
+            text,
+            "run,k,d,max_f1,max_f2l,max_f2r,max_f3,max_f4,rms_zv_ddot,pareto\n\
+             0,4e4,5e-1,6.5e0,8e-2,6e-2,1e-1,9e-2,2e0,1\n\
+             1,4.5e4,1e-7,1e0,2e0,3e0,4e0,5e0,1e-1,0\n"
+        );
+    }
+}

@@ -1,0 +1,14 @@
+//! Suspension design exploration with the packaged HalfVehicleRoll FMU, the study's next step:
+//! `sweep`, a full-factorial design of experiments over FMU parameters with its comfort/road-holding
+//! Pareto front, and `optimize`, a bounded optimisation of an objective of the study's
+//! characteristics under constraints. Both run the FMU through its C interface, one instance per
+//! worker thread.
+
+pub mod cli;
+pub mod csv;
+pub mod grid;
+pub mod objective;
+pub mod optimize;
+pub mod pareto;
+pub mod plot;
+pub mod study;

@@ -1,0 +1,329 @@
+//! One road, the parameters fixed with `--set` and those varied, and the runs: each one an FMU
+//! instance driven through the road from static equilibrium, reduced on the fly to the study's
+//! five maxima and the RMS body acceleration. Runs go to worker threads, one FMU instance each,
+//! reused from run to run with fmi2Reset.
+
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+use fmu_runner::drive::{self, InputMode, RoadTable, StartError};
+use fmu_runner::settings::{self, Assignment};
+use fmu_runner::{Fmu, Instance, Variable};
+use indicatif::ProgressBar;
+use roads::{Road, RoadName};
+
+/// More communication points than this per run is a mistyped `--step`, not a study.
+const MAX_COMMUNICATION_POINTS: f64 = 1e7;
+
+/// A characteristic of a run: the maximum of one FMU output over the run, or the RMS of f1.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Characteristic {
+    /// Its name in `--objective` and `--constraint`.
+    pub name: &'static str,
+    /// Its column in sweep.csv.
+    pub column: &'static str,
+    /// The FMU output it is computed from (its unit is that output's).
+    pub output: &'static str,
+    /// What it is, in words.
+    pub meaning: &'static str,
+}
+
+/// The study's five maxima (the columns of its results table), then the RMS body acceleration.
+pub const CHARACTERISTICS: [Characteristic; 6] = [
+    Characteristic { name: "f1", column: "max_f1", output: "f1", meaning: "max |z̈_v|, ride comfort" },
+    Characteristic { name: "f2l", column: "max_f2l", output: "f2l", meaning: "max |z_a − z_0l|, road holding left" },
+    Characteristic { name: "f2r", column: "max_f2r", output: "f2r", meaning: "max |z_a − z_0r|, road holding right" },
+    Characteristic {
+        name: "f3", column: "max_f3", output: "f3", meaning: "max |z_v − z_a|, suspension working space"
+    },
+    Characteristic { name: "f4", column: "max_f4", output: "f4", meaning: "max |θ_v|, body roll" },
+    Characteristic { name: "rms", column: "rms_zv_ddot", output: "f1", meaning: "RMS z̈_v, ride comfort" },
+];
+
+/// A run's characteristics, in the order of [`CHARACTERISTICS`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Characteristics(pub [f64; 6]);
+
+impl Characteristics {
+    pub fn max_f1(&self) -> f64 {
+        self.0[0]
+    }
+
+    pub fn rms_zv_ddot(&self) -> f64 {
+        self.0[5]
+    }
+
+    /// Road holding over both wheels: the larger of max f2l and max f2r.
+    pub fn max_f2(&self) -> f64 {
+        self.0[1].max(self.0[2])
+    }
+
+    /// By the name used in `--objective`: one of [`CHARACTERISTICS`], or `f2`, the worse wheel.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        if name == "f2" {
+            return Some(self.max_f2());
+        }
+        CHARACTERISTICS.iter().position(|c| c.name == name || c.column == name).map(|i| self.0[i])
+    }
+}
+
+/// The maxima and the sum of squares of a run so far.
+struct Reduction {
+    maxima: [f64; 5],
+    sum_of_squares: f64,
+    points: usize,
+}
+
+impl Reduction {
+    fn new() -> Self {
+        Self { maxima: [f64::NEG_INFINITY; 5], sum_of_squares: 0.0, points: 0 }
+    }
+
+    /// One communication point's f1, f2l, f2r, f3, f4.
+    fn add(&mut self, outputs: &[f64]) {
+        for (maximum, &value) in self.maxima.iter_mut().zip(outputs) {
+            *maximum = maximum.max(value);
+        }
+        self.sum_of_squares += outputs[0] * outputs[0];
+        self.points += 1;
+    }
+
+    /// RMS over the communication points t_0 … t_N, t_0 included (as in the scenarios' CSV).
+    fn finish(self) -> Characteristics {
+        let [f1, f2l, f2r, f3, f4] = self.maxima;
+        Characteristics([f1, f2l, f2r, f3, f4, (self.sum_of_squares / self.points as f64).sqrt()])
+    }
+}
+
+pub struct Study<'fmu> {
+    pub fmu: &'fmu Fmu,
+    pub road: Road,
+    pub step: f64,
+    pub input_mode: InputMode,
+    table: RoadTable,
+    inputs: [u32; 4],
+    /// f1, f2l, f2r, f3, f4.
+    outputs: [u32; 5],
+    /// The FMU parameters given with `--set`.
+    pub fixed: Vec<(&'fmu Variable, f64)>,
+    /// The parameters varied, in the order of a point's values.
+    pub varied: Vec<&'fmu Variable>,
+}
+
+impl<'fmu> Study<'fmu> {
+    /// `varied`: each varied parameter's name with the `--vary` argument that gave it.
+    pub fn new(
+        fmu: &'fmu Fmu,
+        road: RoadName,
+        assignments: &[Assignment],
+        varied: &[(&str, &str)],
+        step: f64,
+    ) -> Result<Self, String> {
+        let mut roads = [Road::study(road)];
+        let fixed = settings::apply(assignments, &mut roads, fmu)?;
+        let [road] = roads;
+        let varied = varied
+            .iter()
+            .map(|&(name, text)| {
+                if road.has_setting(name) && fmu.variable(name).is_none() {
+                    return Err(format!(
+                        "--vary {text}: {name} is a setting of the {} road, and --vary takes FMU parameters ({}); \
+                         fix the road's settings with --set {name}=VALUE",
+                        road.name(),
+                        settings::parameter_names(fmu)
+                    ));
+                }
+                let variable = settings::fmu_parameter("--vary", text, name, fmu)?;
+                if let Some((_, value)) = fixed.iter().find(|(v, _)| v.name == name) {
+                    return Err(format!(
+                        "--vary {text}: {name} is also fixed with --set {name}={value}: vary it or set it, not both"
+                    ));
+                }
+                Ok(variable)
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+        if !(step.is_finite() && step > 0.0) {
+            return Err(format!("--step {step}: the communication step must be a number of seconds > 0"));
+        }
+        let points = road.duration() / step;
+        if points > MAX_COMMUNICATION_POINTS {
+            return Err(format!(
+                "--step {step} gives {points:.0} communication points on the {} road, more than \
+                 {MAX_COMMUNICATION_POINTS:.0}",
+                road.name()
+            ));
+        }
+        let mut outputs = [0; 5];
+        for (reference, characteristic) in outputs.iter_mut().zip(&CHARACTERISTICS) {
+            *reference = match fmu.variable(characteristic.output) {
+                Some(v) if v.causality == fmi::fmi2::schema::Causality::Output => v.value_reference,
+                _ => return Err(format!("the FMU has no output {}", characteristic.output)),
+            };
+        }
+        Ok(Self {
+            fmu,
+            table: RoadTable::sample(&road, step),
+            road,
+            step,
+            input_mode: InputMode::best_for(fmu, false),
+            inputs: drive::road_input_references(fmu)?,
+            outputs,
+            fixed,
+            varied,
+        })
+    }
+
+    /// The study's design: the model description's start value of each varied parameter.
+    pub fn default_point(&self) -> Result<Vec<f64>, String> {
+        self.varied.iter().map(|v| v.start.ok_or_else(|| format!("the FMU gives {} no start value", v.name))).collect()
+    }
+
+    /// The value references and values a run at `point` sets: the fixed ones, then the varied.
+    fn parameters(&self, point: &[f64]) -> (Vec<u32>, Vec<f64>) {
+        let fixed = self.fixed.iter().map(|(v, x)| (v.value_reference, *x));
+        fixed.chain(self.varied.iter().zip(point).map(|(v, &x)| (v.value_reference, x))).unzip()
+    }
+
+    /// `name = value, ...` of a point, for messages.
+    pub fn describe(&self, point: &[f64]) -> String {
+        let parts: Vec<String> = self.varied.iter().zip(point).map(|(v, x)| format!("{} = {x}", v.name)).collect();
+        parts.join(", ")
+    }
+
+    /// Asks the FMU, before anything runs, whether it takes every value: each `--set` parameter,
+    /// each value of each axis on its own (so that a refusal names the value), then every point
+    /// in full. `axes`: each varied parameter's `--vary` text and values. All refused values are
+    /// reported at once.
+    pub fn validate(&self, axes: &[(&str, &[f64])], points: impl Iterator<Item = Vec<f64>>) -> Result<(), String> {
+        let mut instance = self.fmu.instantiate("validation")?;
+        let (references, values) = self.parameters(&[]);
+        if let Err(e) = instance.set_real(&references[..self.fixed.len()], &values[..self.fixed.len()]) {
+            let given: Vec<String> = self.fixed.iter().map(|(v, x)| format!("{} = {x}", v.name)).collect();
+            return Err(format!("the FMU refuses the parameters given with --set ({}): {e}", given.join(", ")));
+        }
+        let mut refused = Vec::new();
+        for (variable, (text, values)) in self.varied.iter().zip(axes) {
+            let mut distinct: Vec<f64> = values.to_vec();
+            distinct.sort_by(f64::total_cmp);
+            distinct.dedup();
+            for value in distinct {
+                let (mut references, mut values) = self.parameters(&[]);
+                references.push(variable.value_reference);
+                values.push(value);
+                if let Err(e) = instance.set_real(&references, &values) {
+                    refused.push(format!("--vary {text}: the FMU refuses {} = {value}: {e}", variable.name));
+                    instance.reset()?;
+                }
+            }
+        }
+        if !refused.is_empty() {
+            return Err(format!("{}\nnothing was run", refused.join("\n")));
+        }
+        for (index, point) in points.enumerate() {
+            let (references, values) = self.parameters(&point);
+            if let Err(e) = instance.set_real(&references, &values) {
+                return Err(format!("the FMU refuses run {index} ({}): {e}\nnothing was run", self.describe(&point)));
+            }
+        }
+        Ok(())
+    }
+
+    /// One run at `point` on `instance`, which is fresh or has run before (then it is reset).
+    fn run_on(&self, instance: &mut Instance, reset: bool, point: &[f64]) -> Result<Characteristics, String> {
+        if reset {
+            instance.reset()?;
+        }
+        let (references, values) = self.parameters(point);
+        drive::start(instance, self.table.duration(), &references, &values).map_err(|e| match e {
+            StartError::Parameters(e) | StartError::Call(e) => e,
+        })?;
+        let mut reduction = Reduction::new();
+        let mut outputs = [0.0; 5];
+        drive::drive(instance, &self.table, &self.inputs, self.input_mode, &self.outputs, &mut outputs, |_, _, y| {
+            reduction.add(y)
+        })?;
+        Ok(reduction.finish())
+    }
+
+    /// Runs `count` points, `point_at(n)` the n-th, on up to `threads` workers, each with its own
+    /// FMU instance; returns the characteristics in the order of n, whatever ran where. The first
+    /// failure stops every worker.
+    pub fn run_all(
+        &self,
+        count: usize,
+        point_at: &(dyn Fn(usize) -> Vec<f64> + Sync),
+        threads: usize,
+        progress: &ProgressBar,
+    ) -> Result<Vec<Characteristics>, String> {
+        let next = AtomicUsize::new(0);
+        let stop = AtomicBool::new(false);
+        let results: Mutex<Vec<Option<Characteristics>>> = Mutex::new(vec![None; count]);
+        let failure: Mutex<Option<(usize, String)>> = Mutex::new(None);
+        let fail = |index: usize, message: String| {
+            stop.store(true, Ordering::Relaxed);
+            let mut failure = failure.lock().unwrap_or_else(|e| e.into_inner());
+            if failure.as_ref().is_none_or(|(earlier, _)| index < *earlier) {
+                *failure = Some((index, message));
+            }
+        };
+        std::thread::scope(|scope| {
+            for worker in 0..threads.clamp(1, count.max(1)) {
+                let (next, stop, results, fail) = (&next, &stop, &results, &fail);
+                scope.spawn(move || {
+                    let mut instance = match self.fmu.instantiate(&format!("worker{worker}")) {
+                        Ok(instance) => instance,
+                        Err(e) => return fail(0, e),
+                    };
+                    let mut done = Vec::new();
+                    while !stop.load(Ordering::Relaxed) {
+                        let index = next.fetch_add(1, Ordering::Relaxed);
+                        if index >= count {
+                            break;
+                        }
+                        let point = point_at(index);
+                        match self.run_on(&mut instance, !done.is_empty(), &point) {
+                            Ok(characteristics) => done.push((index, characteristics)),
+                            Err(e) => return fail(index, format!("run {index} ({}): {e}", self.describe(&point))),
+                        }
+                        progress.inc(1);
+                    }
+                    let mut results = results.lock().unwrap_or_else(|e| e.into_inner());
+                    for (index, characteristics) in done {
+                        results[index] = Some(characteristics);
+                    }
+                });
+            }
+        });
+        if let Some((_, message)) = failure.into_inner().unwrap_or_else(|e| e.into_inner()) {
+            return Err(message);
+        }
+        let results = results.into_inner().unwrap_or_else(|e| e.into_inner());
+        results.into_iter().enumerate().map(|(i, r)| r.ok_or_else(|| format!("run {i} was not run"))).collect()
+    }
+
+    /// The unit of a characteristic (its FMU output's).
+    pub fn unit(&self, characteristic: &Characteristic) -> &'fmu str {
+        self.fmu.variable(characteristic.output).map_or("", |v| v.unit.as_str())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_reduction_keeps_the_maxima_and_the_rms_of_f1() {
+        let mut reduction = Reduction::new();
+        for outputs in [[0.0, 0.0, 0.0, 0.0, 0.0], [3.0, 0.1, 0.2, 0.3, 0.4], [4.0, 0.5, 0.1, 0.2, 0.1]] {
+            reduction.add(&outputs);
+        }
+        let c = reduction.finish();
+        assert_eq!(c.0[..5], [4.0, 0.5, 0.2, 0.3, 0.4]);
+        assert_eq!(c.rms_zv_ddot(), (25.0f64 / 3.0).sqrt());
+        assert_eq!(
+            (c.max_f2(), c.get("f2"), c.get("f3"), c.get("rms")),
+            (0.5, Some(0.5), Some(0.3), c.get("rms_zv_ddot"))
+        );
+        assert_eq!(c.get("f5"), None);
+    }
+}

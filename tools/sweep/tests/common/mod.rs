@@ -1,0 +1,28 @@
+//! What the tools' tests share: running a tool on the packaged FMU, and reading sweep.csv.
+
+#![allow(dead_code)] // each test binary uses its own part of this module
+
+use std::collections::BTreeSet;
+use std::path::Path;
+use std::process::{Command, Output};
+
+pub use fmu_runner::packaged_fmu;
+
+/// Runs `binary` (a path from CARGO_BIN_EXE_*) on the packaged FMU with `args`.
+pub fn run(binary: &str, args: &[&str]) -> Output {
+    Command::new(binary).arg("--fmu").arg(packaged_fmu()).args(args).output().expect("the tool starts")
+}
+
+/// Runs it and insists that it succeeds; returns its standard output.
+pub fn run_ok(binary: &str, args: &[&str]) -> String {
+    let output = run(binary, args);
+    assert!(output.status.success(), "{args:?} failed:\n{}", String::from_utf8_lossy(&output.stderr));
+    String::from_utf8(output.stdout).expect("UTF-8")
+}
+
+pub fn files_in(folder: &Path) -> BTreeSet<String> {
+    match std::fs::read_dir(folder) {
+        Ok(entries) => entries.map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect(),
+        Err(_) => BTreeSet::new(),
+    }
+}
