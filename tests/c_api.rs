@@ -22,19 +22,9 @@ struct Fmu {
     _callbacks: Box<fmi2CallbackFunctions>,
 }
 
-fn callbacks() -> Box<fmi2CallbackFunctions> {
-    Box::new(fmi2CallbackFunctions {
-        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: null_mut(),
-    })
-}
-
 fn instantiate(name: &str, guid: &str, kind: fmi2Type) -> (fmi2Component, Box<fmi2CallbackFunctions>) {
     record_log_messages();
-    let callbacks = callbacks();
+    let callbacks = common::recording_callbacks();
     let (name, guid) = (CString::new(name).unwrap(), CString::new(guid).unwrap());
     // SAFETY: valid strings and callbacks that outlive the instance.
     let component = unsafe { fmi2Instantiate(name.as_ptr(), kind, guid.as_ptr(), null(), &*callbacks, 0, 0) };
@@ -293,7 +283,7 @@ fn bad_arguments_to_the_capability_functions_are_errors() {
         fmu.assert_error_mentions(&["fmi2GetFMUstate", "FMUstate is NULL"]);
         let mut not_a_state = [0u64; 8];
         assert_eq!(fmi2SetFMUstate(fmu.component, not_a_state.as_mut_ptr().cast()), ERROR);
-        fmu.assert_error_mentions(&["fmi2SetFMUstate", "not a state of this FMU"]);
+        fmu.assert_error_mentions(&["fmi2SetFMUstate", "not a state of this instance"]);
         let mut free_null: fmi2FMUstate = null_mut();
         assert_eq!(fmi2FreeFMUstate(fmu.component, &mut free_null), OK, "freeing NULL is a no-op");
         let mut result = [0.0];

@@ -388,70 +388,43 @@ const _: fmi2SetStringTYPE = Some(fmi2SetString);
 // FMU state and its serialisation, directional derivatives
 // ---------------------------------------------------------------------------------------------
 
-/// What `fmi2GetFMUstate` hands out, tagged like [`Handle`].
-#[repr(C)]
-struct SavedState {
-    tag: u64,
-    simulation: Simulation,
-}
-
-const SAVED: u64 = 0x4856_5223_5354_4154;
-
-/// The saved state behind an `fmi2FMUstate`, or an error for null and foreign pointers.
-fn saved_state<'a>(state: fmi2FMUstate) -> CallResult<&'a mut SavedState> {
-    if state.is_null() {
-        return Err(CallError("FMUstate is NULL".into()));
-    }
-    // SAFETY: a non-null fmi2FMUstate is, by the FMI contract, one this library handed out and has
-    // not freed; as for the Handle, the leading tag is read alone first.
-    unsafe { (state.cast::<u64>().read() == SAVED).then(|| &mut *state.cast::<SavedState>()) }
-        .ok_or_else(|| CallError("FMUstate is not a state of this FMU (or was freed)".into()))
-}
-
-/// Stores `simulation` in `*FMUstate`: in place when it already holds a state, else in a new one.
+/// Keeps `simulation` as an FMU state of the instance behind `*FMUstate`: in place when that already
+/// is one of its states, else as a new one whose handle is written back.
 ///
 /// # Safety
 /// `FMUstate` is null or valid for reading and writing one pointer.
-unsafe fn store_state(FMUstate: *mut fmi2FMUstate, simulation: Simulation) -> CallResult {
+unsafe fn keep_state(instance: &mut Instance, FMUstate: *mut fmi2FMUstate, simulation: Simulation) -> CallResult {
     // SAFETY: per this function's contract.
     let slot = unsafe { FMUstate.as_mut() }.ok_or_else(|| CallError("FMUstate is NULL".into()))?;
-    if slot.is_null() {
-        *slot = Box::into_raw(Box::new(SavedState { tag: SAVED, simulation })).cast();
-    } else {
-        saved_state(*slot)?.simulation = simulation;
-    }
+    *slot = instance.keep_state(*slot, simulation)?;
     Ok(())
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    // SAFETY: the standard's contract: FMUstate points to one fmi2FMUstate.
-    with_instance(c, Call::GetFMUstate, |instance| unsafe { store_state(FMUstate, instance.simulation().clone()) })
+    with_instance(c, Call::GetFMUstate, |instance| {
+        let simulation = instance.simulation().clone();
+        // SAFETY: the standard's contract: FMUstate points to one fmi2FMUstate.
+        unsafe { keep_state(instance, FMUstate, simulation) }
+    })
 }
 const _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    with_instance(c, Call::SetFMUstate, |instance| {
-        instance.restore(&saved_state(FMUstate)?.simulation);
-        Ok(())
-    })
+    with_instance(c, Call::SetFMUstate, |instance| instance.restore_state(FMUstate))
 }
 const _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance(c, Call::FreeFMUstate, |_| {
+    with_instance(c, Call::FreeFMUstate, |instance| {
         // SAFETY: the standard's contract: FMUstate points to one fmi2FMUstate.
         let Some(slot) = (unsafe { FMUstate.as_mut() }) else { return Ok(()) };
-        if slot.is_null() {
-            return Ok(());
+        if !slot.is_null() {
+            instance.free_state(*slot)?;
+            *slot = std::ptr::null_mut();
         }
-        saved_state(*slot)?.tag = 0;
-        // SAFETY: the pointer came from Box::into_raw in store_state, and its tag was live and is
-        // now cleared, so it is freed once.
-        drop(unsafe { Box::from_raw(slot.cast::<SavedState>()) });
-        *slot = std::ptr::null_mut();
         Ok(())
     })
 }
@@ -463,8 +436,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    with_instance(c, Call::SerializedFMUstateSize, |_| {
-        saved_state(FMUstate)?;
+    with_instance(c, Call::SerializedFMUstateSize, |instance| {
+        instance.saved_state(FMUstate)?;
         // SAFETY: the standard's contract: size points to one writable size_t.
         unsafe { write_out(size, state_codec::SERIALIZED_LENGTH, "size") }
     })
@@ -478,8 +451,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    with_instance(c, Call::SerializeFMUstate, |_| {
-        let bytes = state_codec::encode(&saved_state(FMUstate)?.simulation);
+    with_instance(c, Call::SerializeFMUstate, |instance| {
+        let bytes = state_codec::encode(instance.saved_state(FMUstate)?);
         if size < bytes.len() {
             return Err(CallError(format!(
                 "size = {size}, but the state needs {} bytes (fmi2SerializedFMUstateSize)",
@@ -501,12 +474,12 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(c, Call::DeSerializeFMUstate, |_| {
+    with_instance(c, Call::DeSerializeFMUstate, |instance| {
         // SAFETY: the standard's contract: serializedState holds `size` readable bytes.
         let bytes = unsafe { slice(serializedState.cast::<u8>(), size, "serializedState") }?;
         let simulation = state_codec::decode(bytes).map_err(CallError)?;
         // SAFETY: the standard's contract: FMUstate points to one fmi2FMUstate.
-        unsafe { store_state(FMUstate, simulation) }
+        unsafe { keep_state(instance, FMUstate, simulation) }
     })
 }
 const _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);

@@ -97,16 +97,23 @@ impl Shape {
     }
 }
 
+/// An `fmi2FMUstate` as the master holds it: the address of one of the instance's saved states.
+pub type StateHandle = *mut std::ffi::c_void;
+
 pub struct Instance {
     logger: Logger,
     /// The worst status reported during the current call.
     status: Status,
     simulation: Simulation,
+    /// The FMU states handed out, owned here: `fmi2FreeInstance` frees what the master left, and a
+    /// handle is only ever compared with these addresses, never followed, so a foreign or freed
+    /// one is refused safely. (Boxed, so an address stays put while the list grows.)
+    saved_states: Vec<Box<Simulation>>,
 }
 
 impl Instance {
     pub fn new(logger: Logger) -> CallResult<Self> {
-        Ok(Self { logger, status: Status::Ok, simulation: Simulation::new()? })
+        Ok(Self { logger, status: Status::Ok, simulation: Simulation::new()?, saved_states: Vec::new() })
     }
 
     pub fn logger(&self) -> &Logger {
@@ -199,9 +206,40 @@ impl Instance {
         &self.simulation
     }
 
+    fn saved_state_index(&self, handle: StateHandle) -> CallResult<usize> {
+        let found = self.saved_states.iter().position(|saved| std::ptr::eq(&**saved, handle.cast::<Simulation>()));
+        found.ok_or_else(|| CallError(format!("FMUstate {handle:?} is not a state of this instance (or was freed)")))
+    }
+
+    /// The saved state behind a handle.
+    pub fn saved_state(&self, handle: StateHandle) -> CallResult<&Simulation> {
+        Ok(&self.saved_states[self.saved_state_index(handle)?])
+    }
+
+    /// Keeps `simulation` in the saved state behind `handle`, or in a new one if `handle` is null;
+    /// returns the state's handle.
+    pub fn keep_state(&mut self, handle: StateHandle, simulation: Simulation) -> CallResult<StateHandle> {
+        if handle.is_null() {
+            self.saved_states.push(Box::new(simulation));
+            let kept = self.saved_states.last().map(|saved| &**saved as *const Simulation);
+            return Ok(kept.unwrap_or(std::ptr::null()).cast_mut().cast());
+        }
+        let index = self.saved_state_index(handle)?;
+        *self.saved_states[index] = simulation;
+        Ok(handle)
+    }
+
     /// `fmi2SetFMUstate`: everything that determines the future, as it was captured.
-    pub fn restore(&mut self, simulation: &Simulation) {
-        self.simulation.clone_from(simulation);
+    pub fn restore_state(&mut self, handle: StateHandle) -> CallResult {
+        let index = self.saved_state_index(handle)?;
+        self.simulation.clone_from(&self.saved_states[index]);
+        Ok(())
+    }
+
+    pub fn free_state(&mut self, handle: StateHandle) -> CallResult {
+        let index = self.saved_state_index(handle)?;
+        self.saved_states.swap_remove(index);
+        Ok(())
     }
 
     pub fn get_real(&self, references: &[u32], values: &mut [f64]) -> CallResult {
@@ -220,6 +258,9 @@ impl Instance {
                 Reader::Signal(signal, shape) => shape.value(sim.model.signal(signal, &sim.inputs)),
                 Reader::Parameter(parameter) => self.parameter(parameter),
             };
+            if !value.is_finite() {
+                return Err(not_finite(vr, *value));
+            }
         }
         Ok(())
     }
@@ -327,6 +368,9 @@ impl Instance {
             let (signal, shape) = output_signal(output);
             let rate = system.signal(signal, &state_rate, &sim.input_slopes);
             *value = shape.rate(sim.model.signal(signal, &sim.inputs), rate);
+            if !value.is_finite() {
+                return Err(not_finite(vr, *value));
+            }
         }
         Ok(())
     }
@@ -347,10 +391,17 @@ impl Instance {
             }
             match resolve(vr)? {
                 Variable::Input(input) => input_seed[model_input(input) as usize] += delta,
-                Variable::Output(output) => match output_signal(output).0.as_state() {
-                    Some(state) => state_seed[state as usize] += delta,
-                    None => fail!("{} is not a state: knowns are inputs or the state outputs", output.name()),
-                },
+                Variable::Output(output) => {
+                    // The magnitudes (f4 = |θ_v|) are outputs of a state, not the state.
+                    let state = match output_signal(output) {
+                        (signal, Shape::Signed) => signal.as_state(),
+                        (_, Shape::Magnitude) => None,
+                    };
+                    match state {
+                        Some(state) => state_seed[state as usize] += delta,
+                        None => fail!("{} is not a state: knowns are inputs or the state outputs", output.name()),
+                    }
+                }
                 Variable::Parameter(p) => fail!("{} is a parameter: knowns are inputs or the state outputs", p.name()),
             }
         }
@@ -382,7 +433,7 @@ impl Instance {
         if !(step_size.is_finite() && step_size > 0.0) {
             fail!("communicationStepSize = {step_size} must be finite and > 0");
         }
-        let tolerance = TIME_TOLERANCE * sim.time.abs().max(step_size).max(1.0);
+        let tolerance = TIME_TOLERANCE * sim.time.abs().max(1.0);
         if !t.is_finite() || (t - sim.time).abs() > tolerance {
             fail!("currentCommunicationPoint = {t} but the FMU is at time {}: steps must follow each other", sim.time);
         }
@@ -435,6 +486,12 @@ const fn output_signal(output: Output) -> (Signal, Shape) {
 
 fn resolve(vr: u32) -> CallResult<Variable> {
     Variable::from_value_reference(vr).ok_or_else(|| unknown_value_reference(vr))
+}
+
+#[cold]
+fn not_finite(vr: u32, value: f64) -> CallError {
+    let name = Variable::from_value_reference(vr).map_or("?", Variable::name);
+    CallError(format!("{name} = {value}: the inputs or the state are too large to compute with"))
 }
 
 fn unknown_value_reference(vr: u32) -> CallError {

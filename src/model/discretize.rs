@@ -30,7 +30,8 @@ pub struct Discretization {
 }
 
 impl Discretization {
-    /// `h` must be finite and > 0 (the caller checks; see [`super::InvalidStep`]).
+    /// `h` must be finite, > 0 and within [`super::MAX_STIFFNESS_TIMES_STEP`] of the system (the
+    /// caller checks), so that the exponential's powers stay finite.
     pub fn new(system: &StateSpace, h: f64) -> Self {
         let mut m = SMatrix::<f64, AUGMENTED, AUGMENTED>::zeros();
         m.fixed_view_mut::<STATES, STATES>(0, 0).copy_from(&(system.a * h));

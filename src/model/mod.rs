@@ -11,17 +11,71 @@ pub use discretize::{Discretization, DiscretizationCache};
 pub use params::{InvalidParameter, Parameters, Requirement};
 pub use state_space::{Input, InputVector, Signal, State, StateSpace, StateVector, INPUTS, SIGNALS, STATES};
 
-/// A step size the model cannot take.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct InvalidStep(pub f64);
+/// The largest rate (entry of A, in 1/s or 1/s²) a parameter set may give. The Defender's fastest
+/// is ~2500 s⁻²; far beyond that the parameters are off by orders of magnitude (a unit slip), and
+/// near f64's range the exponential's powers overflow.
+pub const MAX_RATE: f64 = 1e12;
 
-impl fmt::Display for InvalidStep {
+/// The largest ‖A‖·h a step may have: beyond it the exponential would need ever more squarings
+/// and its powers could overflow (h up to ~4·10⁸ s for the Defender).
+pub const MAX_STIFFNESS_TIMES_STEP: f64 = 1e12;
+
+/// Parameters the model refuses.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ParameterError {
+    /// One parameter breaks its own rule.
+    Invalid(InvalidParameter),
+    /// Each valid on its own, together they give a rate beyond [`MAX_RATE`].
+    OutOfRange { largest_rate: f64 },
+}
+
+impl fmt::Display for ParameterError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "step size {} is invalid: it must be finite and > 0", self.0)
+        match self {
+            Self::Invalid(invalid) => invalid.fmt(f),
+            Self::OutOfRange { largest_rate } => write!(
+                f,
+                "the parameters give a rate of {largest_rate:e} in the system matrix (the Defender's is ~2.5e3, the limit {MAX_RATE:e}): a mass, inertia, stiffness or damping is off by orders of magnitude"
+            ),
+        }
     }
 }
 
-impl std::error::Error for InvalidStep {}
+impl std::error::Error for ParameterError {}
+
+impl From<InvalidParameter> for ParameterError {
+    fn from(invalid: InvalidParameter) -> Self {
+        Self::Invalid(invalid)
+    }
+}
+
+/// A step the model cannot take; the state is unchanged.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StepError {
+    /// Not finite, or not > 0.
+    InvalidSize(f64),
+    /// Beyond [`MAX_STIFFNESS_TIMES_STEP`] for these parameters.
+    TooLong { h: f64, longest: f64 },
+    /// The new state would not be finite: inputs or state of absurd size overflowed.
+    Overflow,
+}
+
+impl fmt::Display for StepError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::InvalidSize(h) => write!(f, "step size {h} is invalid: it must be finite and > 0"),
+            Self::TooLong { h, longest } => {
+                write!(
+                    f,
+                    "step size {h:e} s is too long for an exact step with these parameters (at most {longest:e} s)"
+                )
+            }
+            Self::Overflow => write!(f, "the step overflows: the inputs or the state are too large to compute with"),
+        }
+    }
+}
+
+impl std::error::Error for StepError {}
 
 /// The half-vehicle: parameters, their state-space form, its exact discretisations and the state.
 #[derive(Clone, Debug)]
@@ -34,14 +88,24 @@ pub struct HalfVehicle {
 
 impl HalfVehicle {
     /// At static equilibrium.
-    pub fn new(parameters: Parameters) -> Result<Self, InvalidParameter> {
-        parameters.validate()?;
+    pub fn new(parameters: Parameters) -> Result<Self, ParameterError> {
         Ok(Self {
-            system: StateSpace::new(&parameters),
+            system: Self::system_of(&parameters)?,
             parameters,
             cache: DiscretizationCache::default(),
             state: StateVector::zeros(),
         })
+    }
+
+    fn system_of(parameters: &Parameters) -> Result<StateSpace, ParameterError> {
+        parameters.validate()?;
+        let system = StateSpace::new(parameters);
+        let largest_rate = system.largest_rate();
+        if largest_rate.is_finite() && largest_rate <= MAX_RATE {
+            Ok(system)
+        } else {
+            Err(ParameterError::OutOfRange { largest_rate })
+        }
     }
 
     pub fn parameters(&self) -> &Parameters {
@@ -49,11 +113,10 @@ impl HalfVehicle {
     }
 
     /// Takes effect from the next step; an invalid set is refused and nothing changes.
-    pub fn set_parameters(&mut self, parameters: Parameters) -> Result<(), InvalidParameter> {
-        parameters.validate()?;
+    pub fn set_parameters(&mut self, parameters: Parameters) -> Result<(), ParameterError> {
         if parameters != self.parameters {
+            self.system = Self::system_of(&parameters)?;
             self.parameters = parameters;
-            self.system = StateSpace::new(&parameters);
             self.cache.clear();
         }
         Ok(())
@@ -71,18 +134,27 @@ impl HalfVehicle {
         self.state = state;
     }
 
-    /// Advances the state exactly over `h` with inputs `u + u_slope·t` over the step.
-    pub fn step(&mut self, h: f64, u: &InputVector, u_slope: &InputVector) -> Result<(), InvalidStep> {
+    /// Advances the state exactly over `h` with inputs `u + u_slope·t` over the step; on an error
+    /// the state is unchanged.
+    pub fn step(&mut self, h: f64, u: &InputVector, u_slope: &InputVector) -> Result<(), StepError> {
         if !(h.is_finite() && h > 0.0) {
-            return Err(InvalidStep(h));
+            return Err(StepError::InvalidSize(h));
+        }
+        let longest = MAX_STIFFNESS_TIMES_STEP / self.system.largest_rate();
+        if h > longest {
+            return Err(StepError::TooLong { h, longest });
         }
         let exact = self.cache.get(&self.system, h);
         // Held inputs skip the ramp term: that is a third of the arithmetic of a step.
-        self.state = if u_slope.iter().all(|&slope| slope == 0.0) {
+        let next = if u_slope.iter().all(|&slope| slope == 0.0) {
             exact.step_held(&self.state, u)
         } else {
             exact.step(&self.state, u, u_slope)
         };
+        if !next.iter().all(|x| x.is_finite()) {
+            return Err(StepError::Overflow);
+        }
+        self.state = next;
         Ok(())
     }
 

@@ -208,6 +208,11 @@ impl StateSpace {
         self.c_rows.column(i).dot(x) + self.d_rows.column(i).dot(u)
     }
 
+    /// The largest magnitude in A: how fast the fastest mode can be, in 1/s or 1/s².
+    pub fn largest_rate(&self) -> f64 {
+        self.a.amax()
+    }
+
     /// The state derivative ẋ = A x + B u.
     pub fn derivative(&self, x: &StateVector, u: &InputVector) -> StateVector {
         self.a * x + self.b * u
