@@ -3,6 +3,7 @@
 
 #![allow(dead_code)] // each test binary uses its own part of this module
 
+use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::{Mutex, Once};
 
@@ -34,10 +35,12 @@ pub fn packaged_fmu() -> PathBuf {
     path
 }
 
-/// One message that reached the FMI logger: (instance name, level, text).
-pub type Message = (String, log::Level, String);
+/// One message that reached the FMI logger: (level, text).
+pub type Message = (log::Level, String);
 
-static MESSAGES: Mutex<Vec<Message>> = Mutex::new(Vec::new());
+/// Messages per instance name: property tests make thousands of instances, so a flat list would
+/// be slow to search and would only grow.
+static MESSAGES: Mutex<Option<HashMap<String, Vec<Message>>>> = Mutex::new(None);
 
 /// fmi-sys' C logger formats the FMU's message and hands it to the `log` crate with the instance
 /// name as target; this keeps them so tests can assert on what the FMU said.
@@ -49,8 +52,9 @@ impl log::Log for Recorder {
     }
     fn log(&self, record: &log::Record) {
         if record.module_path() == Some("logger") {
-            let message = (record.target().to_string(), record.level(), record.args().to_string());
-            MESSAGES.lock().unwrap_or_else(|e| e.into_inner()).push(message);
+            let mut all = MESSAGES.lock().unwrap_or_else(|e| e.into_inner());
+            let messages = all.get_or_insert_with(HashMap::new).entry(record.target().to_string()).or_default();
+            messages.push((record.level(), record.args().to_string()));
         }
     }
     fn flush(&self) {}
@@ -65,9 +69,27 @@ pub fn record_log_messages() {
 }
 
 /// The messages logged so far by the instance called `instance_name`.
-pub fn messages_of(instance_name: &str) -> Vec<(log::Level, String)> {
+pub fn messages_of(instance_name: &str) -> Vec<Message> {
     let all = MESSAGES.lock().unwrap_or_else(|e| e.into_inner());
-    all.iter().filter(|(name, _, _)| name == instance_name).map(|(_, level, text)| (*level, text.clone())).collect()
+    all.as_ref().and_then(|m| m.get(instance_name)).cloned().unwrap_or_default()
+}
+
+/// The messages logged by `instance_name` since the last call, which forgets them.
+pub fn take_messages_of(instance_name: &str) -> Vec<Message> {
+    let mut all = MESSAGES.lock().unwrap_or_else(|e| e.into_inner());
+    all.as_mut().and_then(|m| m.remove(instance_name)).unwrap_or_default()
+}
+
+/// Callbacks whose logger is fmi-sys' C handler, so that the recorder above sees the messages.
+pub fn recording_callbacks() -> Box<fmi_sys::fmi2::fmi2CallbackFunctions> {
+    record_log_messages();
+    Box::new(fmi_sys::fmi2::fmi2CallbackFunctions {
+        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    })
 }
 
 /// The study's sinusoidal road at time t: (z0l, z0r, dz0l, dz0r).

@@ -1,0 +1,296 @@
+//! The packaged FMU's shared library leaks nothing over many instance lives, each with FMU states
+//! got, serialized, deserialized, set and freed, failing calls, debug logging and termination:
+//!
+//! - 200 lives under valgrind memcheck (`--leak-check=full`, definite and indirect leaks and every
+//!   memory error fail the run);
+//! - 10,000 lives in a fresh process, whose heap in use and resident size must come back to what
+//!   they were after a warm-up.
+//!
+//! Each runs the ignored `child_instance_lives` test of this binary in a child process, on the
+//! library extracted from the packaged FMU.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::ptr::{null, null_mut};
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::traits::FmiImport;
+use fmi_sys::fmi2::*;
+use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
+
+const OK: fmi2Status = fmi2Status_fmi2OK;
+const ERROR: fmi2Status = fmi2Status_fmi2Error;
+
+const LIBRARY: &str = "HVR_LEAKS_LIBRARY";
+const LIVES: &str = "HVR_LEAKS_LIVES";
+const MODE: &str = "HVR_LEAKS_MODE";
+
+/// The packaged FMU, extracted; the shared library's path. The import owns the folder.
+fn extracted_library() -> (Fmi2Import, PathBuf) {
+    let import: Fmi2Import = fmi::import::from_path(common::packaged_fmu()).expect("the packaged FMU extracts");
+    let library = import.archive_path().join(import.shared_lib_path("HalfVehicleRoll").expect("a supported platform"));
+    assert!(library.exists(), "{} missing", library.display());
+    (import, library)
+}
+
+/// One life of an instance, as a careful master lives it, with every kind of allocation the FMU
+/// makes: instance, step-matrix cache (several step sizes), FMU states (new and updated in place),
+/// serialized and deserialized states, log messages of failed calls and of debug logging.
+///
+/// # Safety
+/// `fmu` is the FMU's library.
+unsafe fn life(fmu: &Fmi2Binding, n: usize, free_states: bool) {
+    let name = format!("life-{n}\0");
+    let guid = format!("{GUID}\0");
+    let callbacks = fmi2CallbackFunctions {
+        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: null_mut(),
+    };
+    let outputs: Vec<u32> = Output::ALL.iter().map(|o| o.value_reference()).collect();
+    let mut y = vec![0.0; outputs.len()];
+    let road = [Input::z0l, Input::z0r].map(Input::value_reference);
+    let k = Parameter::k.value_reference();
+    unsafe {
+        let c = fmu.fmi2Instantiate(
+            name.as_ptr().cast(),
+            fmi2Type_fmi2CoSimulation,
+            guid.as_ptr().cast(),
+            null(),
+            &callbacks,
+            0,
+            fmi2Boolean::from(n % 7 == 0),
+        );
+        assert!(!c.is_null());
+        if n % 5 == 0 {
+            let categories = [c"logCalls".as_ptr()];
+            assert_eq!(fmu.fmi2SetDebugLogging(c, 1, 1, categories.as_ptr()), OK);
+        }
+        assert_eq!(fmu.fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, 10.0), OK);
+        assert_eq!(fmu.fmi2SetReal(c, &k, 1, &(50_000.0 + n as f64)), OK);
+        assert_eq!(fmu.fmi2EnterInitializationMode(c), OK);
+        assert_eq!(fmu.fmi2ExitInitializationMode(c), OK);
+        let mut t = 0.0;
+        for (i, h) in [1e-3, 1e-3, 2e-3, 5e-3, 1e-3, 0.01].into_iter().enumerate() {
+            let [z0l, z0r, ..] = common::sinusoidal_road(t);
+            assert_eq!(fmu.fmi2SetReal(c, road.as_ptr(), 2, [z0l, z0r].as_ptr()), OK);
+            assert_eq!(fmu.fmi2SetRealInputDerivatives(c, road.as_ptr(), 2, [1, 1].as_ptr(), [0.1, -0.1].as_ptr()), OK);
+            assert_eq!(fmu.fmi2DoStep(c, t, h, 1), OK);
+            t += h;
+            assert_eq!(fmu.fmi2GetReal(c, outputs.as_ptr(), outputs.len(), y.as_mut_ptr()), OK);
+            if i == 2 {
+                let orders = vec![1; outputs.len()];
+                let status = fmu.fmi2GetRealOutputDerivatives(
+                    c,
+                    outputs.as_ptr(),
+                    outputs.len(),
+                    orders.as_ptr(),
+                    y.as_mut_ptr(),
+                );
+                assert_eq!(status, OK);
+                let status = fmu.fmi2GetDirectionalDerivative(
+                    c,
+                    outputs.as_ptr(),
+                    outputs.len(),
+                    road.as_ptr(),
+                    1,
+                    [1.0].as_ptr(),
+                    y.as_mut_ptr(),
+                );
+                assert_eq!(status, OK);
+            }
+        }
+
+        // FMU states: get, update in place, serialize, deserialize (new and in place), set, free.
+        let mut state = null_mut();
+        assert_eq!(fmu.fmi2GetFMUstate(c, &mut state), OK);
+        assert_eq!(fmu.fmi2DoStep(c, t, 1e-3, 1), OK);
+        assert_eq!(fmu.fmi2GetFMUstate(c, &mut state), OK);
+        let mut size = 0;
+        assert_eq!(fmu.fmi2SerializedFMUstateSize(c, state, &mut size), OK);
+        let mut bytes = vec![0u8; size];
+        assert_eq!(fmu.fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr().cast(), size), OK);
+        let mut copy = null_mut();
+        assert_eq!(fmu.fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), size, &mut copy), OK);
+        assert_eq!(fmu.fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), size, &mut copy), OK);
+        // Damaged bytes are refused (and their error message allocated and freed).
+        assert_eq!(fmu.fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), size - 1, &mut copy), ERROR);
+        // A failed call, then the rollback a master makes after fmi2Error.
+        assert_eq!(fmu.fmi2SetReal(c, &k, 1, &f64::NAN), ERROR);
+        assert_eq!(fmu.fmi2SetFMUstate(c, copy), OK);
+        assert_eq!(fmu.fmi2DoStep(c, t + 1e-3, 1e-3, 1), OK);
+        if free_states {
+            assert_eq!(fmu.fmi2FreeFMUstate(c, &mut state), OK);
+            assert_eq!(fmu.fmi2FreeFMUstate(c, &mut copy), OK);
+        }
+        if n % 3 == 0 {
+            assert_eq!(fmu.fmi2Reset(c), OK);
+        } else {
+            assert_eq!(fmu.fmi2Terminate(c), OK);
+        }
+        fmu.fmi2FreeInstance(c);
+    }
+}
+
+/// Resident set size and heap bytes in use (glibc's mallinfo2, over all arenas).
+fn memory() -> (usize, usize) {
+    #[repr(C)]
+    struct Mallinfo2 {
+        arena: usize,
+        ordblks: usize,
+        smblks: usize,
+        hblks: usize,
+        hblkhd: usize,
+        usmblks: usize,
+        fsmblks: usize,
+        uordblks: usize,
+        fordblks: usize,
+        keepcost: usize,
+    }
+    unsafe extern "C" {
+        fn mallinfo2() -> Mallinfo2;
+    }
+    let status = std::fs::read_to_string("/proc/self/status").unwrap();
+    let rss_kb: usize = status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmRSS:"))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse().ok())
+        .expect("VmRSS in /proc/self/status");
+    // SAFETY: mallinfo2 only reads the allocator's statistics.
+    let info = unsafe { mallinfo2() };
+    (rss_kb * 1024, info.uordblks + info.hblkhd)
+}
+
+#[test]
+#[ignore = "run in a child process by the tests below"]
+fn child_instance_lives() {
+    let library = std::env::var(LIBRARY).expect("set by the parent test");
+    let lives: usize = std::env::var(LIVES).unwrap().parse().unwrap();
+    let mode = std::env::var(MODE).unwrap();
+    // SAFETY: the FMU's library, extracted from the packaged FMU.
+    let fmu = unsafe { Fmi2Binding::new(&library) }.expect("the library loads");
+    let free_states = mode != "unfreed-states";
+    if mode == "growth" {
+        let warm_up = 500;
+        for n in 0..warm_up {
+            unsafe { life(&fmu, n, true) };
+        }
+        let (rss_before, heap_before) = memory();
+        for n in warm_up..warm_up + lives {
+            unsafe { life(&fmu, n, true) };
+        }
+        let (rss_after, heap_after) = memory();
+        println!("after {warm_up} lives: rss {rss_before} B, heap in use {heap_before} B");
+        println!("after {lives} more: rss {rss_after} B, heap in use {heap_after} B");
+        // A leak of 8 bytes per life would add 80 kB of heap; a leaked instance, megabytes.
+        let heap_growth = heap_after.saturating_sub(heap_before);
+        assert!(heap_growth <= 32 * 1024, "heap in use grew by {heap_growth} B over {lives} lives");
+        let rss_growth = rss_after.saturating_sub(rss_before);
+        assert!(rss_growth <= 2 * 1024 * 1024, "resident size grew by {rss_growth} B over {lives} lives");
+    } else {
+        for n in 0..lives {
+            unsafe { life(&fmu, n, free_states) };
+        }
+    }
+    drop(fmu);
+    println!("{lives} instance lives done");
+}
+
+/// Runs `child_instance_lives` in a child process, under `wrapper` if given; returns its output.
+fn run_child(library: &Path, lives: usize, mode: &str, wrapper: Option<(&Path, &[&str])>) -> std::process::Output {
+    let exe = std::env::current_exe().unwrap();
+    let test_args = ["--ignored", "--exact", "child_instance_lives", "--test-threads=1", "--nocapture"];
+    let mut command = match wrapper {
+        Some((program, args)) => {
+            let mut command = Command::new(program);
+            command.args(args).arg(&exe);
+            command
+        }
+        None => Command::new(&exe),
+    };
+    command.args(test_args).env(LIBRARY, library).env(LIVES, lives.to_string()).env(MODE, mode);
+    command.output().unwrap()
+}
+
+fn describe(output: &std::process::Output) -> String {
+    format!(
+        "exit {}\n--- stdout\n{}\n--- stderr\n{}",
+        output.status,
+        String::from_utf8_lossy(&output.stdout),
+        String::from_utf8_lossy(&output.stderr)
+    )
+}
+
+/// valgrind, installed with apt-get if it is missing and we are root (as on CI), else the exact
+/// command to install it: a leak test must not skip silently.
+fn valgrind() -> PathBuf {
+    let find = || {
+        std::env::var_os("PATH")
+            .into_iter()
+            .flat_map(|paths| std::env::split_paths(&paths).collect::<Vec<_>>())
+            .map(|dir| dir.join("valgrind"))
+            .find(|path| path.is_file())
+    };
+    if let Some(path) = find() {
+        return path;
+    }
+    let root = Command::new("id").arg("-u").output().is_ok_and(|o| String::from_utf8_lossy(&o.stdout).trim() == "0");
+    if root {
+        let install =
+            |args: &[&str]| Command::new("apt-get").args(args).env("DEBIAN_FRONTEND", "noninteractive").status();
+        let installed = install(&["install", "-y", "valgrind"]).is_ok_and(|s| s.success())
+            || (install(&["update"]).is_ok_and(|s| s.success())
+                && install(&["install", "-y", "valgrind"]).is_ok_and(|s| s.success()));
+        if installed {
+            if let Some(path) = find() {
+                return path;
+            }
+        }
+    }
+    panic!("valgrind is needed for the leak test and is not installed: run `sudo apt-get install -y valgrind`");
+}
+
+const MEMCHECK: [&str; 6] = [
+    "--tool=memcheck",
+    "--leak-check=full",
+    "--show-leak-kinds=definite,indirect",
+    "--errors-for-leak-kinds=definite,indirect",
+    "--error-exitcode=99",
+    "--num-callers=30",
+];
+
+#[test]
+fn instance_lives_under_valgrind_leak_nothing() {
+    let (_import, library) = extracted_library();
+    let output = run_child(&library, 200, "full", Some((&valgrind(), &MEMCHECK)));
+    let report = describe(&output);
+    assert!(output.status.code() != Some(99), "valgrind found leaks or memory errors:\n{report}");
+    assert!(output.status.success(), "the child failed:\n{report}");
+    assert!(String::from_utf8_lossy(&output.stdout).contains("200 instance lives done"), "{report}");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(stderr.contains("ERROR SUMMARY: 0 errors"), "valgrind's summary:\n{report}");
+}
+
+#[test]
+fn ten_thousand_instance_lives_do_not_grow_the_process() {
+    let (_import, library) = extracted_library();
+    let output = run_child(&library, 10_000, "growth", None);
+    assert!(output.status.success(), "{}", describe(&output));
+    assert!(String::from_utf8_lossy(&output.stdout).contains("10000 instance lives done"), "{}", describe(&output));
+}
+
+/// fmi2FreeInstance "frees all the allocated memory and other resources that have been allocated
+/// by the functions of the FMU interface" (FMI 2.0.4, section 2.1.6), FMU states a master did not
+/// free included.
+#[test]
+fn free_instance_frees_the_fmu_states_left_to_it() {
+    let (_import, library) = extracted_library();
+    let output = run_child(&library, 20, "unfreed-states", Some((&valgrind(), &MEMCHECK)));
+    let report = describe(&output);
+    assert!(output.status.code() != Some(99), "valgrind found leaks or memory errors:\n{report}");
+    assert!(output.status.success(), "the child failed:\n{report}");
+}

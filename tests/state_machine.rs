@@ -1,0 +1,744 @@
+//! The FMI 2.0 Co-Simulation state machine, cell by cell: every exported function, called as a C
+//! master calls it with valid arguments, in every state this FMU can be in, must return the status
+//! that FMI 2.0.4 section 4.2.4 prescribes, leave the instance in the state the standard prescribes,
+//! and explain every illegal call through the logger.
+//!
+//! The expectations are written here from the standard's table, independently of
+//! src/fmi2/state_machine.rs; `the_fmus_own_table_is_the_standards` compares the two tables, and the
+//! matrix checks what the exported functions actually do. The matrix runs in a child process (this
+//! test binary again), so that a crash fails a test instead of killing the test runner.
+
+mod common;
+mod fmi2_standard;
+
+use std::ffi::{CStr, CString};
+use std::ptr::{null, null_mut};
+
+use fmi_sys::fmi2::*;
+use halfvehicleroll::fmi2::exports::*;
+use halfvehicleroll::fmi2::state_machine::{Call, Phase};
+use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
+
+use common::{messages_of, record_log_messages};
+use fmi2_standard::*;
+
+const OK: fmi2Status = fmi2Status_fmi2OK;
+const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
+const ERROR: fmi2Status = fmi2Status_fmi2Error;
+
+/// The same function in the FMU's own table.
+fn own(function: Function) -> Call {
+    let own = match function {
+        SetDebugLogging => Call::SetDebugLogging,
+        FreeInstance => Call::FreeInstance,
+        SetupExperiment => Call::SetupExperiment,
+        EnterInitializationMode => Call::EnterInitializationMode,
+        ExitInitializationMode => Call::ExitInitializationMode,
+        Terminate => Call::Terminate,
+        Reset => Call::Reset,
+        GetReal => Call::GetReal,
+        GetInteger => Call::GetInteger,
+        GetBoolean => Call::GetBoolean,
+        GetString => Call::GetString,
+        SetReal => Call::SetReal,
+        SetInteger => Call::SetInteger,
+        SetBoolean => Call::SetBoolean,
+        SetString => Call::SetString,
+        GetFMUstate => Call::GetFMUstate,
+        SetFMUstate => Call::SetFMUstate,
+        FreeFMUstate => Call::FreeFMUstate,
+        SerializedFMUstateSize => Call::SerializedFMUstateSize,
+        SerializeFMUstate => Call::SerializeFMUstate,
+        DeSerializeFMUstate => Call::DeSerializeFMUstate,
+        GetDirectionalDerivative => Call::GetDirectionalDerivative,
+        SetRealInputDerivatives => Call::SetRealInputDerivatives,
+        GetRealOutputDerivatives => Call::GetRealOutputDerivatives,
+        DoStep => Call::DoStep,
+        CancelStep => Call::CancelStep,
+        GetStatus => Call::GetStatus,
+        GetRealStatus => Call::GetRealStatus,
+        GetIntegerStatus => Call::GetIntegerStatus,
+        GetBooleanStatus => Call::GetBooleanStatus,
+        GetStringStatus => Call::GetStringStatus,
+    };
+    assert_eq!(own.name(), function.name());
+    own
+}
+
+fn phase(state: State) -> Phase {
+    match state {
+        I => Phase::Instantiated,
+        N => Phase::InitializationMode,
+        S => Phase::StepComplete,
+        T => Phase::Terminated,
+        E => Phase::Error,
+    }
+}
+
+/// The start time of every experiment here and the step that brings an instance to stepComplete.
+const START: f64 = 0.25;
+const H: f64 = 0.01;
+
+/// How a fresh instance is brought to a state: the error state is reached from two others, since
+/// an FMU could remember where it came from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Setup {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    Terminated,
+    ErrorFromInstantiated,
+    ErrorFromStepComplete,
+}
+
+const SETUPS: [Setup; 6] = [
+    Setup::Instantiated,
+    Setup::InitializationMode,
+    Setup::StepComplete,
+    Setup::Terminated,
+    Setup::ErrorFromInstantiated,
+    Setup::ErrorFromStepComplete,
+];
+
+impl Setup {
+    fn state(self) -> State {
+        match self {
+            Setup::Instantiated => I,
+            Setup::InitializationMode => N,
+            Setup::StepComplete => S,
+            Setup::Terminated => T,
+            Setup::ErrorFromInstantiated | Setup::ErrorFromStepComplete => E,
+        }
+    }
+
+    /// The communication point the instance is at (where fmi2DoStep must start).
+    fn time(self) -> f64 {
+        match self {
+            Setup::StepComplete | Setup::Terminated | Setup::ErrorFromStepComplete => START + H,
+            _ => START,
+        }
+    }
+
+    /// Brings a fresh instance here by a legal path (plus one failing call for the error state).
+    fn reach(self, fmu: &Fmu) {
+        let c = fmu.c;
+        let z0l = [Input::z0l.value_reference()];
+        // SAFETY (every unsafe block in this file): a live component from fmi2Instantiate, arrays of
+        // the announced lengths and writable out-pointers, as the standard requires of a master.
+        unsafe {
+            if self == Setup::ErrorFromInstantiated {
+                assert_eq!(fmi2SetReal(c, z0l.as_ptr(), 1, [f64::NAN].as_ptr()), ERROR, "{self:?}");
+                return;
+            }
+            if self == Setup::Instantiated {
+                return;
+            }
+            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, START, 0, 0.0), OK, "{self:?}");
+            assert_eq!(fmi2EnterInitializationMode(c), OK, "{self:?}");
+            assert_eq!(fmi2SetReal(c, z0l.as_ptr(), 1, [0.02].as_ptr()), OK, "{self:?}");
+            if self == Setup::InitializationMode {
+                return;
+            }
+            assert_eq!(fmi2ExitInitializationMode(c), OK, "{self:?}");
+            assert_eq!(fmi2DoStep(c, START, H, 1), OK, "{self:?}");
+            match self {
+                Setup::Terminated => assert_eq!(fmi2Terminate(c), OK, "{self:?}"),
+                Setup::ErrorFromStepComplete => assert_eq!(fmi2DoStep(c, START + H, f64::NAN, 1), ERROR),
+                _ => {}
+            }
+        }
+    }
+}
+
+/// An instance with a logger (fmi-sys' C handler, recorded by tests/common) under a unique name.
+struct Fmu {
+    c: fmi2Component,
+    name: String,
+    _callbacks: Box<fmi2CallbackFunctions>,
+    freed: bool,
+}
+
+fn unique_name(prefix: &str) -> String {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    static COUNTER: AtomicUsize = AtomicUsize::new(0);
+    format!("{prefix}#{}", COUNTER.fetch_add(1, Ordering::Relaxed))
+}
+
+impl Fmu {
+    fn new(prefix: &str) -> Self {
+        record_log_messages();
+        let name = unique_name(prefix);
+        let callbacks = common::recording_callbacks();
+        let (c_name, guid) = (CString::new(name.clone()).unwrap(), CString::new(GUID).unwrap());
+        let c = unsafe {
+            fmi2Instantiate(c_name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), null(), &*callbacks, 0, 0)
+        };
+        assert!(!c.is_null(), "fmi2Instantiate {name}");
+        Self { c, name, _callbacks: callbacks, freed: false }
+    }
+
+    fn at(setup: Setup, prefix: &str) -> Self {
+        let fmu = Self::new(prefix);
+        setup.reach(&fmu);
+        fmu
+    }
+
+    fn message_count(&self) -> usize {
+        messages_of(&self.name).len()
+    }
+
+    fn messages_since(&self, count: usize) -> Vec<(log::Level, String)> {
+        messages_of(&self.name).split_off(count)
+    }
+
+    /// Every Real variable's value, as bits, or the status of a failed fmi2GetReal.
+    fn all_values(&self) -> Result<Vec<u64>, fmi2Status> {
+        let vrs = all_real_vrs();
+        let mut values = vec![0.0; vrs.len()];
+        match unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) } {
+            OK => Ok(values.iter().map(|v| v.to_bits()).collect()),
+            status => Err(status),
+        }
+    }
+
+    fn free(&mut self) {
+        if !self.freed {
+            self.freed = true;
+            unsafe { fmi2FreeInstance(self.c) }
+        }
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        self.free();
+    }
+}
+
+fn all_real_vrs() -> Vec<u32> {
+    let inputs = Input::ALL.iter().map(|v| v.value_reference());
+    let outputs = Output::ALL.iter().map(|v| v.value_reference());
+    inputs.chain(outputs).chain(Parameter::ALL.iter().map(|v| v.value_reference())).collect()
+}
+
+/// What some calls need beforehand, obtained by calls that are legal in every state.
+#[derive(Default)]
+struct Prepared {
+    state: fmi2FMUstate,
+    bytes: Vec<u8>,
+    deserialized: fmi2FMUstate,
+}
+
+impl Prepared {
+    fn for_call(function: Function, fmu: &Fmu) -> Self {
+        let mut prepared = Self { state: null_mut(), bytes: Vec::new(), deserialized: null_mut() };
+        let needs_state = matches!(
+            function,
+            SetFMUstate | FreeFMUstate | SerializedFMUstateSize | SerializeFMUstate | DeSerializeFMUstate
+        );
+        if needs_state {
+            unsafe {
+                assert_eq!(fmi2GetFMUstate(fmu.c, &mut prepared.state), OK, "preparing {function:?}");
+                if function == DeSerializeFMUstate {
+                    let mut size = 0;
+                    assert_eq!(fmi2SerializedFMUstateSize(fmu.c, prepared.state, &mut size), OK);
+                    prepared.bytes = vec![0; size];
+                    assert_eq!(
+                        fmi2SerializeFMUstate(fmu.c, prepared.state, prepared.bytes.as_mut_ptr().cast(), size),
+                        OK
+                    );
+                }
+            }
+        }
+        prepared
+    }
+
+    fn release(&mut self, fmu: &Fmu) {
+        if fmu.freed {
+            return;
+        }
+        for state in [&mut self.state, &mut self.deserialized] {
+            if !state.is_null() {
+                unsafe { fmi2FreeFMUstate(fmu.c, state) };
+            }
+        }
+    }
+}
+
+/// A value a status inquiry wrote.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Written {
+    Nothing,
+    Real(f64),
+    Boolean(fmi2Boolean),
+}
+
+/// Calls `function` with valid arguments; `None` for fmi2FreeInstance, which returns nothing.
+fn invoke(function: Function, fmu: &mut Fmu, prepared: &mut Prepared, time: f64) -> (Option<fmi2Status>, Written) {
+    let c = fmu.c;
+    let (z0l, zv, zv_ddot, k) = (
+        Input::z0l.value_reference(),
+        Output::zv.value_reference(),
+        Output::zv_ddot.value_reference(),
+        Parameter::k.value_reference(),
+    );
+    let no_vr: [u32; 0] = [];
+    let no_string: [fmi2String; 0] = [];
+    let mut written = Written::Nothing;
+    let status = unsafe {
+        match function {
+            SetDebugLogging => {
+                let categories = [c"logCalls".as_ptr(), c"logStatusError".as_ptr()];
+                fmi2SetDebugLogging(c, 1, categories.len(), categories.as_ptr())
+            }
+            FreeInstance => {
+                fmu.free();
+                return (None, written);
+            }
+            SetupExperiment => fmi2SetupExperiment(c, 1, 1e-6, START, 1, 10.0),
+            EnterInitializationMode => fmi2EnterInitializationMode(c),
+            ExitInitializationMode => fmi2ExitInitializationMode(c),
+            Terminate => fmi2Terminate(c),
+            Reset => fmi2Reset(c),
+            GetReal => {
+                let vrs = all_real_vrs();
+                let mut values = vec![0.0; vrs.len()];
+                fmi2GetReal(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
+            }
+            GetInteger => fmi2GetInteger(c, no_vr.as_ptr(), 0, [0; 0].as_mut_ptr()),
+            GetBoolean => fmi2GetBoolean(c, no_vr.as_ptr(), 0, [0; 0].as_mut_ptr()),
+            GetString => fmi2GetString(c, no_vr.as_ptr(), 0, no_string.as_ptr().cast_mut()),
+            SetReal => fmi2SetReal(c, [z0l, k].as_ptr(), 2, [0.03, 50_000.0].as_ptr()),
+            SetInteger => fmi2SetInteger(c, no_vr.as_ptr(), 0, [0; 0].as_ptr()),
+            SetBoolean => fmi2SetBoolean(c, no_vr.as_ptr(), 0, [0; 0].as_ptr()),
+            SetString => fmi2SetString(c, no_vr.as_ptr(), 0, no_string.as_ptr()),
+            GetFMUstate => fmi2GetFMUstate(c, &mut prepared.state),
+            SetFMUstate => fmi2SetFMUstate(c, prepared.state),
+            FreeFMUstate => fmi2FreeFMUstate(c, &mut prepared.state),
+            SerializedFMUstateSize => {
+                let mut size = 0;
+                fmi2SerializedFMUstateSize(c, prepared.state, &mut size)
+            }
+            SerializeFMUstate => {
+                let mut buffer = vec![0u8; 4096];
+                fmi2SerializeFMUstate(c, prepared.state, buffer.as_mut_ptr().cast(), buffer.len())
+            }
+            DeSerializeFMUstate => fmi2DeSerializeFMUstate(
+                c,
+                prepared.bytes.as_ptr().cast(),
+                prepared.bytes.len(),
+                &mut prepared.deserialized,
+            ),
+            GetDirectionalDerivative => {
+                let mut result = [0.0];
+                fmi2GetDirectionalDerivative(
+                    c,
+                    [zv_ddot].as_ptr(),
+                    1,
+                    [z0l].as_ptr(),
+                    1,
+                    [1.0].as_ptr(),
+                    result.as_mut_ptr(),
+                )
+            }
+            SetRealInputDerivatives => fmi2SetRealInputDerivatives(c, [z0l].as_ptr(), 1, [1].as_ptr(), [0.5].as_ptr()),
+            GetRealOutputDerivatives => {
+                let mut result = [0.0];
+                fmi2GetRealOutputDerivatives(c, [zv].as_ptr(), 1, [1].as_ptr(), result.as_mut_ptr())
+            }
+            DoStep => fmi2DoStep(c, time, H, 1),
+            CancelStep => fmi2CancelStep(c),
+            GetStatus => {
+                let mut value = OK;
+                fmi2GetStatus(c, fmi2StatusKind_fmi2DoStepStatus, &mut value)
+            }
+            GetRealStatus => {
+                let mut value = f64::NAN;
+                let status = fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut value);
+                written = Written::Real(value);
+                status
+            }
+            GetIntegerStatus => {
+                let mut value = 0;
+                fmi2GetIntegerStatus(c, fmi2StatusKind_fmi2DoStepStatus, &mut value)
+            }
+            GetBooleanStatus => {
+                let mut value = 42;
+                let status = fmi2GetBooleanStatus(c, fmi2StatusKind_fmi2Terminated, &mut value);
+                written = Written::Boolean(value);
+                status
+            }
+            GetStringStatus => {
+                let mut value: fmi2String = null();
+                fmi2GetStringStatus(c, fmi2StatusKind_fmi2PendingStatus, &mut value)
+            }
+        }
+    };
+    (Some(status), written)
+}
+
+/// What a matrix cell does: one of the functions, or the three that take no instance (with an
+/// instance in the setup's state alive beside them).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Action {
+    Call(Function),
+    NoInstance,
+}
+
+/// fmi2GetTypesPlatform, fmi2GetVersion and fmi2Instantiate (of a second instance, freed again).
+fn no_instance_calls() -> Result<(), String> {
+    let platform = unsafe { CStr::from_ptr(fmi2GetTypesPlatform()) };
+    let version = unsafe { CStr::from_ptr(fmi2GetVersion()) };
+    if platform.to_bytes_with_nul() != fmi2TypesPlatform || version.to_bytes_with_nul() != fmi2Version {
+        return Err(format!("fmi2GetTypesPlatform {platform:?}, fmi2GetVersion {version:?}"));
+    }
+    let other = Fmu::new("second-instance");
+    let fine = unsafe { fmi2EnterInitializationMode(other.c) } == OK;
+    drop(other);
+    if !fine {
+        return Err("a second instance cannot be initialized".into());
+    }
+    Ok(())
+}
+
+/// Runs `action` on a fresh instance in `setup`'s state, then `then` if the instance still exists.
+/// Returns the status of `then` (of `action` if there is none).
+fn replay(setup: Setup, action: Action, then: Option<Function>) -> Option<fmi2Status> {
+    let mut fmu = Fmu::at(setup, "probe");
+    let mut status = match action {
+        Action::Call(function) => {
+            let mut prepared = Prepared::for_call(function, &fmu);
+            let (status, _) = invoke(function, &mut fmu, &mut prepared, setup.time());
+            prepared.release(&fmu);
+            status
+        }
+        Action::NoInstance => no_instance_calls().ok().map(|()| OK),
+    };
+    if let (Some(probe), false) = (then, fmu.freed) {
+        let mut prepared = Prepared::for_call(probe, &fmu);
+        status = invoke(probe, &mut fmu, &mut prepared, setup.time()).0;
+        prepared.release(&fmu);
+    }
+    status
+}
+
+/// The state an instance is in after `action` in `setup`, told apart by calls legal in exactly one
+/// of the five states (or, in turn, after the others are ruled out), each on a fresh replay.
+fn state_after(setup: Setup, action: Action) -> Option<State> {
+    let probes =
+        [(SetupExperiment, I), (ExitInitializationMode, N), (Terminate, S), (GetBooleanStatus, T), (GetReal, E)];
+    probes
+        .into_iter()
+        .find(|(probe, _)| replay(setup, action, Some(*probe)) == Some(probe.legal_status()))
+        .map(|(_, s)| s)
+}
+
+/// Checks one cell of the matrix; every deviation is described in `failures`.
+fn check_cell(setup: Setup, function: Function, failures: &mut Vec<String>) {
+    let from = setup.state();
+    let legal = function.legal_in().contains(&from);
+    let cell = format!("{} in {setup:?}", function.name());
+    let mut fmu = Fmu::at(setup, &format!("{function:?}-{setup:?}"));
+    let mut prepared = Prepared::for_call(function, &fmu);
+    // Read only where reading is legal: an illegal read would itself move the instance on.
+    let before = GetReal.legal_in().contains(&from).then(|| fmu.all_values());
+    let count = fmu.message_count();
+    let (status, written) = invoke(function, &mut fmu, &mut prepared, setup.time());
+    let messages = fmu.messages_since(count);
+    let errors: Vec<&String> =
+        messages.iter().filter(|(level, _)| *level == log::Level::Error).map(|(_, m)| m).collect();
+
+    let expected_status = if function == FreeInstance {
+        None
+    } else if legal {
+        Some(function.legal_status())
+    } else {
+        Some(ERROR)
+    };
+    if status != expected_status {
+        failures.push(format!("{cell}: status {status:?}, the standard prescribes {expected_status:?}"));
+    }
+    if legal && !errors.is_empty() {
+        failures.push(format!("{cell}: a legal call logged errors {errors:?}"));
+    }
+    if !legal && !errors.iter().any(|m| m.contains(&function.name())) {
+        failures
+            .push(format!("{cell}: illegal, but no error message naming {} (messages: {messages:?})", function.name()));
+    }
+    if !legal {
+        // A refused call changes nothing: every value reads as before, now in the error state.
+        if let Some(Ok(before)) = before {
+            match fmu.all_values() {
+                Ok(after) if after == before => {}
+                other => failures.push(format!("{cell}: values changed by a refused call: {other:?}")),
+            }
+        }
+    }
+    if legal {
+        match (function, written) {
+            (GetRealStatus, Written::Real(t)) if t != setup.time() => {
+                failures.push(format!("{cell}: fmi2LastSuccessfulTime = {t}, the instance is at {}", setup.time()))
+            }
+            (GetBooleanStatus, Written::Boolean(b)) if b != 0 => {
+                failures.push(format!("{cell}: fmi2Terminated = {b}, but the FMU never asked to terminate"))
+            }
+            _ => {}
+        }
+    }
+    prepared.release(&fmu);
+    drop(fmu);
+
+    let expected_state = if legal { function.next(from) } else { Some(E) };
+    let state = if function == FreeInstance { None } else { state_after(setup, Action::Call(function)) };
+    if state != expected_state {
+        failures.push(format!("{cell}: leaves the instance in {state:?}, the standard prescribes {expected_state:?}"));
+    }
+}
+
+#[test]
+#[ignore = "run in a child process by every_function_in_every_state_follows_the_standard"]
+fn child_state_machine_matrix() {
+    let mut failures = Vec::new();
+    let mut cells = 0;
+    for setup in SETUPS {
+        for function in FUNCTIONS {
+            check_cell(setup, function, &mut failures);
+            cells += 1;
+        }
+        // The three functions without an instance, with an instance in this state beside them: they
+        // work and leave that instance where it was.
+        if let Err(problem) = no_instance_calls() {
+            failures.push(format!("no-instance functions beside {setup:?}: {problem}"));
+        }
+        let state = state_after(setup, Action::NoInstance);
+        if state != Some(setup.state()) {
+            failures.push(format!("no-instance functions moved an instance in {setup:?} to {state:?}"));
+        }
+        cells += 1;
+    }
+    // fmi2CancelStep has no legal state here, with or without an instance.
+    if unsafe { fmi2CancelStep(null_mut()) } != ERROR {
+        failures.push("fmi2CancelStep(NULL) is not fmi2Error".into());
+    }
+    println!("state machine matrix: {cells} cells checked");
+    assert!(
+        failures.is_empty(),
+        "{} deviations from FMI 2.0.4 section 4.2.4:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+#[test]
+fn every_function_in_every_state_follows_the_standard() {
+    let child = "child_state_machine_matrix";
+    let output = std::process::Command::new(std::env::current_exe().unwrap())
+        .args(["--ignored", "--exact", child, "--test-threads=1", "--nocapture"])
+        .output()
+        .unwrap();
+    let (stdout, stderr) = (String::from_utf8_lossy(&output.stdout), String::from_utf8_lossy(&output.stderr));
+    assert!(
+        output.status.success(),
+        "the matrix child process did not exit normally ({}):\n--- stdout\n{stdout}\n--- stderr\n{stderr}",
+        output.status
+    );
+    assert!(stdout.contains("1 passed"), "the child ran no test:\n{stdout}");
+    assert!(stdout.contains(&format!("{} cells checked", SETUPS.len() * (FUNCTIONS.len() + 1))), "{stdout}");
+}
+
+/// The FMU's own table (src/fmi2/state_machine.rs) says the same as the standard's above.
+#[test]
+fn the_fmus_own_table_is_the_standards() {
+    let mut differences = Vec::new();
+    for function in FUNCTIONS {
+        for state in ANY {
+            let standard = function.legal_in().contains(state);
+            if own(function).is_allowed_in(phase(*state)) != standard {
+                differences.push(format!("{} in {state:?}: the standard says legal = {standard}", function.name()));
+            }
+        }
+    }
+    assert!(differences.is_empty(), "{differences:#?}");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reset, terminate and free wherever they are legal; the status inquiries
+// ---------------------------------------------------------------------------------------------
+
+/// A complete run from a just-instantiated instance: all outputs after each step, as bits.
+fn reference_run(c: fmi2Component) -> Vec<u64> {
+    let outputs: Vec<u32> = Output::ALL.iter().map(|o| o.value_reference()).collect();
+    let road = [Input::z0l, Input::z0r].map(Input::value_reference);
+    let mut bits = Vec::new();
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, 1.0), OK);
+        assert_eq!(fmi2SetReal(c, [Parameter::c.value_reference()].as_ptr(), 1, [4000.0].as_ptr()), OK);
+        assert_eq!(fmi2EnterInitializationMode(c), OK);
+        assert_eq!(fmi2ExitInitializationMode(c), OK);
+        for n in 0..20 {
+            let t = n as f64 * 0.05;
+            let [z0l, z0r, ..] = common::sinusoidal_road(t);
+            assert_eq!(fmi2SetReal(c, road.as_ptr(), 2, [z0l, z0r].as_ptr()), OK);
+            assert_eq!(fmi2DoStep(c, t, 0.05, 1), OK);
+            let mut values = vec![0.0; outputs.len()];
+            assert_eq!(fmi2GetReal(c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr()), OK);
+            bits.extend(values.iter().map(|v| v.to_bits()));
+        }
+    }
+    bits
+}
+
+#[test]
+fn reset_in_every_state_gives_an_instance_that_runs_like_a_new_one() {
+    let fresh = reference_run(Fmu::new("reset-reference").c);
+    for setup in SETUPS {
+        let fmu = Fmu::new("reset");
+        // Values a reset must undo, set where the state machine allows.
+        unsafe {
+            let vrs = [Parameter::zv_start, Parameter::k].map(Parameter::value_reference);
+            assert_eq!(fmi2SetReal(fmu.c, vrs.as_ptr(), 2, [0.05, 40_000.0].as_ptr()), OK);
+            let orders = [1];
+            let slope = fmi2SetRealInputDerivatives(
+                fmu.c,
+                [Input::z0r.value_reference()].as_ptr(),
+                1,
+                orders.as_ptr(),
+                [3.0].as_ptr(),
+            );
+            assert_eq!(slope, OK);
+        }
+        setup.reach(&fmu);
+        assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK, "fmi2Reset in {setup:?}");
+        assert_eq!(fmu.all_values(), Err(ERROR), "after fmi2Reset in {setup:?} the instance is Instantiated again");
+        let fmu = Fmu::new("reset");
+        setup.reach(&fmu);
+        assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK);
+        assert_eq!(reference_run(fmu.c), fresh, "a run after fmi2Reset in {setup:?}");
+    }
+}
+
+#[test]
+fn terminate_keeps_the_final_values_and_time() {
+    // stepComplete reached right after initialisation and after steps; also after a rollback.
+    for steps in [0, 1, 7] {
+        let fmu = Fmu::new("terminate");
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, START, 0, 0.0), OK);
+            assert_eq!(fmi2EnterInitializationMode(fmu.c), OK);
+            assert_eq!(fmi2SetReal(fmu.c, [Input::Fa_l.value_reference()].as_ptr(), 1, [800.0].as_ptr()), OK);
+            assert_eq!(fmi2ExitInitializationMode(fmu.c), OK);
+            let mut saved = null_mut();
+            for n in 0..steps {
+                if n == 3 {
+                    assert_eq!(fmi2GetFMUstate(fmu.c, &mut saved), OK);
+                }
+                assert_eq!(fmi2DoStep(fmu.c, START + n as f64 * H, H, 1), OK);
+            }
+            let mut t_end = START + steps as f64 * H;
+            if !saved.is_null() {
+                assert_eq!(fmi2SetFMUstate(fmu.c, saved), OK);
+                assert_eq!(fmi2FreeFMUstate(fmu.c, &mut saved), OK);
+                t_end = START + 3.0 * H;
+            }
+            let final_values = fmu.all_values().unwrap();
+            assert_eq!(fmi2Terminate(fmu.c), OK, "fmi2Terminate after {steps} steps");
+            assert_eq!(fmu.all_values().unwrap(), final_values, "final values readable after fmi2Terminate");
+            let mut t = f64::NAN;
+            assert_eq!(fmi2GetRealStatus(fmu.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t), OK);
+            assert!((t - t_end).abs() < 1e-12, "fmi2LastSuccessfulTime {t}, expected {t_end}");
+            assert_eq!(fmi2Terminate(fmu.c), ERROR, "a second fmi2Terminate");
+        }
+    }
+}
+
+#[test]
+fn free_instance_in_every_state_even_with_live_fmu_states() {
+    for setup in SETUPS {
+        for keep_states in [false, true] {
+            let mut fmu = Fmu::at(setup, "free");
+            if keep_states {
+                // FMU states the master never frees: fmi2FreeInstance owns the cleanup (the leak
+                // check of tests/leaks.rs looks at the memory).
+                let (mut a, mut b) = (null_mut(), null_mut());
+                unsafe {
+                    assert_eq!(fmi2GetFMUstate(fmu.c, &mut a), OK);
+                    assert_eq!(fmi2GetFMUstate(fmu.c, &mut b), OK);
+                }
+            }
+            fmu.free();
+        }
+    }
+    // A null instance is ignored.
+    unsafe { fmi2FreeInstance(null_mut()) };
+}
+
+#[test]
+fn status_inquiries_answer_what_they_can_and_discard_the_rest() {
+    let fmu = Fmu::at(Setup::StepComplete, "status");
+    let c = fmu.c;
+    unsafe {
+        for n in 1..=3 {
+            assert_eq!(fmi2DoStep(c, START + n as f64 * H, H, 1), OK);
+        }
+        let at = START + 4.0 * H;
+        let mut time = f64::NAN;
+        assert_eq!(fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut time), OK);
+        assert!((time - at).abs() < 1e-12, "{time}");
+        let mut terminated = 7;
+        assert_eq!(fmi2GetBooleanStatus(c, fmi2StatusKind_fmi2Terminated, &mut terminated), OK);
+        assert_eq!(terminated, 0, "fmi2Terminated is fmi2False: the FMU never asks to stop");
+
+        // Every other kind has no value without fmi2Pending: fmi2Discard, and no error state.
+        let kinds = [
+            fmi2StatusKind_fmi2DoStepStatus,
+            fmi2StatusKind_fmi2PendingStatus,
+            fmi2StatusKind_fmi2LastSuccessfulTime,
+            fmi2StatusKind_fmi2Terminated,
+        ];
+        for kind in kinds {
+            let mut status = OK;
+            assert_eq!(fmi2GetStatus(c, kind, &mut status), DISCARD, "fmi2GetStatus({kind})");
+            let mut integer = 0;
+            assert_eq!(fmi2GetIntegerStatus(c, kind, &mut integer), DISCARD, "fmi2GetIntegerStatus({kind})");
+            let mut string: fmi2String = null();
+            assert_eq!(fmi2GetStringStatus(c, kind, &mut string), DISCARD, "fmi2GetStringStatus({kind})");
+            if kind != fmi2StatusKind_fmi2LastSuccessfulTime {
+                let mut real = 0.0;
+                assert_eq!(fmi2GetRealStatus(c, kind, &mut real), DISCARD, "fmi2GetRealStatus({kind})");
+            }
+            if kind != fmi2StatusKind_fmi2Terminated {
+                let mut boolean = 0;
+                assert_eq!(fmi2GetBooleanStatus(c, kind, &mut boolean), DISCARD, "fmi2GetBooleanStatus({kind})");
+            }
+        }
+        assert_eq!(fmi2DoStep(c, at, H, 1), OK, "fmi2Discard from an inquiry is no error state");
+
+        // In terminated, the time of the last step.
+        assert_eq!(fmi2Terminate(c), OK);
+        let mut time = f64::NAN;
+        assert_eq!(fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut time), OK);
+        assert!((time - (at + H)).abs() < 1e-12, "{time}");
+        // A null out-pointer for an answered kind is an argument error.
+        assert_eq!(fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, null_mut()), ERROR);
+    }
+    let errors: Vec<String> =
+        messages_of(&fmu.name).into_iter().filter(|(l, _)| *l == log::Level::Error).map(|(_, m)| m).collect();
+    assert!(errors.len() == 1 && errors[0].contains("fmi2GetRealStatus"), "{errors:?}");
+}
+
+#[test]
+fn cancel_step_is_an_error_in_every_state() {
+    for setup in SETUPS {
+        let fmu = Fmu::at(setup, "cancel");
+        let count = fmu.message_count();
+        assert_eq!(unsafe { fmi2CancelStep(fmu.c) }, ERROR, "fmi2CancelStep in {setup:?}");
+        let messages = fmu.messages_since(count);
+        assert!(
+            messages.iter().any(|(l, m)| *l == log::Level::Error && m.contains("fmi2CancelStep")),
+            "{setup:?}: {messages:?}"
+        );
+        // ... and the instance is in the error state: reset and free still work.
+        assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK);
+    }
+    assert_eq!(unsafe { fmi2CancelStep(null_mut()) }, ERROR);
+}
