@@ -57,7 +57,7 @@ fn sinusoidal_road_matches_the_model_and_the_study() {
             peaks[k] = peaks[k].max(values[k].abs());
         }
         fmu.do_step(t, h, true).unwrap();
-        model.step(h, &u, &InputVector::zeros()).unwrap();
+        model.step(h, &u, None).unwrap();
     }
     // The study's ADAMS/CAR maxima for this road (max z̈_v, max |z_v − z_a|, max |θ_v|): the 4-DOF
     // model agrees to the few percent the study reports for its own Simulink model.

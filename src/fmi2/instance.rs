@@ -443,8 +443,11 @@ impl Instance {
                 fail!("a step to {end} passes the stopTime {stop} given to fmi2SetupExperiment");
             }
         }
-        sim.model.step(step_size, &sim.inputs, &sim.input_slopes).map_err(|e| CallError(e.to_string()))?;
-        sim.inputs += sim.input_slopes * step_size;
+        let ramp = sim.input_slopes.iter().any(|&slope| slope != 0.0).then_some(&sim.input_slopes);
+        sim.model.step(step_size, &sim.inputs, ramp).map_err(|e| CallError(e.to_string()))?;
+        if let Some(slopes) = ramp {
+            sim.inputs += slopes * step_size;
+        }
         sim.time = end;
         Ok(())
     }

@@ -166,7 +166,7 @@ mod tests {
         sim.inputs[0] = 0.02;
         sim.input_slopes[1] = -0.3;
         sim.model.set_parameters(Parameters { c: 4000.0, ..Parameters::default() }).unwrap();
-        sim.model.step(0.37, &sim.inputs.clone(), &sim.input_slopes.clone()).unwrap();
+        sim.model.step(0.37, &sim.inputs.clone(), Some(&sim.input_slopes.clone())).unwrap();
         sim.time = 0.37;
         sim
     }

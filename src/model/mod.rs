@@ -82,6 +82,9 @@ impl std::error::Error for StepError {}
 pub struct HalfVehicle {
     parameters: Parameters,
     system: StateSpace,
+    /// The longest step the system allows ([`MAX_STIFFNESS_TIMES_STEP`] over its largest rate),
+    /// kept with it: every step compares with it.
+    longest_step: f64,
     cache: DiscretizationCache,
     state: StateVector,
 }
@@ -89,8 +92,10 @@ pub struct HalfVehicle {
 impl HalfVehicle {
     /// At static equilibrium.
     pub fn new(parameters: Parameters) -> Result<Self, ParameterError> {
+        let system = Self::system_of(&parameters)?;
         Ok(Self {
-            system: Self::system_of(&parameters)?,
+            longest_step: MAX_STIFFNESS_TIMES_STEP / system.largest_rate(),
+            system,
             parameters,
             cache: DiscretizationCache::default(),
             state: StateVector::zeros(),
@@ -116,6 +121,7 @@ impl HalfVehicle {
     pub fn set_parameters(&mut self, parameters: Parameters) -> Result<(), ParameterError> {
         if parameters != self.parameters {
             self.system = Self::system_of(&parameters)?;
+            self.longest_step = MAX_STIFFNESS_TIMES_STEP / self.system.largest_rate();
             self.parameters = parameters;
             self.cache.clear();
         }
@@ -134,24 +140,23 @@ impl HalfVehicle {
         self.state = state;
     }
 
-    /// Advances the state exactly over `h` with inputs `u + u_slope·t` over the step; on an error
-    /// the state is unchanged.
-    pub fn step(&mut self, h: f64, u: &InputVector, u_slope: &InputVector) -> Result<(), StepError> {
+    /// Advances the state exactly over `h` with inputs `u` held over the step, or following the
+    /// ramp `u + slope·t` when a slope is given; on an error the state is unchanged.
+    pub fn step(&mut self, h: f64, u: &InputVector, slope: Option<&InputVector>) -> Result<(), StepError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(StepError::InvalidSize(h));
         }
-        let longest = MAX_STIFFNESS_TIMES_STEP / self.system.largest_rate();
-        if h > longest {
-            return Err(StepError::TooLong { h, longest });
+        if h > self.longest_step {
+            return Err(StepError::TooLong { h, longest: self.longest_step });
         }
         let exact = self.cache.get(&self.system, h);
-        // Held inputs skip the ramp term: that is a third of the arithmetic of a step.
-        let next = if u_slope.iter().all(|&slope| slope == 0.0) {
-            exact.step_held(&self.state, u)
-        } else {
-            exact.step(&self.state, u, u_slope)
+        let next = match slope {
+            // Held inputs skip the ramp term: that is a third of the arithmetic of a step.
+            None => exact.step_held(&self.state, u),
+            Some(slope) => exact.step(&self.state, u, slope),
         };
-        if !next.iter().all(|x| x.is_finite()) {
+        // x·0 is 0 for every finite x and NaN otherwise: one branch for the eight checks.
+        if next.iter().map(|x| x * 0.0).sum::<f64>() != 0.0 {
             return Err(StepError::Overflow);
         }
         self.state = next;

@@ -117,6 +117,8 @@ pub struct StateSpace {
     /// nalgebra's unrolled fixed-size kernel rather than its generic one for views.
     a_accelerations: SMatrix<f64, 4, STATES>,
     b_accelerations: SMatrix<f64, 4, INPUTS>,
+    /// The largest magnitude in A, checked by every step: kept rather than searched each time.
+    largest_rate: f64,
 }
 
 impl StateSpace {
@@ -188,6 +190,7 @@ impl StateSpace {
         Self {
             a_accelerations: a.fixed_view::<4, STATES>(4, 0).into_owned(),
             b_accelerations: b.fixed_view::<4, INPUTS>(4, 0).into_owned(),
+            largest_rate: a.amax(),
             c_rows: c.transpose(),
             d_rows: d.transpose(),
             a,
@@ -210,7 +213,7 @@ impl StateSpace {
 
     /// The largest magnitude in A: how fast the fastest mode can be, in 1/s or 1/s².
     pub fn largest_rate(&self) -> f64 {
-        self.a.amax()
+        self.largest_rate
     }
 
     /// The state derivative ẋ = A x + B u.
