@@ -44,7 +44,7 @@ fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
         options.fmu.file_name().map_or_else(|| options.fmu.display().to_string(), |n| n.to_string_lossy().into());
     files.push(("report.md".to_string(), report::render(&runs, &fmu, &fmu_file)?.into_bytes()));
     for path in output::write_all_or_nothing(&options.out, &files)? {
-        println!("{}", path.display());
+        fmu_runner::cli::print(&format!("{}\n", path.display()));
     }
     Ok(())
 }
