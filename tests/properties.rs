@@ -25,7 +25,7 @@ use halfvehicleroll::model::{HalfVehicle, Parameters, MAX_STIFFNESS_TIMES_STEP};
 use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
 use proptest::prelude::*;
 use proptest::sample::select;
-use proptest::test_runner::{Config, TestCaseError, TestRunner};
+use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
 
 use common::{record_log_messages, take_messages_of};
 use fmi2_standard::{Function, State};
@@ -36,10 +36,16 @@ const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
 /// `cases` cases, unless PROPTEST_CASES says otherwise.
+/// In CI (`CI` set) the seed is fixed, so that a submission's result does not depend on the draw;
+/// elsewhere each run explores new cases (PROPTEST_RNG_SEED pins one to replay a failure).
 fn config(cases: u32) -> Config {
     let default = Config::default();
     let cases = if std::env::var_os("PROPTEST_CASES").is_some() { default.cases } else { cases };
-    Config { cases, failure_persistence: None, max_shrink_iters: 2048, ..default }
+    let rng_seed = match default.rng_seed {
+        RngSeed::Random if std::env::var_os("CI").is_some() => RngSeed::Fixed(0x4856_5232),
+        seed => seed,
+    };
+    Config { cases, failure_persistence: None, max_shrink_iters: 2048, rng_seed, ..default }
 }
 
 // ---------------------------------------------------------------------------------------------
