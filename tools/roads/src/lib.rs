@@ -10,6 +10,8 @@ use std::f64::consts::PI;
 use std::fmt;
 use std::ops::Add;
 
+pub mod iso8608;
+
 #[cfg(test)]
 mod tests;
 
