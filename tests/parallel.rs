@@ -157,13 +157,7 @@ unsafe impl Send for Callbacks {}
 // out, arrays of the announced lengths and writable out-pointers, as the standard requires.
 impl Run {
     fn start(fns: Fns, scenario: Scenario, index: usize) -> Self {
-        let callbacks = Box::new(fmi2CallbackFunctions {
-            logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: null_mut(),
-        });
+        let callbacks = common::recording_callbacks();
         let (name, guid) = (CString::new(format!("parallel-{index}")).unwrap(), CString::new(GUID).unwrap());
         unsafe {
             let c =

@@ -355,16 +355,9 @@ fn mutate(bytes: &[u8], mutations: &[Mutation]) -> Vec<u8> {
     bytes
 }
 
-/// Recomputes the trailing FNV-1a 64 checksum (src/fmi2/state_codec.rs), so that damage reaches
-/// the decoder's checks behind it.
+/// Recomputes the trailing checksum, so that damage reaches the decoder's checks behind it.
 fn reseal(mut bytes: Vec<u8>) -> Vec<u8> {
-    if bytes.len() >= 8 {
-        let end = bytes.len() - 8;
-        let hash = bytes[..end]
-            .iter()
-            .fold(0xcbf2_9ce4_8422_2325u64, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3));
-        bytes[end..].copy_from_slice(&hash.to_le_bytes());
-    }
+    halfvehicleroll::fmi2::state_codec::reseal(&mut bytes);
     bytes
 }
 
@@ -609,13 +602,7 @@ impl Run {
     fn new(prefix: &str, strict: bool) -> Self {
         record_log_messages();
         let name = unique_name(prefix);
-        let callbacks = Box::new(fmi2CallbackFunctions {
-            logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: null_mut(),
-        });
+        let callbacks = common::recording_callbacks();
         let (c_name, guid) = (CString::new(name.clone()).unwrap(), CString::new(GUID).unwrap());
         let c = unsafe {
             fmi2Instantiate(c_name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), null(), &*callbacks, 0, 0)

@@ -57,15 +57,6 @@ unsafe fn serialized(c: fmi2Component) -> Vec<u8> {
     }
 }
 
-fn reseal(bytes: &mut [u8]) {
-    if bytes.len() >= 8 {
-        let end = bytes.len() - 8;
-        let hash = bytes[..end]
-            .iter()
-            .fold(0xcbf2_9ce4_8422_2325u64, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3));
-        bytes[end..].copy_from_slice(&hash.to_le_bytes());
-    }
-}
 
 fuzz_target!(|data: &[u8]| {
     let fixture = fixture();
@@ -80,7 +71,7 @@ fuzz_target!(|data: &[u8]| {
                 }
             }
             if mode % 3 == 2 {
-                reseal(&mut bytes);
+                halfvehicleroll::fmi2::state_codec::reseal(&mut bytes);
             }
             bytes
         }

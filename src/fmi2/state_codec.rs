@@ -150,6 +150,15 @@ impl<'a> Reader<'a> {
     }
 }
 
+/// Rewrites the trailing checksum of `bytes` as [`encode`] would, whatever they hold: for tests and
+/// fuzzers that damage a state on purpose and want the damage to reach the checks behind it.
+pub fn reseal(bytes: &mut [u8]) {
+    if let Some(end) = bytes.len().checked_sub(CHECKSUM_LENGTH) {
+        let checksum = fnv1a(&bytes[..end]);
+        bytes[end..].copy_from_slice(&checksum.to_le_bytes());
+    }
+}
+
 /// FNV-1a, 64 bit: enough to catch corruption and truncation; this is no defence against forgery.
 fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |hash, &b| (hash ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
