@@ -15,7 +15,7 @@ use std::ptr::null;
 
 use criterion::{criterion_group, BenchmarkId, Criterion};
 use fmi_sys::fmi2::*;
-use halfvehicleroll::fmi2::instance::Instance;
+use halfvehicleroll::fmi2::Instance;
 use halfvehicleroll::model::{Discretization, InputVector, Parameters, StateSpace, StateVector};
 use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
 

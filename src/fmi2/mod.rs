@@ -1,8 +1,11 @@
-//! The FMI 2.0 Co-Simulation boundary. `exports` is the only place with `unsafe` and C types; the
-//! rest is safe Rust over the generated variable table and the model.
+//! The FMI 2.0 Co-Simulation boundary of HalfVehicleRoll: the shared layer in `crates/fmi2-layer`
+//! (exports, state machine, logger, FMU states) driving [`fmu::HalfVehicleFmu`], which maps the
+//! generated variables onto the model. `exports` is the only place with C functions.
 
 pub mod exports;
-pub mod instance;
-pub mod logger;
-pub mod state_codec;
-pub mod state_machine;
+pub mod fmu;
+
+pub use fmi2_layer::{state_codec, state_machine};
+
+/// One instance, as `fmi2Instantiate` creates it.
+pub type Instance = fmi2_layer::Instance<fmu::HalfVehicleFmu>;

@@ -8,6 +8,9 @@ use fmi_sys::fmi2::{
     fmi2Status_fmi2OK, fmi2Status_fmi2Warning,
 };
 
+/// The names of the categories, in order: every FMU's LogCategories must declare exactly these.
+pub const CATEGORY_NAMES: [&str; 3] = ["logStatusError", "logStatusWarning", "logCalls"];
+
 /// The categories of LogCategories, in its order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Category {
@@ -145,12 +148,14 @@ pub unsafe fn read_c_string<'a>(text: *const c_char) -> Option<std::borrow::Cow<
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::variables::LOG_CATEGORIES;
 
     #[test]
-    fn categories_are_the_ones_the_model_description_declares() {
+    fn category_names_are_the_categories_names() {
         let names: Vec<&str> = Category::ALL.iter().map(|c| c.name().to_str().unwrap()).collect();
-        assert_eq!(names, LOG_CATEGORIES);
+        assert_eq!(names, CATEGORY_NAMES);
+        assert!(crate::declares_log_categories(&CATEGORY_NAMES));
+        assert!(!crate::declares_log_categories(&["logStatusError", "logStatusWarning"]));
+        assert!(!crate::declares_log_categories(&["logStatusError", "logStatusWarning", "logCall_"]));
     }
 
     #[test]

@@ -1,74 +1,21 @@
-//! One FMU instance: the FMI state machine, the variables, the inputs and the model behind them.
-//! Safe Rust: the exports hand it checked slices and strings, and it answers with `Result`.
+//! HalfVehicleRoll as the FMI layer drives it: its variables, by value reference, mapped onto the
+//! model's inputs, parameters, state and signals. Safe Rust over the generated variable table.
 
-use crate::model::{self, HalfVehicle, InputVector, Parameters, Signal, StateVector};
-use crate::variables::{Input, Output, Parameter, Variable, MAX_VALUE_REFERENCE};
+use fmi2_layer::state_codec::Reader as StateReader;
+use fmi2_layer::{fail, CallError, CallResult, Model, Phase};
 
-use super::logger::{Category, Logger, Status};
-use super::state_machine::{Call, Phase};
+use crate::model::{self, HalfVehicle, InputVector, Parameters, Signal, StateVector, INPUTS, STATES};
+use crate::variables::{Input, Output, Parameter, Variable, GUID, MAX_VALUE_REFERENCE, MODEL_IDENTIFIER};
 
-/// Why a call failed; the exports log it and return `fmi2Error`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct CallError(pub String);
-
-pub type CallResult<T = ()> = Result<T, CallError>;
-
-macro_rules! fail {
-    ($($arg:tt)*) => {
-        return Err(CallError(format!($($arg)*)))
-    };
-}
-
-/// Relative tolerance on a master's `currentCommunicationPoint`: rounding in a master's time
-/// arithmetic must not fail a run, a step from the wrong time must.
-const TIME_TOLERANCE: f64 = 1e-9;
-
-/// An experiment's time frame, from `fmi2SetupExperiment`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Experiment {
-    pub start_time: f64,
-    pub stop_time: Option<f64>,
-}
-
-/// Everything that determines the instance's future: what `fmi2GetFMUstate` captures and
-/// `fmi2SerializeFMUstate` writes. The logger and the current call's status are not part of it.
+/// The model behind one instance, with the inputs it is driven by.
 #[derive(Clone, Debug)]
-pub struct Simulation {
-    pub phase: Phase,
-    pub experiment: Experiment,
-    pub time: f64,
+pub struct HalfVehicleFmu {
     pub inputs: InputVector,
     /// Input time derivatives from `fmi2SetRealInputDerivatives`: over a step the inputs are the
     /// ramp `inputs + input_slopes·t`. They stay until set again.
     pub input_slopes: InputVector,
     pub initial_state: StateVector,
     pub model: HalfVehicle,
-}
-
-impl Simulation {
-    /// Just instantiated, with the start values of modelDescription.xml.
-    pub fn new() -> CallResult<Self> {
-        let mut parameters = Parameters::default();
-        let mut initial_state = StateVector::zeros();
-        for parameter in Parameter::ALL {
-            *slot(parameter, &mut parameters, &mut initial_state) = parameter.start();
-        }
-        let mut inputs = InputVector::zeros();
-        for input in Input::ALL {
-            inputs[model_input(input) as usize] = input.start();
-        }
-        let mut model = HalfVehicle::new(parameters).map_err(|e| CallError(format!("start values: {e}")))?;
-        model.set_state(initial_state);
-        Ok(Self {
-            phase: Phase::Instantiated,
-            experiment: Experiment { start_time: 0.0, stop_time: None },
-            time: 0.0,
-            inputs,
-            input_slopes: InputVector::zeros(),
-            initial_state,
-            model,
-        })
-    }
 }
 
 /// How an output is made from its linear signal: as it is, or its magnitude (the study's f1–f4).
@@ -97,153 +44,113 @@ impl Shape {
     }
 }
 
-/// An `fmi2FMUstate` as the master holds it: the address of one of the instance's saved states.
-pub type StateHandle = *mut std::ffi::c_void;
+/// The serialized part of an FMU state: inputs, input slopes, every parameter in modelDescription
+/// order (the initial state included), the state, all f64.
+const STATE_FLOATS: usize = 2 * INPUTS + Parameter::COUNT + STATES;
 
-pub struct Instance {
-    logger: Logger,
-    /// The worst status reported during the current call.
-    status: Status,
-    simulation: Simulation,
-    /// The FMU states handed out, owned here: `fmi2FreeInstance` frees what the master left, and a
-    /// handle is only ever compared with these addresses, never followed, so a foreign or freed
-    /// one is refused safely. (Boxed, so an address stays put while the list grows.)
-    saved_states: Vec<Box<Simulation>>,
+impl Model for HalfVehicleFmu {
+    const MODEL_IDENTIFIER: &'static str = MODEL_IDENTIFIER;
+    const GUID: &'static str = GUID;
+    const STATE_MAGIC: [u8; 8] = *b"HVRSTATE";
+    const STATE_LENGTH: usize = 8 * STATE_FLOATS;
+
+    fn instantiate() -> CallResult<Self> {
+        let mut parameters = Parameters::default();
+        let mut initial_state = StateVector::zeros();
+        for parameter in Parameter::ALL {
+            *slot(parameter, &mut parameters, &mut initial_state) = parameter.start();
+        }
+        let mut inputs = InputVector::zeros();
+        for input in Input::ALL {
+            inputs[model_input(input) as usize] = input.start();
+        }
+        let mut model = HalfVehicle::new(parameters).map_err(|e| CallError(format!("start values: {e}")))?;
+        model.set_state(initial_state);
+        Ok(Self { inputs, input_slopes: InputVector::zeros(), initial_state, model })
+    }
+
+    #[inline]
+    fn get_real(&self, _time: f64, references: &[u32], values: &mut [f64]) -> CallResult {
+        self.read(references, values)
+    }
+
+    #[inline]
+    fn set_real(&mut self, phase: Phase, references: &[u32], values: &[f64]) -> CallResult {
+        self.write(phase, references, values)
+    }
+
+    fn set_input_derivatives(&mut self, references: &[u32], orders: &[i32], values: &[f64]) -> CallResult {
+        self.set_input_slopes(references, orders, values)
+    }
+
+    fn get_output_derivatives(&self, _time: f64, references: &[u32], orders: &[i32], values: &mut [f64]) -> CallResult {
+        self.output_rates(references, orders, values)
+    }
+
+    fn get_directional_derivative(
+        &self,
+        _time: f64,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        result: &mut [f64],
+    ) -> CallResult {
+        self.directional_derivative(unknowns, knowns, seed, result)
+    }
+
+    /// One exact step; the inputs follow their ramp to the new communication point.
+    #[inline]
+    fn step(&mut self, _time: f64, step_size: f64) -> CallResult {
+        let ramp = self.input_slopes.iter().any(|&slope| slope != 0.0).then_some(&self.input_slopes);
+        self.model.step(step_size, &self.inputs, ramp).map_err(|e| CallError(e.to_string()))?;
+        if let Some(slopes) = ramp {
+            self.inputs += slopes * step_size;
+        }
+        Ok(())
+    }
+
+    fn encode(&self, bytes: &mut Vec<u8>) {
+        let (mut parameters, mut initial_state) = (*self.model.parameters(), self.initial_state);
+        let floats = self
+            .inputs
+            .iter()
+            .copied()
+            .chain(self.input_slopes.iter().copied())
+            .chain(Parameter::ALL.map(|p| *slot(p, &mut parameters, &mut initial_state)))
+            .chain(self.model.state().iter().copied());
+        for value in floats {
+            bytes.extend_from_slice(&value.to_le_bytes());
+        }
+    }
+
+    fn decode(bytes: &[u8]) -> Result<Self, String> {
+        let mut reader = StateReader::new(bytes);
+        let mut floats = [0.0; STATE_FLOATS];
+        for value in &mut floats {
+            *value = reader.finite("value")?;
+        }
+        let (inputs, rest) = floats.split_at(INPUTS);
+        let (slopes, rest) = rest.split_at(INPUTS);
+        let (parameter_values, state) = rest.split_at(Parameter::COUNT);
+        let mut parameters = Parameters::default();
+        let mut initial_state = StateVector::zeros();
+        for (parameter, value) in Parameter::ALL.into_iter().zip(parameter_values) {
+            *slot(parameter, &mut parameters, &mut initial_state) = *value;
+        }
+        let mut model = HalfVehicle::new(parameters).map_err(|e| format!("stored {e}"))?;
+        model.set_state(StateVector::from_column_slice(state));
+        Ok(Self {
+            inputs: InputVector::from_column_slice(inputs),
+            input_slopes: InputVector::from_column_slice(slopes),
+            initial_state,
+            model,
+        })
+    }
 }
 
-impl Instance {
-    pub fn new(logger: Logger) -> CallResult<Self> {
-        Ok(Self { logger, status: Status::Ok, simulation: Simulation::new()?, saved_states: Vec::new() })
-    }
-
-    pub fn logger(&self) -> &Logger {
-        &self.logger
-    }
-
-    pub fn phase(&self) -> Phase {
-        self.simulation.phase
-    }
-
-    /// Starts a call: checks that it is legal now and resets the call's status.
-    pub fn begin(&mut self, call: Call) -> CallResult {
-        self.status = Status::Ok;
-        if !call.is_allowed_in(self.phase()) {
-            fail!("illegal call sequence: not allowed in state {}", self.phase().name());
-        }
-        Ok(())
-    }
-
-    /// Ends a call: the worst status it reported, or `fmi2Error` (and the error state) if it failed.
-    #[inline]
-    pub fn finish(&mut self, call: Call, result: CallResult) -> Status {
-        match result {
-            Ok(()) => self.status,
-            Err(error) => self.fail(call, error),
-        }
-    }
-
-    #[cold]
-    fn fail(&mut self, call: Call, CallError(message): CallError) -> Status {
-        self.logger.log(Status::Error, Category::StatusError, &format!("{}: {message}", call.name()));
-        self.simulation.phase = Phase::Error;
-        Status::Error
-    }
-
-    /// Reports a warning or discard: the call goes on, and returns at least this status.
-    pub fn report(&mut self, status: Status, message: &str) {
-        self.status = self.status.max(status);
-        self.logger.log(status, Category::StatusWarning, message);
-    }
-
-    /// Logs a call with its arguments when `logCalls` is on; the text is built only then.
-    #[inline]
-    pub fn trace(&self, text: impl FnOnce() -> String) {
-        if self.logger.is_enabled(Category::Calls) {
-            self.logger.log(Status::Ok, Category::Calls, &text());
-        }
-    }
-
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) {
-        let unknown = self.logger.set_debug_logging(on, categories);
-        if !unknown.is_empty() {
-            self.report(Status::Warning, &format!("fmi2SetDebugLogging: unknown log categories {unknown:?} ignored"));
-        }
-    }
-
-    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> CallResult {
-        if !start_time.is_finite() {
-            fail!("startTime = {start_time} is not finite");
-        }
-        if let Some(stop) = stop_time {
-            if !(stop.is_finite() && stop >= start_time) {
-                fail!("stopTime = {stop} must be finite and >= startTime = {start_time}");
-            }
-        }
-        self.simulation.experiment = Experiment { start_time, stop_time };
-        Ok(())
-    }
-
-    pub fn enter_initialization_mode(&mut self) {
-        self.simulation.time = self.simulation.experiment.start_time;
-        self.simulation.phase = Phase::InitializationMode;
-    }
-
-    pub fn exit_initialization_mode(&mut self) {
-        self.simulation.phase = Phase::StepComplete;
-    }
-
-    pub fn terminate(&mut self) {
-        self.simulation.phase = Phase::Terminated;
-    }
-
-    /// Back to the just-instantiated state with the start values; debug-logging settings stay.
-    pub fn reset(&mut self) -> CallResult {
-        self.simulation = Simulation::new()?;
-        Ok(())
-    }
-
-    pub fn simulation(&self) -> &Simulation {
-        &self.simulation
-    }
-
-    fn saved_state_index(&self, handle: StateHandle) -> CallResult<usize> {
-        let found = self.saved_states.iter().position(|saved| std::ptr::eq(&**saved, handle.cast::<Simulation>()));
-        found.ok_or_else(|| CallError(format!("FMUstate {handle:?} is not a state of this instance (or was freed)")))
-    }
-
-    /// The saved state behind a handle.
-    pub fn saved_state(&self, handle: StateHandle) -> CallResult<&Simulation> {
-        Ok(&self.saved_states[self.saved_state_index(handle)?])
-    }
-
-    /// Keeps `simulation` in the saved state behind `handle`, or in a new one if `handle` is null;
-    /// returns the state's handle.
-    pub fn keep_state(&mut self, handle: StateHandle, simulation: Simulation) -> CallResult<StateHandle> {
-        if handle.is_null() {
-            self.saved_states.push(Box::new(simulation));
-            let kept = self.saved_states.last().map(|saved| &**saved as *const Simulation);
-            return Ok(kept.unwrap_or(std::ptr::null()).cast_mut().cast());
-        }
-        let index = self.saved_state_index(handle)?;
-        *self.saved_states[index] = simulation;
-        Ok(handle)
-    }
-
-    /// `fmi2SetFMUstate`: everything that determines the future, as it was captured.
-    pub fn restore_state(&mut self, handle: StateHandle) -> CallResult {
-        let index = self.saved_state_index(handle)?;
-        self.simulation.clone_from(&self.saved_states[index]);
-        Ok(())
-    }
-
-    pub fn free_state(&mut self, handle: StateHandle) -> CallResult {
-        let index = self.saved_state_index(handle)?;
-        self.saved_states.swap_remove(index);
-        Ok(())
-    }
-
-    pub fn get_real(&self, references: &[u32], values: &mut [f64]) -> CallResult {
-        let sim = &self.simulation;
+impl HalfVehicleFmu {
+    fn read(&self, references: &[u32], values: &mut [f64]) -> CallResult {
+        let sim = self;
         let state = sim.model.state();
         // The four accelerations together, once per call, when the first is asked for.
         let mut accelerations = None;
@@ -268,28 +175,29 @@ impl Instance {
     /// Out of line: inlined, its copies of the parameters get hoisted into every `get_real`.
     #[inline(never)]
     fn parameter(&self, parameter: Parameter) -> f64 {
-        let (mut parameters, mut initial_state) = (*self.simulation.model.parameters(), self.simulation.initial_state);
+        let (mut parameters, mut initial_state) = (*self.model.parameters(), self.initial_state);
         *slot(parameter, &mut parameters, &mut initial_state)
     }
 
     /// Applies all values or, if any is refused, none.
-    pub fn set_real(&mut self, references: &[u32], values: &[f64]) -> CallResult {
+    #[inline]
+    fn write(&mut self, phase: Phase, references: &[u32], values: &[f64]) -> CallResult {
         // A master's call at every step sets finite inputs only: that path neither copies nor
         // validates the parameters. Anything else takes the general path from the start.
-        let mut inputs = self.simulation.inputs;
+        let mut inputs = self.inputs;
         for (&vr, &value) in references.iter().zip(values) {
             match READERS.get(vr as usize) {
                 Some(Some(Reader::Input(i))) if value.is_finite() => inputs[*i] = value,
-                _ => return self.set_real_in_general(references, values),
+                _ => return self.write_in_general(phase, references, values),
             }
         }
-        self.simulation.inputs = inputs;
+        self.inputs = inputs;
         Ok(())
     }
 
     #[inline(never)]
-    fn set_real_in_general(&mut self, references: &[u32], values: &[f64]) -> CallResult {
-        let sim = &mut self.simulation;
+    fn write_in_general(&mut self, phase: Phase, references: &[u32], values: &[f64]) -> CallResult {
+        let sim = self;
         let mut inputs = sim.inputs;
         // Inputs are set before every step; only a parameter set pays for copying, validating and
         // rebuilding the parameters.
@@ -303,7 +211,7 @@ impl Instance {
                 Variable::Input(input) => inputs[model_input(input) as usize] = value,
                 Variable::Output(output) => fail!("{} is an output: it cannot be set", output.name()),
                 Variable::Parameter(parameter) => {
-                    if sim.phase == Phase::StepComplete && !parameter.is_tunable() {
+                    if phase == Phase::StepComplete && !parameter.is_tunable() {
                         fail!(
                             "{} is a fixed parameter: it can be set only before fmi2ExitInitializationMode",
                             parameter.name()
@@ -317,7 +225,7 @@ impl Instance {
         }
         if let Some((parameters, initial_state)) = changed_parameters {
             sim.model.set_parameters(parameters).map_err(|e| CallError(e.to_string()))?;
-            if sim.phase != Phase::StepComplete && initial_state != sim.initial_state {
+            if phase != Phase::StepComplete && initial_state != sim.initial_state {
                 sim.initial_state = initial_state;
                 sim.model.set_state(initial_state);
             }
@@ -327,8 +235,8 @@ impl Instance {
     }
 
     /// `fmi2SetRealInputDerivatives`: first derivatives of inputs, all or none.
-    pub fn set_input_derivatives(&mut self, references: &[u32], orders: &[i32], values: &[f64]) -> CallResult {
-        let mut slopes = self.simulation.input_slopes;
+    fn set_input_slopes(&mut self, references: &[u32], orders: &[i32], values: &[f64]) -> CallResult {
+        let mut slopes = self.input_slopes;
         for ((&vr, &order), &value) in references.iter().zip(orders).zip(values) {
             let input = match resolve(vr)? {
                 Variable::Input(input) => input,
@@ -345,13 +253,13 @@ impl Instance {
             }
             slopes[model_input(input) as usize] = value;
         }
-        self.simulation.input_slopes = slopes;
+        self.input_slopes = slopes;
         Ok(())
     }
 
     /// `fmi2GetRealOutputDerivatives`: exact first time derivatives, with the inputs' slopes.
-    pub fn get_output_derivatives(&self, references: &[u32], orders: &[i32], values: &mut [f64]) -> CallResult {
-        let sim = &self.simulation;
+    fn output_rates(&self, references: &[u32], orders: &[i32], values: &mut [f64]) -> CallResult {
+        let sim = self;
         let system = sim.model.system();
         let state_rate = system.derivative(sim.model.state(), &sim.inputs);
         for ((&vr, &order), value) in references.iter().zip(orders).zip(values.iter_mut()) {
@@ -377,13 +285,7 @@ impl Instance {
 
     /// `fmi2GetDirectionalDerivative`: δy = ∂y/∂x δx + ∂y/∂u δu for output unknowns, with knowns that
     /// are inputs or the outputs that are states (z_v … θ̇_a).
-    pub fn get_directional_derivative(
-        &self,
-        unknowns: &[u32],
-        knowns: &[u32],
-        seed: &[f64],
-        result: &mut [f64],
-    ) -> CallResult {
+    fn directional_derivative(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64], result: &mut [f64]) -> CallResult {
         let (mut state_seed, mut input_seed) = (StateVector::zeros(), InputVector::zeros());
         for (&vr, &delta) in knowns.iter().zip(seed) {
             if !delta.is_finite() {
@@ -405,7 +307,7 @@ impl Instance {
                 Variable::Parameter(p) => fail!("{} is a parameter: knowns are inputs or the state outputs", p.name()),
             }
         }
-        let sim = &self.simulation;
+        let sim = self;
         for (&vr, value) in unknowns.iter().zip(result.iter_mut()) {
             let output = match resolve(vr)? {
                 Variable::Output(output) => output,
@@ -416,44 +318,6 @@ impl Instance {
             *value = shape.rate(sim.model.signal(signal, &sim.inputs), variation);
         }
         Ok(())
-    }
-
-    /// Any value reference given to the Integer, Boolean or String functions: the FMU has none.
-    pub fn no_variables_of_type(&self, type_name: &str, references: &[u32]) -> CallResult {
-        match references.first() {
-            None => Ok(()),
-            Some(vr) => fail!("value reference {vr} is not a {type_name} variable: this FMU has only Real variables"),
-        }
-    }
-
-    /// One exact step; the inputs follow their ramp to the new communication point.
-    pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> CallResult {
-        let sim = &mut self.simulation;
-        let t = current_communication_point;
-        if !(step_size.is_finite() && step_size > 0.0) {
-            fail!("communicationStepSize = {step_size} must be finite and > 0");
-        }
-        let tolerance = TIME_TOLERANCE * sim.time.abs().max(1.0);
-        if !t.is_finite() || (t - sim.time).abs() > tolerance {
-            fail!("currentCommunicationPoint = {t} but the FMU is at time {}: steps must follow each other", sim.time);
-        }
-        let end = t + step_size;
-        if let Some(stop) = sim.experiment.stop_time {
-            if end > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
-                fail!("a step to {end} passes the stopTime {stop} given to fmi2SetupExperiment");
-            }
-        }
-        let ramp = sim.input_slopes.iter().any(|&slope| slope != 0.0).then_some(&sim.input_slopes);
-        sim.model.step(step_size, &sim.inputs, ramp).map_err(|e| CallError(e.to_string()))?;
-        if let Some(slopes) = ramp {
-            sim.inputs += slopes * step_size;
-        }
-        sim.time = end;
-        Ok(())
-    }
-
-    pub fn time(&self) -> f64 {
-        self.simulation.time
     }
 }
 
@@ -552,11 +416,7 @@ const fn model_input(input: Input) -> model::Input {
 }
 
 /// Where each FMU parameter lives: in the model's parameters or in the initial state.
-pub(super) fn slot<'a>(
-    parameter: Parameter,
-    parameters: &'a mut Parameters,
-    initial: &'a mut StateVector,
-) -> &'a mut f64 {
+fn slot<'a>(parameter: Parameter, parameters: &'a mut Parameters, initial: &'a mut StateVector) -> &'a mut f64 {
     use model::State;
     match parameter {
         Parameter::m_v => &mut parameters.m_v,
@@ -583,19 +443,21 @@ pub(super) fn slot<'a>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use fmi2_layer::state_codec;
+    use fmi2_layer::Simulation;
 
-    fn instance() -> Instance {
-        Instance::new(Logger::new(None, std::ptr::null_mut(), "test", false)).unwrap()
+    fn instance() -> HalfVehicleFmu {
+        HalfVehicleFmu::instantiate().unwrap()
     }
 
     #[test]
     fn start_values_in_the_xml_are_the_models_defaults() {
-        assert_eq!(Simulation::new().unwrap().model.parameters(), &Parameters::default());
+        assert_eq!(instance().model.parameters(), &Parameters::default());
     }
 
-    fn output_value(fmu: &Instance, output: Output) -> f64 {
+    fn output_value(fmu: &HalfVehicleFmu, output: Output) -> f64 {
         let mut value = [0.0];
-        fmu.get_real(&[output.value_reference()], &mut value).unwrap();
+        fmu.get_real(0.0, &[output.value_reference()], &mut value).unwrap();
         value[0]
     }
 
@@ -605,19 +467,19 @@ mod tests {
     fn declared_direct_dependencies_are_the_feedthrough_of_the_model() {
         let mut fmu = instance();
         let damped = Parameters { c_t: 300.0, ..Parameters::default() };
-        fmu.simulation.model.set_parameters(damped).unwrap();
-        fmu.simulation.model.set_state(StateVector::from_column_slice(&[0.01, -0.02, 0.03, 0.01, 0.1, 0.2, -0.3, 0.4]));
+        fmu.model.set_parameters(damped).unwrap();
+        fmu.model.set_state(StateVector::from_column_slice(&[0.01, -0.02, 0.03, 0.01, 0.1, 0.2, -0.3, 0.4]));
         for output in Output::ALL {
             let base = output_value(&fmu, output);
             let mut found = Vec::new();
             for input in Input::ALL {
                 let i = model_input(input) as usize;
-                let saved = fmu.simulation.inputs[i];
-                fmu.simulation.inputs[i] += 1e-3;
+                let saved = fmu.inputs[i];
+                fmu.inputs[i] += 1e-3;
                 if output_value(&fmu, output) != base {
                     found.push(input);
                 }
-                fmu.simulation.inputs[i] = saved;
+                fmu.inputs[i] = saved;
             }
             assert_eq!(found, output.direct_inputs(), "{}", output.name());
         }
@@ -627,27 +489,62 @@ mod tests {
     fn a_refused_set_changes_nothing() {
         let mut fmu = instance();
         let (k, z0l) = (Parameter::k.value_reference(), Input::z0l.value_reference());
-        let err = fmu.set_real(&[z0l, k], &[0.1, -5.0]).unwrap_err();
+        let err = fmu.set_real(Phase::Instantiated, &[z0l, k], &[0.1, -5.0]).unwrap_err();
         assert!(err.0.contains("parameter k"), "{err:?}");
         let mut values = [0.0; 2];
-        fmu.get_real(&[z0l, k], &mut values).unwrap();
+        fmu.get_real(0.0, &[z0l, k], &mut values).unwrap();
         assert_eq!(values, [0.0, 55_000.0]);
-        assert!(fmu.set_real(&[z0l], &[f64::NAN]).unwrap_err().0.contains("z0l"));
-        assert!(fmu.set_real(&[9999], &[1.0]).unwrap_err().0.contains("9999"));
+        assert!(fmu.set_real(Phase::Instantiated, &[z0l], &[f64::NAN]).unwrap_err().0.contains("z0l"));
+        assert!(fmu.set_real(Phase::Instantiated, &[9999], &[1.0]).unwrap_err().0.contains("9999"));
+    }
+
+    fn stepped() -> Simulation<HalfVehicleFmu> {
+        let mut sim = Simulation::<HalfVehicleFmu>::new().unwrap();
+        sim.phase = Phase::StepComplete;
+        sim.experiment.stop_time = Some(9.0);
+        let fmu = &mut sim.model;
+        fmu.inputs[0] = 0.02;
+        fmu.input_slopes[1] = -0.3;
+        fmu.model.set_parameters(Parameters { c: 4000.0, ..Parameters::default() }).unwrap();
+        fmu.step(0.0, 0.37).unwrap();
+        sim.time = 0.37;
+        sim
     }
 
     #[test]
-    fn communication_points_allow_rounding_but_not_gaps() {
-        let mut fmu = instance();
-        fmu.enter_initialization_mode();
-        fmu.exit_initialization_mode();
-        for i in 0..1000 {
-            // Accumulated 1e-3 drifts away from i * 1e-3 by rounding: accepted.
-            let t = (0..i).map(|_| 1e-3).sum::<f64>();
-            fmu.do_step(t, 1e-3).unwrap();
+    fn a_serialized_state_keeps_every_value_bit_for_bit() {
+        let sim = stepped();
+        let bytes = state_codec::encode(&sim);
+        assert_eq!(bytes.len(), state_codec::serialized_length::<HalfVehicleFmu>());
+        let back = state_codec::decode::<HalfVehicleFmu>(&bytes).unwrap();
+        assert_eq!(state_codec::encode(&back), bytes);
+        assert_eq!(back.model.model.state(), sim.model.model.state());
+        assert_eq!(back.model.model.parameters(), sim.model.model.parameters());
+        assert_eq!((back.model.inputs, back.model.input_slopes), (sim.model.inputs, sim.model.input_slopes));
+        assert_eq!((back.phase, back.experiment, back.time), (sim.phase, sim.experiment, sim.time));
+    }
+
+    #[test]
+    fn damaged_states_are_refused_with_a_reason() {
+        let bytes = state_codec::encode(&stepped());
+        for length in [0, 5, 8, 20, bytes.len() - 1] {
+            assert!(state_codec::decode::<HalfVehicleFmu>(&bytes[..length]).is_err(), "truncated to {length}");
         }
-        assert!(fmu.do_step(1.5, 1e-3).is_err());
-        assert!(fmu.do_step(fmu.time(), 0.0).is_err());
-        assert!(fmu.do_step(fmu.time(), f64::NAN).is_err());
+        let damaged = |at: usize, flip: u8| {
+            let mut copy = bytes.clone();
+            copy[at] ^= flip;
+            state_codec::decode::<HalfVehicleFmu>(&copy).unwrap_err()
+        };
+        assert!(damaged(bytes.len() - 20, 0x40).contains("checksum"));
+        assert!(damaged(8, 3).contains("version 2"));
+        assert!(damaged(13, 1).contains("GUID"));
+        assert!(state_codec::decode::<HalfVehicleFmu>(b"definitely not a state").unwrap_err().contains("magic"));
+        // A parameter the model refuses (k < 0), behind a good checksum.
+        let mut negative_k = bytes.clone();
+        let k_at = bytes.len() - 8 - 8 * (STATES + Parameter::COUNT - Parameter::k as usize);
+        negative_k[k_at..k_at + 8].copy_from_slice(&(-1.0f64).to_le_bytes());
+        state_codec::reseal(&mut negative_k);
+        let refused = state_codec::decode::<HalfVehicleFmu>(&negative_k).unwrap_err();
+        assert!(refused.contains("stored") && refused.contains('k'), "{refused}");
     }
 }

@@ -1,0 +1,329 @@
+//! One FMU instance: the state machine's phase, the experiment, the time and the model behind
+//! them. Safe Rust: the exports hand it checked slices and strings, and it answers with `Result`.
+
+use crate::logger::{Category, Logger, Status};
+use crate::state_machine::{Call, Phase};
+use crate::{fail, CallError, CallResult, Model};
+
+/// Relative tolerance on a master's `currentCommunicationPoint`: rounding in a master's time
+/// arithmetic must not fail a run, a step from the wrong time must.
+const TIME_TOLERANCE: f64 = 1e-9;
+
+/// An experiment's time frame, from `fmi2SetupExperiment`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Experiment {
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+}
+
+/// Everything that determines the instance's future: what `fmi2GetFMUstate` captures and
+/// `fmi2SerializeFMUstate` writes. The logger and the current call's status are not part of it.
+#[derive(Clone, Debug)]
+pub struct Simulation<M> {
+    pub phase: Phase,
+    pub experiment: Experiment,
+    pub time: f64,
+    pub model: M,
+}
+
+impl<M: Model> Simulation<M> {
+    /// Just instantiated, with the start values of modelDescription.xml.
+    pub fn new() -> CallResult<Self> {
+        Ok(Self {
+            phase: Phase::Instantiated,
+            experiment: Experiment { start_time: 0.0, stop_time: None },
+            time: 0.0,
+            model: M::instantiate()?,
+        })
+    }
+}
+
+/// An `fmi2FMUstate` as the master holds it: the address of one of the instance's saved states.
+pub type StateHandle = *mut std::ffi::c_void;
+
+pub struct Instance<M: Model> {
+    logger: Logger,
+    /// The worst status reported during the current call.
+    status: Status,
+    simulation: Simulation<M>,
+    /// The FMU states handed out, owned here: `fmi2FreeInstance` frees what the master left, and a
+    /// handle is only ever compared with these addresses, never followed, so a foreign or freed
+    /// one is refused safely. (Boxed, so an address stays put while the list grows.)
+    saved_states: Vec<Box<Simulation<M>>>,
+}
+
+impl<M: Model> Instance<M> {
+    pub fn new(logger: Logger) -> CallResult<Self> {
+        Ok(Self { logger, status: Status::Ok, simulation: Simulation::new()?, saved_states: Vec::new() })
+    }
+
+    pub fn logger(&self) -> &Logger {
+        &self.logger
+    }
+
+    pub fn phase(&self) -> Phase {
+        self.simulation.phase
+    }
+
+    /// Starts a call: checks that it is legal now and resets the call's status.
+    #[inline]
+    pub fn begin(&mut self, call: Call) -> CallResult {
+        self.status = Status::Ok;
+        if !call.is_allowed_in(self.phase()) {
+            fail!("illegal call sequence: not allowed in state {}", self.phase().name());
+        }
+        Ok(())
+    }
+
+    /// Ends a call: the worst status it reported, or `fmi2Error` (and the error state) if it failed.
+    #[inline]
+    pub fn finish(&mut self, call: Call, result: CallResult) -> Status {
+        match result {
+            Ok(()) => self.status,
+            Err(error) => self.fail(call, error),
+        }
+    }
+
+    #[cold]
+    fn fail(&mut self, call: Call, CallError(message): CallError) -> Status {
+        self.logger.log(Status::Error, Category::StatusError, &format!("{}: {message}", call.name()));
+        self.simulation.phase = Phase::Error;
+        Status::Error
+    }
+
+    /// Reports a warning or discard: the call goes on, and returns at least this status.
+    pub fn report(&mut self, status: Status, message: &str) {
+        self.status = self.status.max(status);
+        self.logger.log(status, Category::StatusWarning, message);
+    }
+
+    /// Logs a call with its arguments when `logCalls` is on; the text is built only then.
+    #[inline]
+    pub fn trace(&self, text: impl FnOnce() -> String) {
+        if self.logger.is_enabled(Category::Calls) {
+            self.logger.log(Status::Ok, Category::Calls, &text());
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) {
+        let unknown = self.logger.set_debug_logging(on, categories);
+        if !unknown.is_empty() {
+            self.report(Status::Warning, &format!("fmi2SetDebugLogging: unknown log categories {unknown:?} ignored"));
+        }
+    }
+
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> CallResult {
+        if !start_time.is_finite() {
+            fail!("startTime = {start_time} is not finite");
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop >= start_time) {
+                fail!("stopTime = {stop} must be finite and >= startTime = {start_time}");
+            }
+        }
+        self.simulation.experiment = Experiment { start_time, stop_time };
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) {
+        self.simulation.time = self.simulation.experiment.start_time;
+        self.simulation.phase = Phase::InitializationMode;
+    }
+
+    pub fn exit_initialization_mode(&mut self) {
+        self.simulation.phase = Phase::StepComplete;
+    }
+
+    pub fn terminate(&mut self) {
+        self.simulation.phase = Phase::Terminated;
+    }
+
+    /// Back to the just-instantiated state with the start values; debug-logging settings stay.
+    pub fn reset(&mut self) -> CallResult {
+        self.simulation = Simulation::new()?;
+        Ok(())
+    }
+
+    pub fn simulation(&self) -> &Simulation<M> {
+        &self.simulation
+    }
+
+    fn saved_state_index(&self, handle: StateHandle) -> CallResult<usize> {
+        let found = self.saved_states.iter().position(|saved| std::ptr::eq(&**saved, handle.cast::<Simulation<M>>()));
+        found.ok_or_else(|| CallError(format!("FMUstate {handle:?} is not a state of this instance (or was freed)")))
+    }
+
+    /// The saved state behind a handle.
+    pub fn saved_state(&self, handle: StateHandle) -> CallResult<&Simulation<M>> {
+        Ok(&self.saved_states[self.saved_state_index(handle)?])
+    }
+
+    /// Keeps `simulation` in the saved state behind `handle`, or in a new one if `handle` is null;
+    /// returns the state's handle.
+    pub fn keep_state(&mut self, handle: StateHandle, simulation: Simulation<M>) -> CallResult<StateHandle> {
+        if handle.is_null() {
+            self.saved_states.push(Box::new(simulation));
+            let kept = self.saved_states.last().map(|saved| &**saved as *const Simulation<M>);
+            return Ok(kept.unwrap_or(std::ptr::null()).cast_mut().cast());
+        }
+        let index = self.saved_state_index(handle)?;
+        *self.saved_states[index] = simulation;
+        Ok(handle)
+    }
+
+    /// `fmi2SetFMUstate`: everything that determines the future, as it was captured.
+    pub fn restore_state(&mut self, handle: StateHandle) -> CallResult {
+        let index = self.saved_state_index(handle)?;
+        self.simulation.clone_from(&self.saved_states[index]);
+        Ok(())
+    }
+
+    pub fn free_state(&mut self, handle: StateHandle) -> CallResult {
+        let index = self.saved_state_index(handle)?;
+        self.saved_states.swap_remove(index);
+        Ok(())
+    }
+
+    #[inline]
+    pub fn get_real(&self, references: &[u32], values: &mut [f64]) -> CallResult {
+        self.simulation.model.get_real(self.simulation.time, references, values)
+    }
+
+    #[inline]
+    pub fn set_real(&mut self, references: &[u32], values: &[f64]) -> CallResult {
+        self.simulation.model.set_real(self.simulation.phase, references, values)
+    }
+
+    pub fn get_integer(&self, references: &[u32], values: &mut [i32]) -> CallResult {
+        self.simulation.model.get_integer(references, values)
+    }
+
+    pub fn set_integer(&mut self, references: &[u32], values: &[i32]) -> CallResult {
+        self.simulation.model.set_integer(self.simulation.phase, references, values)
+    }
+
+    pub fn set_input_derivatives(&mut self, references: &[u32], orders: &[i32], values: &[f64]) -> CallResult {
+        self.simulation.model.set_input_derivatives(references, orders, values)
+    }
+
+    pub fn get_output_derivatives(&self, references: &[u32], orders: &[i32], values: &mut [f64]) -> CallResult {
+        self.simulation.model.get_output_derivatives(self.simulation.time, references, orders, values)
+    }
+
+    pub fn get_directional_derivative(
+        &self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        result: &mut [f64],
+    ) -> CallResult {
+        self.simulation.model.get_directional_derivative(self.simulation.time, unknowns, knowns, seed, result)
+    }
+
+    /// One step of the model, from the instance's time only, ending within the stop time.
+    #[inline]
+    pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> CallResult {
+        let sim = &mut self.simulation;
+        let t = current_communication_point;
+        if !(step_size.is_finite() && step_size > 0.0) {
+            fail!("communicationStepSize = {step_size} must be finite and > 0");
+        }
+        let tolerance = TIME_TOLERANCE * sim.time.abs().max(1.0);
+        if !t.is_finite() || (t - sim.time).abs() > tolerance {
+            fail!("currentCommunicationPoint = {t} but the FMU is at time {}: steps must follow each other", sim.time);
+        }
+        let end = t + step_size;
+        if let Some(stop) = sim.experiment.stop_time {
+            if end > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
+                fail!("a step to {end} passes the stopTime {stop} given to fmi2SetupExperiment");
+            }
+        }
+        sim.model.step(sim.time, step_size)?;
+        sim.time = end;
+        Ok(())
+    }
+
+    pub fn time(&self) -> f64 {
+        self.simulation.time
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The least model: no variables, and a count of its steps.
+    #[derive(Clone, Debug)]
+    struct Steps(u32);
+
+    impl Model for Steps {
+        const MODEL_IDENTIFIER: &'static str = "Steps";
+        const GUID: &'static str = "{steps}";
+        const STATE_MAGIC: [u8; 8] = *b"STEPSTEP";
+        const STATE_LENGTH: usize = 4;
+
+        fn instantiate() -> CallResult<Self> {
+            Ok(Self(0))
+        }
+
+        fn get_real(&self, _: f64, references: &[u32], _: &mut [f64]) -> CallResult {
+            crate::no_variables_of_type("Real", references)
+        }
+
+        fn set_real(&mut self, _: Phase, references: &[u32], _: &[f64]) -> CallResult {
+            crate::no_variables_of_type("Real", references)
+        }
+
+        fn step(&mut self, _: f64, _: f64) -> CallResult {
+            self.0 += 1;
+            Ok(())
+        }
+
+        fn encode(&self, bytes: &mut Vec<u8>) {
+            bytes.extend_from_slice(&self.0.to_le_bytes());
+        }
+
+        fn decode(bytes: &[u8]) -> Result<Self, String> {
+            Ok(Self(crate::state_codec::Reader::new(bytes).u32()?))
+        }
+    }
+
+    fn stepping() -> Instance<Steps> {
+        let mut instance = Instance::<Steps>::new(Logger::new(None, std::ptr::null_mut(), "test", false)).unwrap();
+        instance.setup_experiment(0.0, Some(2.0)).unwrap();
+        instance.enter_initialization_mode();
+        instance.exit_initialization_mode();
+        instance
+    }
+
+    #[test]
+    fn communication_points_allow_rounding_but_not_gaps() {
+        let mut instance = stepping();
+        for i in 0..1000 {
+            // Accumulated 1e-3 drifts away from i * 1e-3 by rounding: accepted.
+            let t = (0..i).map(|_| 1e-3).sum::<f64>();
+            instance.do_step(t, 1e-3).unwrap();
+        }
+        assert_eq!(instance.simulation().model.0, 1000);
+        assert!(instance.do_step(1.5, 1e-3).is_err());
+        assert!(instance.do_step(instance.time(), 0.0).is_err());
+        assert!(instance.do_step(instance.time(), f64::NAN).is_err());
+        assert!(instance.do_step(instance.time(), 1.5).unwrap_err().0.contains("stopTime"));
+        assert_eq!(instance.simulation().model.0, 1000, "a refused step does not reach the model");
+    }
+
+    #[test]
+    fn a_state_round_trips_through_its_bytes_and_damage_is_refused() {
+        let mut instance = stepping();
+        instance.do_step(0.0, 0.25).unwrap();
+        let bytes = crate::state_codec::encode(instance.simulation());
+        let back = crate::state_codec::decode::<Steps>(&bytes).unwrap();
+        assert_eq!((back.model.0, back.time, back.phase), (1, 0.25, Phase::StepComplete));
+        assert_eq!(back.experiment, Experiment { start_time: 0.0, stop_time: Some(2.0) });
+        let mut damaged = bytes.clone();
+        damaged[bytes.len() - 9] ^= 1;
+        assert!(crate::state_codec::decode::<Steps>(&damaged).unwrap_err().contains("checksum"));
+        crate::state_codec::reseal(&mut damaged);
+        assert_eq!(crate::state_codec::decode::<Steps>(&damaged).unwrap().model.0, 1 + (1 << 24));
+    }
+}

@@ -1,0 +1,172 @@
+//! The serialized FMU state: an explicit, versioned byte format, never a memory image, so that a
+//! state saved in one process (or on another machine) restores in another.
+//!
+//! ```text
+//! magic (the model's 8 bytes) | format version u16 | GUID length u16, GUID bytes | payload length u32
+//! | payload | FNV-1a 64 checksum of everything before it
+//! payload: phase u8, stop-time-defined u8, then f64s: start time, stop time, time; then the model's
+//!          own bytes (Model::encode)
+//! ```
+//! All numbers are little-endian. The model's part follows its variables, so it is tied to the
+//! GUID, which is checked on reading.
+
+use crate::instance::{Experiment, Simulation};
+use crate::state_machine::Phase;
+use crate::Model;
+
+const FORMAT_VERSION: u16 = 1;
+const PHASES: [Phase; 5] =
+    [Phase::Instantiated, Phase::InitializationMode, Phase::StepComplete, Phase::Terminated, Phase::Error];
+/// Phase, stop-time flag, start time, stop time, time.
+const LAYER_LENGTH: usize = 2 + 8 * 3;
+const CHECKSUM_LENGTH: usize = 8;
+
+const fn header_length<M: Model>() -> usize {
+    M::STATE_MAGIC.len() + 2 + 2 + M::GUID.len() + 4
+}
+
+const fn payload_length<M: Model>() -> usize {
+    LAYER_LENGTH + M::STATE_LENGTH
+}
+
+/// The length of every serialized state of the FMU.
+pub const fn serialized_length<M: Model>() -> usize {
+    header_length::<M>() + payload_length::<M>() + CHECKSUM_LENGTH
+}
+
+pub fn encode<M: Model>(simulation: &Simulation<M>) -> Vec<u8> {
+    let mut bytes = Vec::with_capacity(serialized_length::<M>());
+    bytes.extend_from_slice(&M::STATE_MAGIC);
+    bytes.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    bytes.extend_from_slice(&(M::GUID.len() as u16).to_le_bytes());
+    bytes.extend_from_slice(M::GUID.as_bytes());
+    bytes.extend_from_slice(&(payload_length::<M>() as u32).to_le_bytes());
+    let phase = PHASES.iter().position(|p| *p == simulation.phase).unwrap_or(0);
+    bytes.push(phase as u8);
+    bytes.push(u8::from(simulation.experiment.stop_time.is_some()));
+    let experiment = &simulation.experiment;
+    for value in [experiment.start_time, experiment.stop_time.unwrap_or(0.0), simulation.time] {
+        bytes.extend_from_slice(&value.to_le_bytes());
+    }
+    simulation.model.encode(&mut bytes);
+    let checksum = fnv1a(&bytes);
+    bytes.extend_from_slice(&checksum.to_le_bytes());
+    debug_assert_eq!(bytes.len(), serialized_length::<M>());
+    bytes
+}
+
+/// Reads a state written by [`encode`]; anything else is refused with the reason.
+pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
+    let magic = &M::STATE_MAGIC;
+    if bytes.len() < magic.len() || &bytes[..magic.len()] != magic {
+        return Err(format!("not a serialized {} state (wrong magic bytes)", M::MODEL_IDENTIFIER));
+    }
+    let mut reader = Reader { bytes, at: magic.len() };
+    let version = reader.u16()?;
+    if version != FORMAT_VERSION {
+        return Err(format!("format version {version}; this FMU reads version {FORMAT_VERSION}"));
+    }
+    let guid_length = usize::from(reader.u16()?);
+    let guid = reader.take(guid_length)?;
+    if guid != M::GUID.as_bytes() {
+        let found = String::from_utf8_lossy(guid);
+        return Err(format!("written by an FMU with GUID {found:?}, not this one's {}", M::GUID));
+    }
+    let length = serialized_length::<M>();
+    if reader.u32()? as usize != payload_length::<M>() || bytes.len() != length {
+        return Err(format!("{} bytes where a state of this FMU has {length}", bytes.len()));
+    }
+    let (content, checksum) = bytes.split_at(length - CHECKSUM_LENGTH);
+    if fnv1a(content).to_le_bytes() != checksum {
+        return Err("checksum mismatch: the bytes were changed or truncated".into());
+    }
+    let phase = *PHASES.get(usize::from(reader.u8()?)).ok_or("unknown instance state code")?;
+    let stop_defined = match reader.u8()? {
+        0 => false,
+        1 => true,
+        other => return Err(format!("bad stop-time flag {other}")),
+    };
+    let mut times = [0.0; 3];
+    for value in &mut times {
+        *value = reader.f64()?;
+        if !value.is_finite() {
+            return Err("a stored time is not finite".into());
+        }
+    }
+    let model = M::decode(reader.take(M::STATE_LENGTH)?)?;
+    Ok(Simulation {
+        phase,
+        experiment: Experiment { start_time: times[0], stop_time: stop_defined.then_some(times[1]) },
+        time: times[2],
+        model,
+    })
+}
+
+/// Reads a model's part of a state: the inverse of appending little-endian numbers.
+pub struct Reader<'a> {
+    bytes: &'a [u8],
+    at: usize,
+}
+
+impl<'a> Reader<'a> {
+    pub fn new(bytes: &'a [u8]) -> Self {
+        Self { bytes, at: 0 }
+    }
+
+    /// A finite f64, or why not, naming `what`.
+    pub fn finite(&mut self, what: &str) -> Result<f64, String> {
+        let value = self.f64()?;
+        if value.is_finite() {
+            Ok(value)
+        } else {
+            Err(format!("the stored {what} is not finite"))
+        }
+    }
+}
+
+impl<'a> Reader<'a> {
+    pub fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
+        let end = self.at.checked_add(n).filter(|end| *end <= self.bytes.len());
+        let end =
+            end.ok_or_else(|| format!("truncated: {} bytes end before byte {}", self.bytes.len(), self.at + n))?;
+        let taken = &self.bytes[self.at..end];
+        self.at = end;
+        Ok(taken)
+    }
+
+    fn array<const N: usize>(&mut self) -> Result<[u8; N], String> {
+        let mut array = [0; N];
+        array.copy_from_slice(self.take(N)?);
+        Ok(array)
+    }
+
+    pub fn u8(&mut self) -> Result<u8, String> {
+        Ok(self.array::<1>()?[0])
+    }
+
+    pub fn u16(&mut self) -> Result<u16, String> {
+        self.array().map(u16::from_le_bytes)
+    }
+
+    pub fn u32(&mut self) -> Result<u32, String> {
+        self.array().map(u32::from_le_bytes)
+    }
+
+    pub fn f64(&mut self) -> Result<f64, String> {
+        self.array().map(f64::from_le_bytes)
+    }
+}
+
+/// Rewrites the trailing checksum of `bytes` as [`encode`] would, whatever they hold: for tests and
+/// fuzzers that damage a state on purpose and want the damage to reach the checks behind it.
+pub fn reseal(bytes: &mut [u8]) {
+    if let Some(end) = bytes.len().checked_sub(CHECKSUM_LENGTH) {
+        let checksum = fnv1a(&bytes[..end]);
+        bytes[end..].copy_from_slice(&checksum.to_le_bytes());
+    }
+}
+
+/// FNV-1a, 64 bit: enough to catch corruption and truncation; this is no defence against forgery.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |hash, &b| (hash ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
+}

@@ -1,0 +1,512 @@
+//! Reads an FMU's `modelDescription/modelDescription.xml`, checks it, and generates the Rust side of
+//! it: the library every FMU of the workspace calls from its `build.rs` as [`generate`].
+//!
+//! Generated into `OUT_DIR`:
+//! - `variables.rs`: one enum per causality (`Input`, `Output`, `Parameter`) whose variants are the
+//!   FMU's variable names, their value references, start values and direct dependencies. The FMI
+//!   layer matches on these enums without wildcards, so a variable that the code does not serve, or
+//!   code that serves a variable the XML lacks, fails compilation.
+//! - `modelDescription.xml`: the packaged copy, with `@GUID@` replaced by a hash of the source, so the
+//!   GUID is reproducible and changes exactly when the interface does.
+//!
+//! Variables are Real inputs and outputs, and Real or Integer parameters (an Integer needs `min` and
+//! `max`, which the generated `integer_range` carries to the FMU's checks).
+//!
+//! Any inconsistency in the XML (duplicate names or value references, undeclared units, an incomplete
+//! or untrue ModelStructure, attributes FMI 2.0 forbids) fails the build with a message.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use quick_xml::events::{BytesStart, Event};
+use quick_xml::{Reader, XmlVersion};
+use sha2::{Digest, Sha256};
+
+const SOURCE: &str = "modelDescription/modelDescription.xml";
+const GUID_PLACEHOLDER: &str = "@GUID@";
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Causality {
+    Input,
+    Output,
+    Parameter,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    Real,
+    Integer,
+}
+
+#[derive(Debug)]
+struct Variable {
+    name: String,
+    value_reference: u32,
+    causality: Causality,
+    variability: String,
+    initial: Option<String>,
+    kind: Kind,
+    start: Option<f64>,
+    min: Option<f64>,
+    max: Option<f64>,
+    /// Integers are dimensionless counts and codes: they carry no unit.
+    unit: Option<String>,
+    description: String,
+}
+
+#[derive(Debug, Default)]
+struct ModelDescription {
+    root: BTreeMap<String, String>,
+    co_simulation: BTreeMap<String, String>,
+    default_experiment: BTreeMap<String, String>,
+    units: BTreeSet<String>,
+    log_categories: Vec<String>,
+    variables: Vec<Variable>,
+    /// (index, dependencies) of each `Unknown` in `Outputs`.
+    outputs: Vec<(usize, Option<Vec<usize>>)>,
+    initial_unknowns: Vec<usize>,
+}
+
+/// What a build script calls: checks the package's `modelDescription/modelDescription.xml`, whose
+/// CoSimulation `modelIdentifier` must be `model_identifier`, and writes `variables.rs` and the
+/// packaged `modelDescription.xml` into `OUT_DIR`. Any inconsistency fails the build with a message.
+pub fn generate(model_identifier: &str) {
+    println!("cargo:rerun-if-changed={SOURCE}");
+    println!("cargo:rerun-if-changed=build.rs");
+    let source = std::fs::read_to_string(SOURCE).unwrap_or_else(|e| fail(&format!("cannot read {SOURCE}: {e}")));
+    let description = parse(&source).unwrap_or_else(|e| fail(&e));
+    if let Err(errors) = check(&description, model_identifier) {
+        fail(&errors.join("\n  "));
+    }
+    let guid = guid_of(&source);
+    let out_dir = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
+    write(&out_dir.join("modelDescription.xml"), &source.replace(GUID_PLACEHOLDER, &guid));
+    write(&out_dir.join("variables.rs"), &rust_source(&description, &guid, model_identifier));
+}
+
+fn fail(message: &str) -> ! {
+    panic!("\n{SOURCE} is inconsistent:\n  {message}\n");
+}
+
+fn write(path: &Path, contents: &str) {
+    std::fs::write(path, contents).unwrap_or_else(|e| fail(&format!("cannot write {}: {e}", path.display())));
+}
+
+/// A GUID in the usual 8-4-4-4-12 form made from the SHA-256 of the XML source.
+fn guid_of(source: &str) -> String {
+    let hash = Sha256::digest(source.as_bytes());
+    let hex: String = hash.iter().take(16).map(|b| format!("{b:02x}")).collect();
+    format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+}
+
+fn attributes(element: &BytesStart) -> Result<BTreeMap<String, String>, String> {
+    let mut map = BTreeMap::new();
+    for attribute in element.attributes() {
+        let attribute = attribute.map_err(|e| format!("bad attribute: {e}"))?;
+        let key = attribute.key.into_inner().to_owned();
+        let value = attribute
+            .normalized_value(XmlVersion::Implicit1_0)
+            .map_err(|e| format!("bad value of {key}: {e}"))?
+            .into_owned();
+        if map.insert(key.clone(), value).is_some() {
+            return Err(format!("attribute {key} given twice"));
+        }
+    }
+    Ok(map)
+}
+
+fn parse(source: &str) -> Result<ModelDescription, String> {
+    let mut reader = Reader::from_str(source);
+    let mut md = ModelDescription::default();
+    let mut path: Vec<String> = Vec::new();
+    let mut pending: Option<BTreeMap<String, String>> = None;
+    loop {
+        let event = reader.read_event().map_err(|e| format!("XML error at byte {}: {e}", reader.buffer_position()))?;
+        let (element, is_empty) = match &event {
+            Event::Start(e) => (e, false),
+            Event::Empty(e) => (e, true),
+            Event::End(_) => {
+                if path.pop().as_deref() == Some("ScalarVariable") {
+                    if let Some(attrs) = pending.take() {
+                        return Err(format!("ScalarVariable {:?} has no <Real> or <Integer>", attrs.get("name")));
+                    }
+                }
+                continue;
+            }
+            Event::Eof => break,
+            _ => continue,
+        };
+        let name = element.name().into_inner().to_owned();
+        let attrs = attributes(element)?;
+        let parent = path.last().map(String::as_str);
+        match (parent, name.as_str()) {
+            (None, "fmiModelDescription") => md.root = attrs,
+            (Some("fmiModelDescription"), "CoSimulation") => md.co_simulation = attrs,
+            (Some("fmiModelDescription"), "DefaultExperiment") => md.default_experiment = attrs,
+            (Some("UnitDefinitions"), "Unit") => {
+                let unit = attrs.get("name").ok_or("a Unit has no name")?.clone();
+                if !md.units.insert(unit.clone()) {
+                    return Err(format!("unit {unit} defined twice"));
+                }
+            }
+            (Some("LogCategories"), "Category") => {
+                md.log_categories.push(attrs.get("name").ok_or("a log Category has no name")?.clone())
+            }
+            (Some("ModelVariables"), "ScalarVariable") => pending = Some(attrs),
+            (Some("ScalarVariable"), kind @ ("Real" | "Integer")) => {
+                let sv = pending.take().ok_or_else(|| format!("<{kind}> outside a ScalarVariable"))?;
+                let kind = if kind == "Real" { Kind::Real } else { Kind::Integer };
+                md.variables.push(variable(sv, kind, attrs)?);
+            }
+            (Some("ScalarVariable"), other) => {
+                return Err(format!("only Real and Integer variables are supported, found <{other}>"))
+            }
+            (Some("Outputs"), "Unknown") => md.outputs.push((index(&attrs)?, dependencies(&attrs)?)),
+            (Some("InitialUnknowns"), "Unknown") => md.initial_unknowns.push(index(&attrs)?),
+            (Some("Derivatives"), "Unknown") => return Err("a Co-Simulation-only FMU has no Derivatives".into()),
+            _ => {}
+        }
+        if !is_empty {
+            path.push(name);
+        }
+    }
+    Ok(md)
+}
+
+fn variable(sv: BTreeMap<String, String>, kind: Kind, typed: BTreeMap<String, String>) -> Result<Variable, String> {
+    let name = sv.get("name").ok_or("a ScalarVariable has no name")?.clone();
+    let get = |key: &str| sv.get(key).cloned().ok_or_else(|| format!("{name}: no {key}"));
+    let value_reference = get("valueReference")?
+        .parse()
+        .map_err(|e| format!("{name}: valueReference is not an unsigned integer: {e}"))?;
+    let causality = match get("causality")?.as_str() {
+        "input" => Causality::Input,
+        "output" => Causality::Output,
+        "parameter" => Causality::Parameter,
+        other => return Err(format!("{name}: causality {other} is not served by this FMU")),
+    };
+    let number = |key: &str| match typed.get(key) {
+        Some(s) => s.parse::<f64>().map(Some).map_err(|e| format!("{name}: {key} {s:?} is not a number: {e}")),
+        None => Ok(None),
+    };
+    Ok(Variable {
+        value_reference,
+        causality,
+        variability: get("variability")?,
+        initial: sv.get("initial").cloned(),
+        kind,
+        start: number("start")?,
+        min: number("min")?,
+        max: number("max")?,
+        unit: typed.get("unit").cloned(),
+        description: get("description")?,
+        name,
+    })
+}
+
+fn index(attrs: &BTreeMap<String, String>) -> Result<usize, String> {
+    let text = attrs.get("index").ok_or("an Unknown has no index")?;
+    text.parse().map_err(|e| format!("Unknown index {text:?}: {e}"))
+}
+
+fn dependencies(attrs: &BTreeMap<String, String>) -> Result<Option<Vec<usize>>, String> {
+    attrs
+        .get("dependencies")
+        .map(|list| list.split_whitespace().map(|i| i.parse().map_err(|e| format!("dependency {i:?}: {e}"))).collect())
+        .transpose()
+}
+
+/// Every rule the FMI 2.0 standard and this FMU's code rely on; all violations are reported at once.
+fn check(md: &ModelDescription, model_identifier: &str) -> Result<(), Vec<String>> {
+    let mut errors = Vec::new();
+    let mut expect = |ok: bool, message: String| {
+        if !ok {
+            errors.push(message);
+        }
+    };
+    expect(md.root.get("fmiVersion").map(String::as_str) == Some("2.0"), "fmiVersion must be 2.0".into());
+    expect(
+        md.root.get("guid").map(String::as_str) == Some(GUID_PLACEHOLDER),
+        format!("guid must be {GUID_PLACEHOLDER}: build.rs derives it from the content"),
+    );
+    expect(
+        md.co_simulation.get("modelIdentifier").map(String::as_str) == Some(model_identifier),
+        format!("CoSimulation modelIdentifier must be {model_identifier}"),
+    );
+    for key in ["startTime", "stopTime", "stepSize"] {
+        expect(md.default_experiment.contains_key(key), format!("DefaultExperiment needs {key}"));
+    }
+    expect(!md.log_categories.is_empty(), "LogCategories must declare the logger's categories".into());
+
+    let mut names = BTreeSet::new();
+    let mut value_references = BTreeSet::new();
+    for v in &md.variables {
+        let n = &v.name;
+        expect(is_identifier(n), format!("{n}: a name must be a Rust identifier (it becomes an enum variant)"));
+        expect(names.insert(n.clone()), format!("{n}: name used twice"));
+        expect(
+            value_references.insert(v.value_reference),
+            format!("{n}: valueReference {} used twice", v.value_reference),
+        );
+        match (v.kind, &v.unit) {
+            (Kind::Real, Some(unit)) => {
+                expect(md.units.contains(unit), format!("{n}: unit {unit} is not in UnitDefinitions"))
+            }
+            (Kind::Real, None) => expect(false, format!("{n}: a Real needs a unit")),
+            (Kind::Integer, unit) => expect(unit.is_none(), format!("{n}: an Integer has no unit in FMI 2.0")),
+        }
+        if v.kind == Kind::Integer {
+            check_integer(v).into_iter().for_each(|error| expect(false, error));
+        }
+        expect(!v.description.trim().is_empty(), format!("{n}: empty description"));
+        match v.causality {
+            Causality::Input => {
+                expect(v.variability == "continuous", format!("{n}: inputs are continuous"));
+                expect(v.start.is_some(), format!("{n}: an input needs a start value"));
+                expect(v.initial.is_none(), format!("{n}: an input has no initial attribute"));
+            }
+            Causality::Output => {
+                expect(v.variability == "continuous", format!("{n}: outputs are continuous"));
+                expect(v.start.is_none(), format!("{n}: a calculated output has no start value"));
+                expect(v.initial.as_deref().is_none_or(|i| i == "calculated"), format!("{n}: outputs are calculated"));
+            }
+            Causality::Parameter => {
+                expect(
+                    matches!(v.variability.as_str(), "fixed" | "tunable"),
+                    format!("{n}: a parameter is fixed or tunable"),
+                );
+                expect(v.initial.as_deref() == Some("exact"), format!("{n}: parameters are initial=\"exact\""));
+                expect(v.start.is_some_and(f64::is_finite), format!("{n}: a parameter needs a finite start value"));
+            }
+        }
+    }
+
+    // ModelStructure: Outputs lists every output once, in order; InitialUnknowns is exactly the set
+    // FMI 2.0 requires here (the calculated outputs: there are no calculated parameters).
+    let outputs: Vec<usize> = indices_where(md, |v| v.causality == Causality::Output);
+    let inputs: BTreeSet<usize> = indices_where(md, |v| v.causality == Causality::Input).into_iter().collect();
+    let listed: Vec<usize> = md.outputs.iter().map(|(i, _)| *i).collect();
+    expect(
+        listed == outputs,
+        format!("ModelStructure/Outputs must list exactly the outputs {outputs:?} in order, found {listed:?}"),
+    );
+    for (i, deps) in &md.outputs {
+        match deps {
+            None => {
+                errors.push(format!("Outputs/Unknown {i}: give dependencies explicitly (masters need them for loops)"))
+            }
+            Some(deps) => {
+                let sorted = deps.windows(2).all(|w| w[0] < w[1]);
+                let all_inputs = deps.iter().all(|d| inputs.contains(d));
+                if !sorted || !all_inputs {
+                    errors.push(format!(
+                        "Outputs/Unknown {i}: dependencies {deps:?} must be ascending input indices {inputs:?}"
+                    ));
+                }
+            }
+        }
+    }
+    if md.initial_unknowns != outputs {
+        errors.push(format!(
+            "InitialUnknowns must be exactly the calculated outputs {outputs:?} in order, found {:?}",
+            md.initial_unknowns
+        ));
+    }
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(errors)
+    }
+}
+
+/// An Integer is a parameter with an integral start inside its `min`..`max`, all within `i32`.
+fn check_integer(v: &Variable) -> Vec<String> {
+    let n = &v.name;
+    let mut errors = Vec::new();
+    if v.causality != Causality::Parameter {
+        errors.push(format!("{n}: only parameters may be Integer; inputs and outputs are Real"));
+    }
+    let integral =
+        |x: Option<f64>| x.is_some_and(|x| x.fract() == 0.0 && x >= f64::from(i32::MIN) && x <= f64::from(i32::MAX));
+    match (v.min, v.max, v.start) {
+        (Some(min), Some(max), Some(start)) if [v.min, v.max, v.start].into_iter().all(integral) => {
+            if !(min <= start && start <= max) {
+                errors.push(format!("{n}: start {start} must lie in [min, max] = [{min}, {max}]"));
+            }
+        }
+        _ => errors.push(format!("{n}: an Integer needs integral min, max and start values within 32 bits")),
+    }
+    errors
+}
+
+fn is_identifier(name: &str) -> bool {
+    let mut chars = name.chars();
+    chars.next().is_some_and(|c| c.is_ascii_alphabetic()) && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+/// 1-based ScalarVariable indices, as ModelStructure counts them.
+fn indices_where(md: &ModelDescription, keep: impl Fn(&Variable) -> bool) -> Vec<usize> {
+    md.variables.iter().enumerate().filter(|(_, v)| keep(v)).map(|(i, _)| i + 1).collect()
+}
+
+fn rust_source(md: &ModelDescription, guid: &str, model_identifier: &str) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "// Generated by build.rs from {SOURCE}: do not edit.");
+    let _ = writeln!(out, "/// The GUID of the packaged modelDescription.xml; fmi2Instantiate checks it.");
+    let _ = writeln!(out, "pub const GUID: &str = {guid:?};");
+    let _ = writeln!(out, "/// The modelIdentifier, the name of the shared library and of its functions' prefix.");
+    let _ = writeln!(out, "pub const MODEL_IDENTIFIER: &str = {model_identifier:?};");
+    let max_vr = md.variables.iter().map(|v| v.value_reference).max().unwrap_or(0);
+    let _ = writeln!(out, "/// The largest value reference, for tables indexed by value reference.");
+    let _ = writeln!(out, "pub const MAX_VALUE_REFERENCE: u32 = {max_vr};");
+    let _ = writeln!(out, "/// The log categories declared in LogCategories, in order.");
+    let _ = writeln!(out, "pub const LOG_CATEGORIES: &[&str] = &{:?};", md.log_categories);
+
+    let input_of_index: BTreeMap<usize, &str> = md
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Input)
+        .map(|(i, v)| (i + 1, v.name.as_str()))
+        .collect();
+    let dependencies_of: BTreeMap<usize, &Vec<usize>> =
+        md.outputs.iter().filter_map(|(i, d)| d.as_ref().map(|d| (*i, d))).collect();
+
+    for (causality, enum_name) in
+        [(Causality::Input, "Input"), (Causality::Output, "Output"), (Causality::Parameter, "Parameter")]
+    {
+        let members: Vec<(usize, &Variable)> = md
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == causality)
+            .map(|(i, v)| (i + 1, v))
+            .collect();
+        let _ =
+            writeln!(out, "\n/// The FMU's variables of causality {causality:?}, named as in modelDescription.xml.");
+        let _ = writeln!(out, "#[allow(non_camel_case_types)]");
+        let _ = writeln!(out, "#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]");
+        let _ = writeln!(out, "pub enum {enum_name} {{");
+        for (_, v) in &members {
+            let unit = v.unit.as_deref().map_or(String::new(), |unit| format!(" [{unit}]"));
+            let _ = writeln!(out, "    /// {}{unit}", v.description);
+            let _ = writeln!(out, "    {},", v.name);
+        }
+        let _ = writeln!(out, "}}\n\nimpl {enum_name} {{");
+        let _ = writeln!(out, "    /// How many there are.");
+        let _ = writeln!(out, "    pub const COUNT: usize = {};", members.len());
+        let _ = writeln!(out, "    /// All of them, in modelDescription order (`ALL[x as usize] == x`).");
+        let list: Vec<String> = members.iter().map(|(_, v)| format!("Self::{}", v.name)).collect();
+        let _ = writeln!(out, "    pub const ALL: [Self; {}] = [{}];", members.len(), list.join(", "));
+        emit_table(&mut out, "name", "&'static str", &members, |v| format!("{:?}", v.name));
+        emit_table(&mut out, "value_reference", "u32", &members, |v| v.value_reference.to_string());
+        emit_table(&mut out, "unit", "&'static str", &members, |v| format!("{:?}", v.unit.as_deref().unwrap_or("")));
+        match causality {
+            Causality::Input | Causality::Parameter => {
+                emit_table(&mut out, "start", "f64", &members, |v| format!("{:?}_f64", v.start.unwrap_or_default()))
+            }
+            Causality::Output => {}
+        }
+        if causality == Causality::Parameter {
+            emit_table(&mut out, "is_tunable", "bool", &members, |v| (v.variability == "tunable").to_string());
+            emit_table(&mut out, "integer_range", "Option<(i32, i32)>", &members, |v| match (v.kind, v.min, v.max) {
+                (Kind::Integer, Some(min), Some(max)) => format!("Some(({min}, {max}))"),
+                _ => "None".into(),
+            });
+        }
+        if causality == Causality::Output {
+            let _ = writeln!(out, "    /// The inputs this output depends on directly (ModelStructure/Outputs).");
+            let _ = writeln!(out, "    pub const fn direct_inputs(self) -> &'static [Input] {{\n        match self {{");
+            for (index, v) in &members {
+                let deps: Vec<String> =
+                    dependencies_of[index].iter().map(|d| format!("Input::{}", input_of_index[d])).collect();
+                let _ = writeln!(out, "            Self::{} => &[{}],", v.name, deps.join(", "));
+            }
+            let _ = writeln!(out, "        }}\n    }}");
+        }
+        let _ = writeln!(out, "}}");
+    }
+
+    let _ = writeln!(out, "\n/// A value reference resolved to the variable it names.");
+    let _ = writeln!(out, "#[derive(Clone, Copy, Debug, PartialEq, Eq)]");
+    let _ =
+        writeln!(out, "pub enum Variable {{\n    Input(Input),\n    Output(Output),\n    Parameter(Parameter),\n}}");
+    let _ = writeln!(out, "\nimpl Variable {{");
+    let _ =
+        writeln!(out, "    /// The variable with this value reference, if the FMU has one. Runs of consecutive value");
+    let _ =
+        writeln!(out, "    /// references become one range arm and an index, which keeps this cheap on the hot path.");
+    let _ = writeln!(out, "    pub const fn from_value_reference(vr: u32) -> Option<Self> {{\n        match vr {{");
+    for run in value_reference_runs(md) {
+        let kind = format!("{:?}", run.causality);
+        let (first, last) = (run.first_reference, run.first_reference + run.length as u32 - 1);
+        let offset = if run.first_index == 0 { String::new() } else { format!(" + {}", run.first_index) };
+        let _ = writeln!(
+            out,
+            "            {first}..={last} => Some(Self::{kind}({kind}::ALL[(vr - {first}) as usize{offset}])),"
+        );
+    }
+    let _ = writeln!(out, "            _ => None,\n        }}\n    }}");
+    let _ = writeln!(out, "    /// The variable's name in modelDescription.xml.");
+    let _ = writeln!(
+        out,
+        "    pub const fn name(self) -> &'static str {{\n        match self {{\n            Self::Input(v) => v.name(),\n            Self::Output(v) => v.name(),\n            Self::Parameter(v) => v.name(),\n        }}\n    }}\n}}"
+    );
+    out
+}
+
+/// Consecutive value references of one causality whose variables are consecutive in its enum.
+struct ValueReferenceRun {
+    causality: Causality,
+    first_reference: u32,
+    first_index: usize,
+    length: usize,
+}
+
+fn value_reference_runs(md: &ModelDescription) -> Vec<ValueReferenceRun> {
+    let mut index_in_enum = BTreeMap::new();
+    let mut counts = BTreeMap::new();
+    for v in &md.variables {
+        let count = counts.entry(v.causality).or_insert(0usize);
+        index_in_enum.insert(v.name.as_str(), *count);
+        *count += 1;
+    }
+    let mut by_reference: Vec<&Variable> = md.variables.iter().collect();
+    by_reference.sort_by_key(|v| v.value_reference);
+    let mut runs: Vec<ValueReferenceRun> = Vec::new();
+    for v in by_reference {
+        let index = index_in_enum[v.name.as_str()];
+        match runs.last_mut() {
+            Some(run)
+                if run.causality == v.causality
+                    && run.first_reference + run.length as u32 == v.value_reference
+                    && run.first_index + run.length == index =>
+            {
+                run.length += 1
+            }
+            _ => runs.push(ValueReferenceRun {
+                causality: v.causality,
+                first_reference: v.value_reference,
+                first_index: index,
+                length: 1,
+            }),
+        }
+    }
+    runs
+}
+
+fn emit_table(
+    out: &mut String,
+    function: &str,
+    return_type: &str,
+    members: &[(usize, &Variable)],
+    value: impl Fn(&Variable) -> String,
+) {
+    let _ = writeln!(out, "    /// The variable's `{function}` from modelDescription.xml.");
+    let _ = writeln!(out, "    pub const fn {function}(self) -> {return_type} {{\n        match self {{");
+    for (_, v) in members {
+        let _ = writeln!(out, "            Self::{} => {},", v.name, value(v));
+    }
+    let _ = writeln!(out, "        }}\n    }}");
+}
