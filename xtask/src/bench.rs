@@ -13,7 +13,7 @@ use crate::{bench_sweep, cargo, execute, fmu, test, workspace_root, Result};
 const STEP_SIZES: [&str; 4] = ["0.0001", "0.001", "0.01", "0.1"];
 
 pub fn run() -> Result {
-    let (fmu, library) = fmu::build_with_library()?;
+    let fmu::Packaged { vehicle: fmu, vehicle_library: library, .. } = fmu::build_all()?;
     let root = workspace_root();
     let criterion = root.join("target/criterion");
     // Stale estimates from an earlier run must not end up in this report.

@@ -1,6 +1,7 @@
 //! `cargo xtask COMMAND`: the project's commands around the packaged FMU.
 //!
-//! - `fmu`: build the release library and package `target/fmu/HalfVehicleRoll.fmu`.
+//! - `fmu`: build the release libraries and package `target/fmu/HalfVehicleRoll.fmu` and
+//!   `target/fmu/RoadProfile.fmu`.
 //! - `test`: package the FMU, run the Rust tests, then the Python (FMPy) tests on that FMU.
 //! - `bench`: the native and Python benchmarks, in one report (target/bench/report.md).
 //! - `scenarios`: package the FMU, then run the study's roads through it (tools/scenarios).
@@ -22,7 +23,9 @@ pub type Result<T = ()> = std::result::Result<T, String>;
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
-        Some("fmu") if args.len() == 1 => fmu::build().map(|path| println!("{}", path.display())),
+        Some("fmu") if args.len() == 1 => {
+            fmu::build_all().map(|fmus| println!("{}\n{}", fmus.vehicle.display(), fmus.road.display()))
+        }
         Some("test") if args.len() == 1 => test::run(),
         Some("bench") if args.len() == 1 => bench::run(),
         Some("scenarios") => tools::run(&tools::SCENARIOS, &args[1..]),
@@ -41,7 +44,7 @@ fn main() -> ExitCode {
 
 const USAGE: &str =
     "usage: cargo xtask fmu | test | bench | scenarios [ROAD ...] [OPTIONS] | sweep OPTIONS | optimize OPTIONS
-  fmu        build the release library and package target/fmu/HalfVehicleRoll.fmu
+  fmu        build the release libraries and package target/fmu/HalfVehicleRoll.fmu and RoadProfile.fmu
   test       package the FMU, then run every test: Rust, then Python (FMPy) on that FMU
   bench      the native and Python benchmarks, in one report (target/bench/report.md)
   scenarios  package the FMU, then run the study's roads through it: ROAD.csv, ROAD.png and

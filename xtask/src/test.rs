@@ -5,16 +5,23 @@ use std::process::Command;
 
 use crate::{cargo, execute, fmu, prerequisites, workspace_root, Result};
 
-/// The variable that tells every test which packaged FMU to load.
+/// The variables that tell every test which packaged FMU to load.
 const FMU_VARIABLE: &str = "HALFVEHICLEROLL_FMU";
+const ROAD_FMU_VARIABLE: &str = "ROADPROFILE_FMU";
 
 pub fn run() -> Result {
-    let fmu = fmu::build()?;
-    eprintln!("xtask: packaged {}", fmu.display());
-    execute(cargo().args(["test", "--workspace"]).env(FMU_VARIABLE, &fmu), "the Rust tests")?;
+    let fmus = fmu::build_all()?;
+    eprintln!("xtask: packaged {} and {}", fmus.vehicle.display(), fmus.road.display());
+    let with_fmus = |command: &mut Command| {
+        command.env(FMU_VARIABLE, &fmus.vehicle).env(ROAD_FMU_VARIABLE, &fmus.road);
+    };
+    let mut rust = cargo();
+    with_fmus(rust.args(["test", "--workspace"]));
+    execute(&mut rust, "the Rust tests")?;
     let python = python_environment()?;
-    let tests = workspace_root().join("tests/python");
-    execute(Command::new(&python).args(["-m", "pytest", "-q"]).arg(&tests).env(FMU_VARIABLE, &fmu), "the Python tests")
+    let mut pytest = Command::new(&python);
+    with_fmus(pytest.args(["-m", "pytest", "-q"]).arg(workspace_root().join("tests/python")));
+    execute(&mut pytest, "the Python tests")
 }
 
 /// The virtual environment with the pinned requirements, created or refreshed when they changed.
