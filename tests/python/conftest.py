@@ -1,4 +1,4 @@
-"""Fixtures shared by the Python suite: where the FMU is, its model description, its instances."""
+"""Fixtures shared by the Python suite: where the FMUs are, their model descriptions, instances."""
 
 import os
 
@@ -9,26 +9,40 @@ from fmpy_workarounds import input_derivative_buffer_fix
 from fmu_driver import Slave
 
 ENV_VAR = "HALFVEHICLEROLL_FMU"
+ROAD_ENV_VAR = "ROADPROFILE_FMU"
+
+
+def packaged(env_var):
+    """The FMU that `cargo xtask test` packaged fresh and pointed `env_var` at. Testing whatever
+    stale file happens to lie around would prove nothing, so there is no default and no skip."""
+    path = os.environ.get(env_var)
+    if not path:
+        pytest.fail(
+            f"{env_var} is not set. Run the Python tests through `cargo xtask test`, which builds and "
+            f"packages the FMUs and sets {ENV_VAR} and {ROAD_ENV_VAR}.",
+            pytrace=False,
+        )
+    if not os.path.isfile(path):
+        pytest.fail(f"{env_var}={path} does not exist. Run `cargo xtask test` to package it.", pytrace=False)
+    return path
 
 
 @pytest.fixture(scope="session")
 def fmu_path():
-    """The FMU under test. `cargo xtask test` packages it fresh and points this variable at it;
-    testing whatever stale file happens to lie around would prove nothing, so there is no default
-    and no skip."""
-    path = os.environ.get(ENV_VAR)
-    if not path:
-        pytest.fail(
-            f"{ENV_VAR} is not set. Run the Python tests through `cargo xtask test`, which builds and "
-            f"packages the FMU and sets {ENV_VAR} to it.",
-            pytrace=False,
-        )
-    if not os.path.isfile(path):
-        pytest.fail(
-            f"{ENV_VAR}={path} does not exist. Run `cargo xtask test` to package the FMU.",
-            pytrace=False,
-        )
-    return path
+    """The vehicle FMU, HalfVehicleRoll."""
+    return packaged(ENV_VAR)
+
+
+@pytest.fixture(scope="session")
+def road_fmu_path():
+    """The road FMU, RoadProfile."""
+    return packaged(ROAD_ENV_VAR)
+
+
+@pytest.fixture(scope="session", params=[ENV_VAR, ROAD_ENV_VAR], ids=["HalfVehicleRoll", "RoadProfile"])
+def each_fmu_path(request):
+    """Each FMU of the project in turn, for the checks every FMU must pass."""
+    return packaged(request.param)
 
 
 @pytest.fixture(scope="session")
@@ -44,9 +58,18 @@ def unzipdir(fmu_path, tmp_path_factory):
     return str(extract(fmu_path, tmp_path_factory.mktemp("fmu")))
 
 
-@pytest.fixture
-def make_slave(unzipdir, model_description):
-    """Factory for Slave instances; every instance it made is freed after the test."""
+@pytest.fixture(scope="session")
+def road_model_description(road_fmu_path):
+    return read_model_description(road_fmu_path, validate=False)
+
+
+@pytest.fixture(scope="session")
+def road_unzipdir(road_fmu_path, tmp_path_factory):
+    return str(extract(road_fmu_path, tmp_path_factory.mktemp("road")))
+
+
+def slave_factory(unzipdir, model_description):
+    """A factory for Slave instances of one FMU, and the list of what it made."""
     made = []
 
     def make(**kwargs):
@@ -54,6 +77,22 @@ def make_slave(unzipdir, model_description):
         made.append(slave)
         return slave
 
+    return make, made
+
+
+@pytest.fixture
+def make_slave(unzipdir, model_description):
+    """Factory for vehicle Slave instances; every instance it made is freed after the test."""
+    make, made = slave_factory(unzipdir, model_description)
+    yield make
+    for slave in made:
+        slave.free()
+
+
+@pytest.fixture
+def make_road_slave(road_unzipdir, road_model_description):
+    """Factory for road Slave instances; every instance it made is freed after the test."""
+    make, made = slave_factory(road_unzipdir, road_model_description)
     yield make
     for slave in made:
         slave.free()

@@ -60,6 +60,7 @@ class Slave:
         """messages: a list to collect the log in (pass one to keep it when instantiation fails)."""
         self.md = model_description
         self.vr = {v.name: v.valueReference for v in model_description.modelVariables}
+        self.type = {v.name: v.type for v in model_description.modelVariables}
         # (status, category, message) per logger call
         self.messages: list[tuple[int, str, str]] = [] if messages is None else messages
         self.instance_name = f"hvr{next(_ids)}"
@@ -90,8 +91,13 @@ class Slave:
 
     # -- variable access by name ------------------------------------------------------------------
     def set(self, **values):
-        names = list(values)
-        self.fmu.setReal([self.vr[n] for n in names], [float(values[n]) for n in names])
+        """Sets Real variables with fmi2SetReal and Integer ones with fmi2SetInteger."""
+        reals = [n for n in values if self.type[n] == "Real"]
+        integers = [n for n in values if self.type[n] == "Integer"]
+        if reals:
+            self.fmu.setReal([self.vr[n] for n in reals], [float(values[n]) for n in reals])
+        if integers:
+            self.fmu.setInteger([self.vr[n] for n in integers], [int(values[n]) for n in integers])
 
     def set_inputs(self, u):
         self.fmu.setReal([self.vr[n] for n in ref.INPUT_NAMES], [float(v) for v in u])
@@ -104,7 +110,7 @@ class Slave:
 
     def snapshot(self):
         """Every Real variable of the FMU (inputs, outputs, parameters), by name."""
-        return self.get_dict(tuple(self.vr))
+        return self.get_dict(tuple(n for n in self.vr if self.type[n] == "Real"))
 
     # -- life cycle -------------------------------------------------------------------------------
     def initialize(self, start_values=None, inputs=None, start_time=0.0):

@@ -122,8 +122,8 @@ def initialized(m):
 # -------------------------------------------------------------------------------------------------
 
 
-def test_fmpy_validation_finds_no_problem(fmu_path, unzipdir):
-    for target in (fmu_path, unzipdir):
+def test_fmpy_validation_finds_no_problem(each_fmu_path, tmp_path):
+    for target in (each_fmu_path, str(extract(each_fmu_path, tmp_path / "unzipped"))):
         problems = validate_fmu(target)
         assert problems == [], f"fmpy.validation.validate_fmu({target}):\n" + "\n".join(problems)
 
@@ -131,14 +131,14 @@ def test_fmpy_validation_finds_no_problem(fmu_path, unzipdir):
 ANSI = re.compile(r"\x1b\[[0-9;]*m")
 
 
-def test_fmutool_check_finds_no_problem(fmu_path):
+def test_fmutool_check_finds_no_problem(each_fmu_path):
     """`fmutool -input FMU -check` (fmu-manipulation-toolbox 2.0) validates modelDescription.xml
     against the FMI 2.0 XSD ("FMU Generic Conformity Checks") and the rules the schema cannot
     express ("FMU Semantic Checks"). It prints `LEVEL | message` lines and exits with 7 when a
     check logged an error; warnings do not change the exit code, so they are looked for here."""
     fmutool = shutil.which("fmutool", path=os.path.dirname(sys.executable))
     assert fmutool, f"fmutool is not installed next to {sys.executable}: pip install -r tests/requirements.txt"
-    result = subprocess.run([fmutool, "-input", fmu_path, "-check"], capture_output=True, text=True, timeout=300)
+    result = subprocess.run([fmutool, "-input", each_fmu_path, "-check"], capture_output=True, text=True, timeout=300)
     lines = [ANSI.sub("", line).strip() for line in (result.stdout + result.stderr).splitlines() if line.strip()]
     report = "\n".join(lines)
     assert result.returncode == 0, f"fmutool exited with {result.returncode}:\n{report}"
