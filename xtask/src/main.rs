@@ -2,6 +2,7 @@
 //!
 //! - `fmu`: build the release libraries and package `target/fmu/HalfVehicleRoll.fmu` and
 //!   `target/fmu/RoadProfile.fmu`.
+//! - `ssp`: package both FMUs, then the SSP 1.0 system `target/ssp/HalfVehicleOnRoad.ssp`.
 //! - `test`: package the FMU, run the Rust tests, then the Python (FMPy) tests on that FMU.
 //! - `bench`: the native and Python benchmarks, in one report (target/bench/report.md).
 //! - `scenarios`: package the FMU, then run the study's roads through it (tools/scenarios).
@@ -11,6 +12,7 @@ mod bench;
 mod bench_sweep;
 mod fmu;
 mod prerequisites;
+mod ssp;
 mod test;
 mod tools;
 
@@ -26,6 +28,7 @@ fn main() -> ExitCode {
         Some("fmu") if args.len() == 1 => {
             fmu::build_all().map(|fmus| println!("{}\n{}", fmus.vehicle.display(), fmus.road.display()))
         }
+        Some("ssp") if args.len() == 1 => ssp::build().map(|path| println!("{}", path.display())),
         Some("test") if args.len() == 1 => test::run(),
         Some("bench") if args.len() == 1 => bench::run(),
         Some("scenarios") => tools::run(&tools::SCENARIOS, &args[1..]),
@@ -43,9 +46,11 @@ fn main() -> ExitCode {
 }
 
 const USAGE: &str =
-    "usage: cargo xtask fmu | test | bench | scenarios [ROAD ...] [OPTIONS] | sweep OPTIONS | optimize OPTIONS
+    "usage: cargo xtask fmu | ssp | test | bench | scenarios [ROAD ...] [OPTIONS] | sweep OPTIONS | optimize OPTIONS
   fmu        build the release libraries and package target/fmu/HalfVehicleRoll.fmu and RoadProfile.fmu
-  test       package the FMU, then run every test: Rust, then Python (FMPy) on that FMU
+  ssp        package both FMUs, then target/ssp/HalfVehicleOnRoad.ssp: an SSP 1.0 system in which
+             RoadProfile.fmu drives HalfVehicleRoll.fmu
+  test       package the FMUs and the SSP, then run every test: Rust, then Python (FMPy) on that FMU
   bench      the native and Python benchmarks, in one report (target/bench/report.md)
   scenarios  package the FMU, then run the study's roads through it: ROAD.csv, ROAD.png and
              report.md in target/scenarios or --out DIR; `cargo xtask scenarios --help` for more

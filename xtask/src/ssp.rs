@@ -8,9 +8,10 @@
 //! keep their start values (0): FMPy 0.3.32 expects every input connector to have a connection.
 //! Every Real output of the vehicle is a connector, because FMPy's SSP simulation records connectors
 //! only. The default experiment runs 0 to 5 s; its OSP annotation gives libcosim the 1 ms
-//! fixed-step algorithm (libcosim reads the step size nowhere else, and `from_ssp_file` without one
-//! crashes on an SSD without it). FMPy ignores the default experiment: its caller passes the same
-//! times (tests/python/test_ssp.py reads them from the SSD).
+//! fixed-step algorithm (unless its caller gives a step size, libcosim takes it from there only:
+//! libcosimpy 0.0.6's `from_ssp_file` without a step size crashes on an SSD without the annotation).
+//! FMPy 0.3.32 ignores the default experiment, so its caller passes the same times
+//! (tests/python/test_ssp.py checks that the SSD says 0 to 5 s at 1 ms).
 //!
 //! [`write`] checks each connection against the two model descriptions (a Real output of the road,
 //! a Real input of the vehicle) before it writes anything, and writes reproducibly: fixed entry
@@ -19,14 +20,14 @@
 use std::fmt::Write as _;
 use std::fs::File;
 use std::io::{Read, Write};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use quick_xml::events::Event;
 use quick_xml::{Reader, XmlVersion};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipArchive, ZipWriter};
 
-use crate::Result;
+use crate::{fmu, workspace_root, Result};
 
 /// The system's name, also the package's file stem.
 const SYSTEM: &str = "HalfVehicleOnRoad";
@@ -55,8 +56,19 @@ const NAMESPACES: [(&str, &str); 3] = [
     ("osp", "http://opensimulationplatform.com/SSP/OSPAnnotations"),
 ];
 
-/// Writes the SSP package `ssp` from the vehicle and road FMUs; `write(&fmus.join("HalfVehicleRoll.fmu"),
-/// &fmus.join("RoadProfile.fmu"), &root.join("target/ssp/HalfVehicleOnRoad.ssp"))` is the command.
+/// `cargo xtask ssp`: packages both FMUs, then the system; returns the package's path.
+pub fn build() -> Result<PathBuf> {
+    write_default(&fmu::build_all()?)
+}
+
+/// Writes `target/ssp/HalfVehicleOnRoad.ssp` from the packaged FMUs; returns its path.
+pub fn write_default(fmus: &fmu::Packaged) -> Result<PathBuf> {
+    let ssp = workspace_root().join("target/ssp").join(format!("{SYSTEM}.ssp"));
+    write(&fmus.vehicle, &fmus.road, &ssp)?;
+    Ok(ssp)
+}
+
+/// Writes the SSP package `ssp` from the vehicle and road FMUs.
 pub fn write(vehicle_fmu: &Path, road_fmu: &Path, ssp: &Path) -> Result {
     let vehicle_bytes = read(vehicle_fmu)?;
     let road_bytes = read(road_fmu)?;
@@ -426,7 +438,8 @@ mod tests {
 <fmiModelDescription fmiVersion="2.0" modelName="m" guid="g">
   <CoSimulation modelIdentifier="m"/>
   <ModelVariables>
-    <!-- 1 --> <ScalarVariable name="x" valueReference="1" causality="output" description="x &gt; 0 and a > b"><Real/></ScalarVariable>
+    <!-- 1 <ScalarVariable name="commented out"/> -->
+    <ScalarVariable name="x" valueReference="1" causality="output" description="x &gt; 0, a > b"><Real/></ScalarVariable>
     <ScalarVariable name="road" valueReference="101" causality="parameter"><Integer start="1"/></ScalarVariable>
     <ScalarVariable name="s" valueReference="2"><Real start="0"/></ScalarVariable>
   </ModelVariables>

@@ -3,17 +3,19 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::{cargo, execute, fmu, prerequisites, workspace_root, Result};
+use crate::{cargo, execute, fmu, prerequisites, ssp, workspace_root, Result};
 
 /// The variables that tell every test which packaged FMU to load.
 const FMU_VARIABLE: &str = "HALFVEHICLEROLL_FMU";
 const ROAD_FMU_VARIABLE: &str = "ROADPROFILE_FMU";
+const SSP_VARIABLE: &str = "HALFVEHICLEROLL_SSP";
 
 pub fn run() -> Result {
     let fmus = fmu::build_all()?;
-    eprintln!("xtask: packaged {} and {}", fmus.vehicle.display(), fmus.road.display());
+    let system = ssp::write_default(&fmus)?;
+    eprintln!("xtask: packaged {}, {} and {}", fmus.vehicle.display(), fmus.road.display(), system.display());
     let with_fmus = |command: &mut Command| {
-        command.env(FMU_VARIABLE, &fmus.vehicle).env(ROAD_FMU_VARIABLE, &fmus.road);
+        command.env(FMU_VARIABLE, &fmus.vehicle).env(ROAD_FMU_VARIABLE, &fmus.road).env(SSP_VARIABLE, &system);
     };
     let mut rust = cargo();
     with_fmus(rust.args(["test", "--workspace"]));
