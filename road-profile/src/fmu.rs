@@ -194,12 +194,7 @@ impl Model for RoadProfileFmu {
                 Variable::Output(output) => output,
                 other => fail!("{} is not an output: only outputs have derivatives to get", other.name()),
             };
-            if order != 1 {
-                fail!(
-                    "order {order} for {}: this FMU provides first derivatives (maxOutputDerivativeOrder 1)",
-                    output.name()
-                );
-            }
+            fmi2_layer::first_output_derivative(order, output.name())?;
             *value = output_value(output, &output_profile(output, &sample)).1;
         }
         Ok(())

@@ -267,12 +267,7 @@ impl HalfVehicleFmu {
                 Variable::Output(output) => output,
                 other => fail!("{} is not an output: only outputs have derivatives to get", other.name()),
             };
-            if order != 1 {
-                fail!(
-                    "order {order} for {}: this FMU provides first derivatives (maxOutputDerivativeOrder 1)",
-                    output.name()
-                );
-            }
+            fmi2_layer::first_output_derivative(order, output.name())?;
             let (signal, shape) = output_signal(output);
             let rate = system.signal(signal, &state_rate, &sim.input_slopes);
             *value = shape.rate(sim.model.signal(signal, &sim.inputs), rate);

@@ -119,6 +119,15 @@ pub fn no_variables_of_type(type_name: &str, references: &[u32]) -> CallResult {
     }
 }
 
+/// `fmi2GetRealOutputDerivatives` of an FMU with maxOutputDerivativeOrder 1: refuses any other order
+/// for the output `name`.
+pub fn first_output_derivative(order: i32, name: &str) -> CallResult {
+    if order != 1 {
+        fail!("order {order} for {name}: this FMU provides first derivatives (maxOutputDerivativeOrder 1)");
+    }
+    Ok(())
+}
+
 /// Whether `declared` (the generated LOG_CATEGORIES of an FMU) are exactly the layer's categories,
 /// in order: [`export_fmi2!`] checks it at compile time.
 pub const fn declares_log_categories(declared: &[&str]) -> bool {
