@@ -102,7 +102,7 @@ impl Model for HalfVehicleFmu {
     #[inline]
     fn step(&mut self, _time: f64, step_size: f64) -> CallResult {
         let ramp = self.input_slopes.iter().any(|&slope| slope != 0.0).then_some(&self.input_slopes);
-        self.model.step(step_size, &self.inputs, ramp).map_err(|e| CallError(e.to_string()))?;
+        self.model.step(step_size, &self.inputs, ramp).map_err(step_error)?;
         if let Some(slopes) = ramp {
             self.inputs += slopes * step_size;
         }
@@ -149,7 +149,49 @@ impl Model for HalfVehicleFmu {
 }
 
 impl HalfVehicleFmu {
+    #[inline]
     fn read(&self, references: &[u32], values: &mut [f64]) -> CallResult {
+        if self.read_motion(references, values) {
+            return Ok(());
+        }
+        self.read_in_general(references, values)
+    }
+
+    /// The read a master makes at every step: signed states and accelerations only, all finite.
+    /// One table load per value and one finiteness check per batch (the states, then the
+    /// accelerations once the first is asked for); says whether it served the whole call. If not
+    /// (another variable, an unknown reference, a value that is not finite), it stopped at the
+    /// first such value having written only finite motion values before it, the same that
+    /// [`Self::read_in_general`] writes there, which then serves the call from the start.
+    #[inline]
+    fn read_motion(&self, references: &[u32], values: &mut [f64]) -> bool {
+        let mut motion = [0.0; MOTION_SLOTS];
+        motion[..STATES].copy_from_slice(self.model.state().as_slice());
+        if !all_finite(&motion[..STATES]) {
+            return false;
+        }
+        let mut accelerations = false;
+        for (&vr, value) in references.iter().zip(values) {
+            let slot = MOTION_SLOT.get(vr as usize).copied().unwrap_or(NOT_MOTION);
+            if slot >= STATES as u8 {
+                if slot == NOT_MOTION {
+                    return false;
+                }
+                if !accelerations {
+                    motion[STATES..].copy_from_slice(self.model.accelerations(&self.inputs).as_slice());
+                    if !all_finite(&motion[STATES..]) {
+                        return false;
+                    }
+                    accelerations = true;
+                }
+            }
+            *value = motion[usize::from(slot)];
+        }
+        true
+    }
+
+    #[inline(never)]
+    fn read_in_general(&self, references: &[u32], values: &mut [f64]) -> CallResult {
         let sim = self;
         let state = sim.model.state();
         // The four accelerations together, once per call, when the first is asked for.
@@ -346,6 +388,11 @@ const fn output_signal(output: Output) -> (Signal, Shape) {
     }
 }
 
+#[cold]
+fn step_error(error: model::StepError) -> CallError {
+    CallError(error.to_string())
+}
+
 fn resolve(vr: u32) -> CallResult<Variable> {
     Variable::from_value_reference(vr).ok_or_else(|| unknown_value_reference(vr))
 }
@@ -397,6 +444,33 @@ const READERS: [Option<Reader>; MAX_VALUE_REFERENCE as usize + 1] = {
     }
     table
 };
+
+/// The states, then the four accelerations: what [`HalfVehicleFmu::read_motion`] reads from.
+const MOTION_SLOTS: usize = STATES + 4;
+/// [`MOTION_SLOT`]'s entry for a value reference that is not a signed state or acceleration.
+const NOT_MOTION: u8 = u8::MAX;
+
+/// For `fmi2GetReal`'s fast path: each signed state output's place in the state vector, each signed
+/// acceleration's STATES + its place in [`HalfVehicle::accelerations`], by value reference.
+const MOTION_SLOT: [u8; MAX_VALUE_REFERENCE as usize + 1] = {
+    let mut table = [NOT_MOTION; MAX_VALUE_REFERENCE as usize + 1];
+    let mut vr = 0;
+    while vr < table.len() {
+        table[vr] = match READERS[vr] {
+            Some(Reader::State(i, Shape::Signed)) => i as u8,
+            Some(Reader::Acceleration(i, Shape::Signed)) => (STATES + i) as u8,
+            _ => NOT_MOTION,
+        };
+        vr += 1;
+    }
+    table
+};
+
+/// Whether every value is finite, in one branch: x·0 is ±0 for a finite x and NaN otherwise.
+#[inline(always)]
+fn all_finite(values: &[f64]) -> bool {
+    values.iter().map(|x| x * 0.0).sum::<f64>() == 0.0
+}
 
 /// Where each FMU input goes in the model's input vector.
 const fn model_input(input: Input) -> model::Input {
@@ -478,6 +552,33 @@ mod tests {
             }
             assert_eq!(found, output.direct_inputs(), "{}", output.name());
         }
+    }
+
+    /// The fast path of `fmi2GetReal` gives the general path's values bit for bit, and leaves every
+    /// other request, and every value that is not finite, to it.
+    #[test]
+    fn the_motion_fast_path_reads_what_the_general_path_reads() {
+        let mut fmu = instance();
+        fmu.model.set_state(StateVector::from_column_slice(&[0.01, -0.02, 0.03, 0.01, 0.1, 0.2, -0.3, 0.4]));
+        fmu.inputs = InputVector::from_column_slice(&[0.02, -0.01, 0.5, -0.7, 300.0, -120.0]);
+        let motion: Vec<u32> = (0..=MAX_VALUE_REFERENCE).filter(|&vr| MOTION_SLOT[vr as usize] != NOT_MOTION).collect();
+        assert_eq!(motion.len(), MOTION_SLOTS);
+        let reversed: Vec<u32> = motion.iter().rev().copied().collect();
+        for request in [motion.clone(), reversed, motion[..5].to_vec(), vec![motion[11], motion[0], motion[11]]] {
+            let (mut fast, mut general) = (vec![0.0; request.len()], vec![0.0; request.len()]);
+            assert!(fmu.read_motion(&request, &mut fast), "{request:?}");
+            fmu.read_in_general(&request, &mut general).unwrap();
+            let bits = |values: &[f64]| values.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&fast), bits(&general), "{request:?}");
+        }
+        for other in [Output::f1.value_reference(), Input::z0l.value_reference(), Parameter::k.value_reference(), 9999]
+        {
+            assert!(!fmu.read_motion(&[motion[0], other], &mut [0.0; 2]), "{other}");
+        }
+        fmu.inputs[0] = f64::INFINITY;
+        assert!(!fmu.read_motion(&motion, &mut [0.0; MOTION_SLOTS]), "accelerations that are not finite");
+        let states: Vec<u32> = motion.iter().copied().filter(|&vr| MOTION_SLOT[vr as usize] < STATES as u8).collect();
+        assert!(fmu.read_motion(&states, &mut [0.0; STATES]), "the states alone do not depend on the inputs");
     }
 
     #[test]

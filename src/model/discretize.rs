@@ -72,26 +72,34 @@ pub struct DiscretizationCache {
 
 impl DiscretizationCache {
     /// The discretisation for step size `h`, computed on a miss (replacing the oldest entry).
+    #[inline]
     pub fn get(&mut self, system: &StateSpace, h: f64) -> &Discretization {
         let key = h.to_bits();
-        let holds = |entry: &Option<(u64, Discretization)>| entry.as_ref().is_some_and(|(k, _)| *k == key);
-        let slot = match Some(self.last)
-            .filter(|&i| holds(&self.entries[i]))
-            .or_else(|| self.entries.iter().position(holds))
-        {
-            Some(slot) => slot,
-            None => {
-                let slot = self.oldest;
-                self.entries[slot] = Some((key, Discretization::new(system, h)));
-                self.oldest = (slot + 1) % CACHED_STEP_SIZES;
-                slot
-            }
-        };
-        self.last = slot;
-        match &self.entries[slot] {
-            Some((_, discretization)) => discretization,
-            None => unreachable!("slot {slot} was just filled"),
+        // Masters mostly repeat one step size: one comparison with the last hit, the rest out of line.
+        if !self.holds(self.last, key) {
+            self.last = self.find_or_fill(system, h);
         }
+        match &self.entries[self.last] {
+            Some((_, discretization)) => discretization,
+            None => unreachable!("entry {} holds step size {h}", self.last),
+        }
+    }
+
+    fn holds(&self, slot: usize, key: u64) -> bool {
+        self.entries[slot].as_ref().is_some_and(|(k, _)| *k == key)
+    }
+
+    /// The entry that holds `h`, filled on a miss.
+    #[inline(never)]
+    fn find_or_fill(&mut self, system: &StateSpace, h: f64) -> usize {
+        let key = h.to_bits();
+        if let Some(slot) = (0..CACHED_STEP_SIZES).find(|&slot| self.holds(slot, key)) {
+            return slot;
+        }
+        let slot = self.oldest;
+        self.entries[slot] = Some((key, Discretization::new(system, h)));
+        self.oldest = (slot + 1) % CACHED_STEP_SIZES;
+        slot
     }
 
     pub fn clear(&mut self) {

@@ -142,6 +142,7 @@ impl HalfVehicle {
 
     /// Advances the state exactly over `h` with inputs `u` held over the step, or following the
     /// ramp `u + slope·t` when a slope is given; on an error the state is unchanged.
+    #[inline]
     pub fn step(&mut self, h: f64, u: &InputVector, slope: Option<&InputVector>) -> Result<(), StepError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(StepError::InvalidSize(h));

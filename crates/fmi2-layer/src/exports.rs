@@ -87,7 +87,7 @@ unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> CallResult<&'a [T
         return Ok(&[]);
     }
     if ptr.is_null() {
-        return Err(CallError(format!("{what} is NULL but {n} elements were announced")));
+        return Err(null_array(what, n));
     }
     // SAFETY: non-null, and valid for n elements per this function's contract.
     Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
@@ -102,10 +102,18 @@ unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> CallResult<&'a 
         return Ok(&mut []);
     }
     if ptr.is_null() {
-        return Err(CallError(format!("{what} is NULL but {n} elements were announced")));
+        return Err(null_array(what, n));
     }
     // SAFETY: non-null, and valid and exclusive for n elements per this function's contract.
     Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
+}
+
+/// The error of a NULL array with `n` > 0 elements announced: out of line, so that the hot paths do
+/// not set up the message's arguments.
+#[cold]
+#[inline(never)]
+fn null_array(what: &str, n: usize) -> CallError {
+    CallError(format!("{what} is NULL but {n} elements were announced"))
 }
 
 /// Writes through an out-pointer.
@@ -217,7 +225,7 @@ pub unsafe fn setup_experiment<M: Model>(
     stopTime: fmi2Real,
 ) -> fmi2Status {
     with_instance::<M>(c, Call::SetupExperiment, |instance| {
-        instance.trace(|| {
+        instance.trace(move || {
             format!("fmi2SetupExperiment(toleranceDefined={toleranceDefined}, tolerance={tolerance}, startTime={startTime}, stopTimeDefined={stopTimeDefined}, stopTime={stopTime})")
         });
         instance.setup_experiment(startTime, (stopTimeDefined != 0).then_some(stopTime))
@@ -275,7 +283,7 @@ pub unsafe fn set_real<M: Model>(
     with_instance::<M>(c, Call::SetReal, |instance| {
         // SAFETY: the standard's contract: vr and value hold nvr elements each.
         let (references, values) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
-        instance.trace(|| format!("fmi2SetReal(vr={references:?}, value={values:?})"));
+        instance.trace(move || format!("fmi2SetReal(vr={references:?}, value={values:?})"));
         instance.set_real(references, values)
     })
 }
@@ -302,7 +310,7 @@ pub unsafe fn set_integer<M: Model>(
     with_instance::<M>(c, Call::SetInteger, |instance| {
         // SAFETY: the standard's contract: vr and value hold nvr elements each.
         let (references, values) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
-        instance.trace(|| format!("fmi2SetInteger(vr={references:?}, value={values:?})"));
+        instance.trace(move || format!("fmi2SetInteger(vr={references:?}, value={values:?})"));
         instance.set_integer(references, values)
     })
 }
@@ -492,8 +500,9 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
         // SAFETY: the standard's contract: vr, order and value hold nvr elements each.
         let (references, orders, values) =
             unsafe { (slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice(value, nvr, "value[]")?) };
-        instance
-            .trace(|| format!("fmi2SetRealInputDerivatives(vr={references:?}, order={orders:?}, value={values:?})"));
+        instance.trace(move || {
+            format!("fmi2SetRealInputDerivatives(vr={references:?}, order={orders:?}, value={values:?})")
+        });
         instance.set_input_derivatives(references, orders, values)
     })
 }
@@ -520,7 +529,7 @@ pub unsafe fn do_step<M: Model>(
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     with_instance::<M>(c, Call::DoStep, |instance| {
-        instance.trace(|| format!("fmi2DoStep(currentCommunicationPoint={currentCommunicationPoint}, communicationStepSize={communicationStepSize})"));
+        instance.trace(move || format!("fmi2DoStep(currentCommunicationPoint={currentCommunicationPoint}, communicationStepSize={communicationStepSize})"));
         instance.do_step(currentCommunicationPoint, communicationStepSize)
     })
 }

@@ -101,8 +101,16 @@ impl<M: Model> Instance<M> {
     #[inline]
     pub fn trace(&self, text: impl FnOnce() -> String) {
         if self.logger.is_enabled(Category::Calls) {
-            self.logger.log(Status::Ok, Category::Calls, &text());
+            self.log_call(text);
         }
+    }
+
+    /// The formatting and logging of [`Self::trace`], out of the callers' hot paths (whose closures
+    /// are `move`, so that they do not spill their locals for it either).
+    #[cold]
+    #[inline(never)]
+    fn log_call(&self, text: impl FnOnce() -> String) {
+        self.logger.log(Status::Ok, Category::Calls, &text());
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) {
