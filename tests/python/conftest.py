@@ -68,8 +68,8 @@ def road_unzipdir(road_fmu_path, tmp_path_factory):
     return str(extract(road_fmu_path, tmp_path_factory.mktemp("road")))
 
 
-def slave_factory(unzipdir, model_description):
-    """A factory for Slave instances of one FMU, and the list of what it made."""
+def slaves(unzipdir, model_description):
+    """Yields a factory of Slave instances of one FMU; frees every instance it made afterwards."""
     made = []
 
     def make(**kwargs):
@@ -77,25 +77,21 @@ def slave_factory(unzipdir, model_description):
         made.append(slave)
         return slave
 
-    return make, made
+    yield make
+    for slave in made:
+        slave.free()
 
 
 @pytest.fixture
 def make_slave(unzipdir, model_description):
-    """Factory for vehicle Slave instances; every instance it made is freed after the test."""
-    make, made = slave_factory(unzipdir, model_description)
-    yield make
-    for slave in made:
-        slave.free()
+    """Factory for vehicle Slave instances, freed after the test."""
+    yield from slaves(unzipdir, model_description)
 
 
 @pytest.fixture
 def make_road_slave(road_unzipdir, road_model_description):
-    """Factory for road Slave instances; every instance it made is freed after the test."""
-    make, made = slave_factory(road_unzipdir, road_model_description)
-    yield make
-    for slave in made:
-        slave.free()
+    """Factory for road Slave instances, freed after the test."""
+    yield from slaves(road_unzipdir, road_model_description)
 
 
 @pytest.fixture
