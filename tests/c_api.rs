@@ -208,7 +208,7 @@ fn unknown_references_outputs_and_fixed_parameters_cannot_be_set() {
     let mut value = [0 as fmi2Integer];
     // SAFETY: valid arrays of one element.
     assert_eq!(unsafe { fmi2GetInteger(fmu.component, vr.as_ptr(), 1, value.as_mut_ptr()) }, ERROR);
-    fmu.assert_error_mentions(&["not a Integer variable"]);
+    fmu.assert_error_mentions(&["not a variable of type Integer"]);
 }
 
 #[test]

@@ -37,13 +37,13 @@ def iso_rms(letter):
     return np.sqrt(g0 * 0.1**2 * (1 / n1 - 1 / n2))
 
 
-def sampled(slave, dt, count):
-    """The four outputs at t = 0, dt, …, (count - 1) dt, stepping the initialized slave."""
+def sampled(slave, dt, count, t0=0.0):
+    """The four outputs at t0, t0 + dt, …, t0 + (count - 1) dt, stepping the slave from t0."""
     vrs = [slave.vr[name] for name in OUTPUTS]
     samples = np.empty((count, 4))
     for i in range(count):
         samples[i] = slave.fmu.getReal(vrs)
-        slave.step(i * dt, dt)
+        slave.step(t0 + i * dt, dt)
     return samples
 
 
@@ -176,3 +176,26 @@ def test_parameters_are_fixed_after_initialization_and_types_are_kept(make_road_
     with pytest.raises(FMICallException):
         other.fmu.setReal([other.vr["road"]], [2.0])
     assert "fmi2SetInteger" in " ".join(other.error_messages()), other.log_text()
+
+
+def test_fmu_states_restore_the_road_in_this_instance_and_in_another(make_road_slave):
+    """canGetAndSetFMUstate and canSerializeFMUstate: a random road saved at t = 1 s and restored
+    (here, and serialized into a fresh instance that was set up with other parameters) goes on
+    exactly as the original."""
+    slave = make_road_slave()
+    slave.initialize({"road": 4, "iso_class": 5, "iso_seed": 21, "iso_rho": 0.3})
+    slave.step(0.0, 1.0)
+    state = slave.fmu.getFMUstate()
+    ahead = sampled(slave, 0.01, 50, t0=1.0)
+    slave.fmu.setFMUstate(state)
+    np.testing.assert_array_equal(sampled(slave, 0.01, 50, t0=1.0), ahead)
+    serialized = slave.fmu.serializeFMUstate(state)
+    slave.fmu.freeFMUstate(state)
+
+    other = make_road_slave()
+    other.initialize({"road": 1})
+    restored = other.fmu.deSerializeFMUstate(serialized)
+    other.fmu.setFMUstate(restored)
+    other.fmu.freeFMUstate(restored)
+    np.testing.assert_array_equal(sampled(other, 0.01, 50, t0=1.0), ahead)
+    assert other.fmu.getInteger([other.vr["iso_seed"]]) == [21]

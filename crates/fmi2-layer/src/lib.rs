@@ -115,7 +115,7 @@ pub trait Model: Clone + Sized + 'static {
 pub fn no_variables_of_type(type_name: &str, references: &[u32]) -> CallResult {
     match references.first() {
         None => Ok(()),
-        Some(vr) => fail!("value reference {vr} is not a {type_name} variable: this FMU has none of that type"),
+        Some(vr) => fail!("value reference {vr} is not a variable of type {type_name}: this FMU has none"),
     }
 }
 
