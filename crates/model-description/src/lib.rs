@@ -510,3 +510,85 @@ fn emit_table(
     }
     let _ = writeln!(out, "        }}\n    }}");
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A small model description the checks accept: one input, one output, a Real and an Integer
+    /// parameter. `edit` turns it into the variant under test.
+    fn source(edit: impl Fn(String) -> String) -> String {
+        edit(
+            r#"<fmiModelDescription fmiVersion="2.0" modelName="M" guid="@GUID@">
+  <CoSimulation modelIdentifier="M"/>
+  <UnitDefinitions><Unit name="m"/></UnitDefinitions>
+  <LogCategories><Category name="logStatusError"/></LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.1"/>
+  <ModelVariables>
+    <ScalarVariable name="u" valueReference="1" causality="input" variability="continuous" description="in"><Real unit="m" start="0"/></ScalarVariable>
+    <ScalarVariable name="y" valueReference="2" causality="output" variability="continuous" description="out"><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="p" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="real"><Real unit="m" start="2"/></ScalarVariable>
+    <ScalarVariable name="n" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="integer"><Integer start="2" min="1" max="4"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs><Unknown index="2" dependencies="1"/></Outputs>
+    <InitialUnknowns><Unknown index="2"/></InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>"#
+                .to_string(),
+        )
+    }
+
+    fn errors(edit: impl Fn(String) -> String) -> Vec<String> {
+        match parse(&source(edit)) {
+            Ok(md) => check(&md, "M").err().unwrap_or_default(),
+            Err(error) => vec![error],
+        }
+    }
+
+    fn refused(edit: impl Fn(String) -> String, expected: &str) {
+        let errors = errors(edit);
+        assert!(errors.iter().any(|e| e.contains(expected)), "expected {expected:?} in {errors:?}");
+    }
+
+    #[test]
+    fn a_consistent_description_passes_and_generates_its_enums() {
+        assert_eq!(errors(|s| s), Vec::<String>::new());
+        let code = rust_source(&parse(&source(|s| s)).unwrap(), "{guid}", "M");
+        for expected in [
+            "pub enum Input {",
+            "Self::u => 1,",
+            "Self::y => &[Input::u],",
+            "Self::n => Some((1, 4)),",
+            "Self::p => None,",
+            "3..=4 => Some(Self::Parameter(Parameter::ALL[(vr - 3) as usize])),",
+        ] {
+            assert!(code.contains(expected), "{expected:?} not in the generated code:\n{code}");
+        }
+    }
+
+    #[test]
+    fn inconsistencies_fail_with_a_message() {
+        refused(|s| s.replace(r#"valueReference="2""#, r#"valueReference="1""#), "valueReference 1 used twice");
+        refused(|s| s.replace(r#"<Real unit="m"/>"#, r#"<Real unit="km"/>"#), "unit km is not in UnitDefinitions");
+        refused(|s| s.replace(r#" max="4""#, ""), "an Integer needs integral min, max and start");
+        refused(|s| s.replace(r#"<Integer start="2""#, r#"<Integer start="7""#), "start 7 must lie in [min, max]");
+        refused(|s| s.replace(r#"<Integer start="2""#, r#"<Integer start="2.5""#), "integral");
+        refused(
+            |s| s.replace(r#"<Real unit="m" start="0"/>"#, r#"<Integer start="0" min="0" max="1"/>"#),
+            "only parameters may be Integer",
+        );
+        refused(|s| s.replace(r#"dependencies="1""#, ""), "give dependencies explicitly");
+        refused(|s| s.replace(r#"<Unknown index="2" dependencies="1"/>"#, ""), "must list exactly the outputs");
+        refused(|s| s.replace(r#"modelIdentifier="M""#, r#"modelIdentifier="N""#), "modelIdentifier must be M");
+        refused(|s| s.replace(r#"<Real unit="m" start="2"/>"#, r#"<Boolean start="true"/>"#), "only Real and Integer");
+    }
+
+    #[test]
+    fn the_guid_follows_the_content() {
+        let guid = guid_of(&source(|s| s));
+        assert_eq!(guid, guid_of(&source(|s| s)));
+        assert_ne!(guid, guid_of(&source(|s| s.replace("description=\"in\"", "description=\"input\""))));
+        assert_eq!(guid.len(), 38);
+    }
+}
