@@ -14,6 +14,7 @@ sum of harmonics estimates the class variance within a few percent, see there fo
 import fmpy
 import numpy as np
 import pytest
+from fmpy.fmi2 import fmi2Error
 from scipy.signal import welch
 
 import reference as ref
@@ -199,3 +200,17 @@ def test_fmu_states_restore_the_road_in_this_instance_and_in_another(make_road_s
     other.fmu.freeFMUstate(restored)
     np.testing.assert_array_equal(sampled(other, 0.01, 50, t0=1.0), ahead)
     assert other.fmu.getInteger([other.vr["iso_seed"]]) == [21]
+
+
+def test_an_instance_handed_to_the_other_fmus_library_is_refused(make_road_slave, make_slave):
+    """Both libraries share the FMI layer's code, but each instance is tagged with its own FMU's
+    GUID: a road instance given to the vehicle's fmi2DoStep (and the reverse) is refused with
+    fmi2Error instead of being read as the wrong type, and both instances go on unharmed."""
+    road, vehicle = make_road_slave(), make_slave()
+    road.initialize()
+    vehicle.initialize()
+    assert vehicle.fmu.dll.fmi2DoStep(road.fmu.component, 0.0, 0.01, 1) == fmi2Error
+    assert road.fmu.dll.fmi2DoStep(vehicle.fmu.component, 0.0, 0.01, 1) == fmi2Error
+    road.step(0.0, 0.25)
+    vehicle.step(0.0, 0.25)
+    assert road.get("z0l")[0] == pytest.approx(-0.051, abs=1e-12)

@@ -28,16 +28,20 @@ pub const TYPES_PLATFORM: &CStr = c"default";
 /// What `fmi2GetVersion` returns.
 pub const VERSION: &CStr = c"2.0";
 
-/// What `fmi2Instantiate` hands out: the instance behind a tag that marks it as live, so that a
-/// freed or foreign pointer is refused instead of used in most cases. `repr(C)` puts the tag first,
-/// so checking it reads only the first 8 bytes behind a pointer.
+/// What `fmi2Instantiate` hands out: the instance behind a tag that marks it as a live instance of
+/// this FMU, so that a freed or foreign pointer (an instance of another FMU of the workspace, which
+/// shares this code, included) is refused instead of used in most cases. `repr(C)` puts the tag
+/// first, so checking it reads only the first 8 bytes behind a pointer.
 #[repr(C)]
 struct Handle<M: Model> {
     tag: u64,
     instance: Instance<M>,
 }
 
-const LIVE: u64 = 0x4856_5223_4c49_5645;
+impl<M: Model> Handle<M> {
+    /// A hash of the FMU's GUID, computed at compile time.
+    const LIVE: u64 = state_codec::fnv1a(M::GUID.as_bytes());
+}
 
 /// Runs `body` on the instance behind `c` within the state machine, folding its statuses.
 fn with_instance<M: Model>(
@@ -70,7 +74,7 @@ fn handle<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Handle<M>> {
     // SAFETY: a non-null fmi2Component is, by the FMI contract, a pointer this library returned
     // from fmi2Instantiate and has not freed. The tag, first in the repr(C) Handle, is read alone
     // before the whole is used, which refuses most violations of that contract.
-    unsafe { (c.cast::<u64>().read() == LIVE).then(|| &mut *c.cast::<Handle<M>>()) }
+    unsafe { (c.cast::<u64>().read() == Handle::<M>::LIVE).then(|| &mut *c.cast::<Handle<M>>()) }
 }
 
 /// Runs `f`, or gives `fallback` if it panics: nothing unwinds into the host.
@@ -196,7 +200,7 @@ pub unsafe fn instantiate<M: Model>(
             }
         }
         match Instance::<M>::new(logger) {
-            Ok(instance) => Box::into_raw(Box::new(Handle { tag: LIVE, instance })).cast(),
+            Ok(instance) => Box::into_raw(Box::new(Handle { tag: Handle::<M>::LIVE, instance })).cast(),
             Err(CallError(message)) => {
                 eprintln!("{}: fmi2Instantiate: {message}", M::MODEL_IDENTIFIER);
                 std::ptr::null_mut()
