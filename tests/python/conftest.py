@@ -6,7 +6,7 @@ import pytest
 from fmpy import extract, read_model_description
 
 from fmpy_workarounds import input_derivative_buffer_fix
-from fmu_driver import Slave
+from fmu_driver import Slave, instances
 
 ENV_VAR = "HALFVEHICLEROLL_FMU"
 ROAD_ENV_VAR = "ROADPROFILE_FMU"
@@ -68,30 +68,16 @@ def road_unzipdir(road_fmu_path, tmp_path_factory):
     return str(extract(road_fmu_path, tmp_path_factory.mktemp("road")))
 
 
-def slaves(unzipdir, model_description):
-    """Yields a factory of Slave instances of one FMU; frees every instance it made afterwards."""
-    made = []
-
-    def make(**kwargs):
-        slave = Slave(unzipdir, model_description, **kwargs)
-        made.append(slave)
-        return slave
-
-    yield make
-    for slave in made:
-        slave.free()
-
-
 @pytest.fixture
 def make_slave(unzipdir, model_description):
     """Factory for vehicle Slave instances, freed after the test."""
-    yield from slaves(unzipdir, model_description)
+    yield from instances(Slave, unzipdir, model_description)
 
 
 @pytest.fixture
 def make_road_slave(road_unzipdir, road_model_description):
     """Factory for road Slave instances, freed after the test."""
-    yield from slaves(road_unzipdir, road_model_description)
+    yield from instances(Slave, road_unzipdir, road_model_description)
 
 
 @pytest.fixture

@@ -53,40 +53,66 @@ def _dispatch(env, instance_name, status, category, message):
 _DISPATCH = fmi2CallbackLoggerTYPE(_dispatch)  # module global: must outlive every instance
 
 
+def callbacks(logger, env):
+    """fmi2CallbackFunctions with `logger`, FMPy's calloc/free and `env` as componentEnvironment."""
+    functions = fmi2CallbackFunctions()
+    functions.logger = logger
+    functions.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    functions.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    functions.componentEnvironment = env
+    return functions
+
+
+def instantiated(unzipdir, model_description, instance_name, functions, guid=None, logging_on=False):
+    """An FMU2Slave of the extracted FMU, instantiated with `functions`; its library is unloaded
+    again if fmi2Instantiate fails (the error propagates)."""
+    fmu = FMU2Slave(
+        guid=model_description.guid if guid is None else guid,
+        modelIdentifier=model_description.coSimulation.modelIdentifier,
+        unzipDirectory=unzipdir,
+        instanceName=instance_name,
+    )
+    try:
+        fmu.instantiate(callbacks=functions, loggingOn=logging_on)
+    except Exception:
+        fmu.freeLibrary()
+        raise
+    return fmu
+
+
+def instances(make_one, unzipdir, model_description):
+    """Yields a factory of `make_one(unzipdir, model_description, **kwargs)` instances of one FMU
+    (Slave or the like, with a `free` method); frees every instance it made afterwards."""
+    made = []
+
+    def make(**kwargs):
+        instance = make_one(unzipdir, model_description, **kwargs)
+        made.append(instance)
+        return instance
+
+    yield make
+    for instance in made:
+        instance.free()
+
+
 class Slave:
     """One co-simulation instance of the FMU, addressed by variable name, with captured log."""
 
-    def __init__(self, unzipdir, model_description, *, guid=None, logging_on=False, messages=None):
+    def __init__(self, unzipdir, model_description, *, guid=None, logging_on=False, messages=None, instance_name=None):
         """messages: a list to collect the log in (pass one to keep it when instantiation fails)."""
         self.md = model_description
         self.vr = {v.name: v.valueReference for v in model_description.modelVariables}
         self.type = {v.name: v.type for v in model_description.modelVariables}
         # (status, category, message) per logger call
         self.messages: list[tuple[int, str, str]] = [] if messages is None else messages
-        self.instance_name = f"hvr{next(_ids)}"
+        self.instance_name = f"hvr{next(_ids)}" if instance_name is None else instance_name
 
         env = next(_ids)
         _by_env[env] = self.messages
         _by_name[self.instance_name] = self.messages
-        self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = _DISPATCH
-        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        self.callbacks.componentEnvironment = env
+        self.callbacks = callbacks(_DISPATCH, env)
         addLoggerProxy(byref(self.callbacks))
-
-        self.fmu = FMU2Slave(
-            guid=model_description.guid if guid is None else guid,
-            modelIdentifier=model_description.coSimulation.modelIdentifier,
-            unzipDirectory=unzipdir,
-            instanceName=self.instance_name,
-        )
-        self.instantiated = False
-        try:
-            self.fmu.instantiate(callbacks=self.callbacks, loggingOn=logging_on)
-        except Exception:
-            self.fmu.freeLibrary()
-            raise
+        self.fmu = instantiated(unzipdir, model_description, self.instance_name, self.callbacks, guid, logging_on)
         self.instantiated = True
 
     # -- variable access by name ------------------------------------------------------------------

@@ -18,15 +18,11 @@ import re
 import shutil
 import subprocess
 import sys
-from ctypes import CFUNCTYPE, byref, c_char_p, c_int, c_size_t, c_uint, c_void_p, cast
+from ctypes import CFUNCTYPE, c_char_p, c_int, c_size_t, c_uint, c_void_p, cast
 
 import pytest
-from fmpy import calloc, extract, free
+from fmpy import extract
 from fmpy.fmi2 import (
-    FMU2Slave,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
     fmi2CallbackLoggerTYPE,
     fmi2Error,
     fmi2OK,
@@ -34,7 +30,7 @@ from fmpy.fmi2 import (
 )
 from fmpy.validation import validate_fmu
 
-from fmu_driver import FMICallException
+from fmu_driver import FMICallException, callbacks, instances, instantiated
 
 assert platform.machine() in ("x86_64", "AMD64"), "the raw logger callback below relies on the x86-64 ABI"
 
@@ -56,24 +52,9 @@ class Master:
             self.calls.append((env_, instance_name, status, category, fmt, message))
 
         self._logger = RawLogger(record)  # kept alive as long as the instance
-        self.callbacks = fmi2CallbackFunctions()
         # fmi2CallbackFunctions.logger has FMPy's 5-argument type: same address, wider view.
-        self.callbacks.logger = cast(self._logger, fmi2CallbackLoggerTYPE)
-        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        self.callbacks.componentEnvironment = env
-        self.fmu = FMU2Slave(
-            guid=model_description.guid if guid is None else guid,
-            modelIdentifier=model_description.coSimulation.modelIdentifier,
-            unzipDirectory=unzipdir,
-            instanceName=name,
-        )
-        self.live = False
-        try:
-            self.fmu.instantiate(callbacks=self.callbacks, loggingOn=logging_on)
-        except Exception:
-            self.fmu.freeLibrary()
-            raise
+        self.callbacks = callbacks(cast(self._logger, fmi2CallbackLoggerTYPE), env)
+        self.fmu = instantiated(unzipdir, model_description, name, self.callbacks, guid, logging_on)
         self.live = True
 
     def free(self):
@@ -98,16 +79,7 @@ def raw_set_debug_logging(fmu):
 
 @pytest.fixture
 def master(unzipdir, model_description):
-    made = []
-
-    def make(**kwargs):
-        m = Master(unzipdir, model_description, **kwargs)
-        made.append(m)
-        return m
-
-    yield make
-    for m in made:
-        m.free()
+    yield from instances(Master, unzipdir, model_description)
 
 
 def initialized(m):
@@ -173,22 +145,9 @@ def test_the_logger_receives_the_masters_component_environment(master):
 def test_a_refused_instantiation_still_reports_to_the_masters_environment(unzipdir, model_description):
     calls = []
     logger = RawLogger(lambda *args: calls.append(args))
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = cast(logger, fmi2CallbackLoggerTYPE)
-    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    callbacks.componentEnvironment = ENVIRONMENT + 8
-    fmu = FMU2Slave(
-        guid="{00000000-%s%n-0000}",
-        modelIdentifier=model_description.coSimulation.modelIdentifier,
-        unzipDirectory=unzipdir,
-        instanceName="refused",
-    )
-    try:
-        with pytest.raises(Exception, match="Failed to instantiate"):
-            fmu.instantiate(callbacks=callbacks)
-    finally:
-        fmu.freeLibrary()
+    functions = callbacks(cast(logger, fmi2CallbackLoggerTYPE), ENVIRONMENT + 8)
+    with pytest.raises(Exception, match="Failed to instantiate"):
+        instantiated(unzipdir, model_description, "refused", functions, guid="{00000000-%s%n-0000}")
     assert calls, "fmi2Instantiate returned NULL without a message"
     for env, name, status, category, fmt, message in calls:
         assert (env, name, status, category, fmt) == (ENVIRONMENT + 8, b"refused", fmi2Error, b"logStatusError", b"%s")
@@ -239,38 +198,16 @@ def test_a_percent_sign_in_names_and_values_does_no_harm(master, fmu_path, model
         m.free()
 
 
-def test_a_percent_sign_does_no_harm_through_fmpys_formatting_logger(make_slave, unzipdir, model_description):
+def test_a_percent_sign_does_no_harm_through_fmpys_formatting_logger(make_slave):
     """The same through FMPy's logger proxy, which runs the FMU's format through vsnprintf: a
     message used as a format would read arguments that are not there (%s, %n)."""
-    from fmu_driver import _DISPATCH, _by_env
-    from fmpy.logging import addLoggerProxy
-
-    received = []
-    env = 0x7E57
-    _by_env[env] = received
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = _DISPATCH
-    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    callbacks.componentEnvironment = env
-    addLoggerProxy(byref(callbacks))
-    fmu = FMU2Slave(
-        guid=model_description.guid,
-        modelIdentifier=model_description.coSimulation.modelIdentifier,
-        unzipDirectory=unzipdir,
-        instanceName="%s%s%s%n%n%n",
-    )
-    fmu.instantiate(callbacks=callbacks, loggingOn=True)
-    try:
-        with pytest.raises(FMICallException):
-            fmu.setReal([4242], [1.0])
-        fmu.reset()
-        array = (c_char_p * 1)(b"%s%n%s%n")
-        assert raw_set_debug_logging(fmu)(fmu.component, 1, 1, array) == fmi2Warning
-    finally:
-        fmu.freeInstance()
-        del _by_env[env]
-    texts = [message for _, _, message in received]
+    slave = make_slave(logging_on=True, instance_name="%s%s%s%n%n%n")
+    with pytest.raises(FMICallException):
+        slave.fmu.setReal([4242], [1.0])
+    slave.fmu.reset()
+    array = (c_char_p * 1)(b"%s%n%s%n")
+    assert raw_set_debug_logging(slave.fmu)(slave.fmu.component, 1, 1, array) == fmi2Warning
+    texts = [message for _, _, message in slave.messages]
     assert any("4242" in t for t in texts), texts
     assert any("%s%n%s%n" in t for t in texts), texts
 
