@@ -67,7 +67,7 @@ fn output_value(output: Output, profile: &Profile) -> (f64, f64) {
 }
 
 fn resolve(vr: u32) -> CallResult<Variable> {
-    Variable::from_value_reference(vr).ok_or_else(|| CallError(format!("unknown value reference {vr}")))
+    fmi2_layer::resolve(vr, Variable::from_value_reference)
 }
 
 impl RoadProfileFmu {
@@ -83,15 +83,10 @@ impl RoadProfileFmu {
         for (&vr, &value) in references.iter().zip(values) {
             let parameter = match resolve(vr)? {
                 Variable::Parameter(parameter) => parameter,
-                Variable::Output(output) => fail!("{} is an output: it cannot be set", output.name()),
+                Variable::Output(output) => return Err(fmi2_layer::output_not_settable(output.name())),
                 Variable::Input(input) => match input {},
             };
-            if phase == Phase::StepComplete {
-                fail!(
-                    "{} is a fixed parameter: it can be set only before fmi2ExitInitializationMode",
-                    parameter.name()
-                );
-            }
+            fmi2_layer::check_settable(parameter.name(), parameter.is_tunable(), phase)?;
             set(parameter, slot(parameter, &mut settings), value)?;
         }
         if settings != self.settings {
@@ -213,8 +208,8 @@ impl Model for RoadProfileFmu {
 
     fn decode(bytes: &[u8]) -> Result<Self, String> {
         let mut reader = StateReader::new(bytes);
-        let mut fmu = Self::instantiate().map_err(|CallError(message)| message)?;
-        let mut settings = fmu.settings;
+        // Every setting is read back, so the start values do not matter.
+        let mut settings = RoadSettings::default();
         for parameter in Parameter::ALL {
             let value = reader.finite(parameter.name())?;
             match slot(parameter, &mut settings) {
@@ -231,9 +226,8 @@ impl Model for RoadProfileFmu {
                 }
             }
         }
-        fmu.road = SelectedRoad::new(&settings).map_err(|e| format!("stored {e}"))?;
-        fmu.settings = settings;
-        Ok(fmu)
+        let road = SelectedRoad::new(&settings).map_err(|e| format!("stored {e}"))?;
+        Ok(Self { settings, road })
     }
 }
 

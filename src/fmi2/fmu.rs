@@ -4,7 +4,7 @@
 use fmi2_layer::state_codec::Reader as StateReader;
 use fmi2_layer::{fail, CallError, CallResult, Model, Phase};
 
-use crate::model::{self, HalfVehicle, InputVector, Parameters, Signal, StateVector, INPUTS, STATES};
+use crate::model::{self, all_finite, HalfVehicle, InputVector, Parameters, Signal, StateVector, INPUTS, STATES};
 use crate::variables::{Input, Output, Parameter, Variable, GUID, MAX_VALUE_REFERENCE, MODEL_IDENTIFIER};
 
 /// The model behind one instance, with the inputs it is driven by.
@@ -192,19 +192,17 @@ impl HalfVehicleFmu {
 
     #[inline(never)]
     fn read_in_general(&self, references: &[u32], values: &mut [f64]) -> CallResult {
-        let sim = self;
-        let state = sim.model.state();
+        let state = self.model.state();
         // The four accelerations together, once per call, when the first is asked for.
         let mut accelerations = None;
         for (&vr, value) in references.iter().zip(values.iter_mut()) {
-            let reader = READERS.get(vr as usize).copied().flatten();
-            *value = match reader.ok_or_else(|| unknown_value_reference(vr))? {
-                Reader::Input(i) => sim.inputs[i],
+            *value = match fmi2_layer::resolve(vr, |vr| READERS.get(vr as usize).copied().flatten())? {
+                Reader::Input(i) => self.inputs[i],
                 Reader::State(i, shape) => shape.value(state[i]),
                 Reader::Acceleration(i, shape) => {
-                    shape.value(accelerations.get_or_insert_with(|| sim.model.accelerations(&sim.inputs))[i])
+                    shape.value(accelerations.get_or_insert_with(|| self.model.accelerations(&self.inputs))[i])
                 }
-                Reader::Signal(signal, shape) => shape.value(sim.model.signal(signal, &sim.inputs)),
+                Reader::Signal(signal, shape) => shape.value(self.model.signal(signal, &self.inputs)),
                 Reader::Parameter(parameter) => self.parameter(parameter),
             };
             if !value.is_finite() {
@@ -245,8 +243,7 @@ impl HalfVehicleFmu {
 
     #[inline(never)]
     fn write_in_general(&mut self, phase: Phase, references: &[u32], values: &[f64]) -> CallResult {
-        let sim = self;
-        let mut inputs = sim.inputs;
+        let mut inputs = self.inputs;
         // Inputs are set before every step; only a parameter set pays for copying, validating and
         // rebuilding the parameters.
         let mut changed_parameters: Option<(Parameters, StateVector)> = None;
@@ -257,28 +254,23 @@ impl HalfVehicleFmu {
             }
             match variable {
                 Variable::Input(input) => inputs[model_input(input) as usize] = value,
-                Variable::Output(output) => fail!("{} is an output: it cannot be set", output.name()),
+                Variable::Output(output) => return Err(fmi2_layer::output_not_settable(output.name())),
                 Variable::Parameter(parameter) => {
-                    if phase == Phase::StepComplete && !parameter.is_tunable() {
-                        fail!(
-                            "{} is a fixed parameter: it can be set only before fmi2ExitInitializationMode",
-                            parameter.name()
-                        );
-                    }
+                    fmi2_layer::check_settable(parameter.name(), parameter.is_tunable(), phase)?;
                     let (parameters, initial_state) =
-                        changed_parameters.get_or_insert((*sim.model.parameters(), sim.initial_state));
+                        changed_parameters.get_or_insert((*self.model.parameters(), self.initial_state));
                     *slot(parameter, parameters, initial_state) = value;
                 }
             }
         }
         if let Some((parameters, initial_state)) = changed_parameters {
-            sim.model.set_parameters(parameters).map_err(|e| CallError(e.to_string()))?;
-            if phase != Phase::StepComplete && initial_state != sim.initial_state {
-                sim.initial_state = initial_state;
-                sim.model.set_state(initial_state);
+            self.model.set_parameters(parameters).map_err(|e| CallError(e.to_string()))?;
+            if phase != Phase::StepComplete && initial_state != self.initial_state {
+                self.initial_state = initial_state;
+                self.model.set_state(initial_state);
             }
         }
-        sim.inputs = inputs;
+        self.inputs = inputs;
         Ok(())
     }
 
@@ -307,9 +299,8 @@ impl HalfVehicleFmu {
 
     /// `fmi2GetRealOutputDerivatives`: exact first time derivatives, with the inputs' slopes.
     fn output_rates(&self, references: &[u32], orders: &[i32], values: &mut [f64]) -> CallResult {
-        let sim = self;
-        let system = sim.model.system();
-        let state_rate = system.derivative(sim.model.state(), &sim.inputs);
+        let system = self.model.system();
+        let state_rate = system.derivative(self.model.state(), &self.inputs);
         for ((&vr, &order), value) in references.iter().zip(orders).zip(values.iter_mut()) {
             let output = match resolve(vr)? {
                 Variable::Output(output) => output,
@@ -317,8 +308,8 @@ impl HalfVehicleFmu {
             };
             fmi2_layer::first_output_derivative(order, output.name())?;
             let (signal, shape) = output_signal(output);
-            let rate = system.signal(signal, &state_rate, &sim.input_slopes);
-            *value = shape.rate(sim.model.signal(signal, &sim.inputs), rate);
+            let rate = system.signal(signal, &state_rate, &self.input_slopes);
+            *value = shape.rate(self.model.signal(signal, &self.inputs), rate);
             if !value.is_finite() {
                 return Err(not_finite(vr, *value));
             }
@@ -350,15 +341,14 @@ impl HalfVehicleFmu {
                 Variable::Parameter(p) => fail!("{} is a parameter: knowns are inputs or the state outputs", p.name()),
             }
         }
-        let sim = self;
         for (&vr, value) in unknowns.iter().zip(result.iter_mut()) {
             let output = match resolve(vr)? {
                 Variable::Output(output) => output,
                 other => fail!("{} is not an output: unknowns are outputs", other.name()),
             };
             let (signal, shape) = output_signal(output);
-            let variation = sim.model.system().signal(signal, &state_seed, &input_seed);
-            *value = shape.rate(sim.model.signal(signal, &sim.inputs), variation);
+            let variation = self.model.system().signal(signal, &state_seed, &input_seed);
+            *value = shape.rate(self.model.signal(signal, &self.inputs), variation);
         }
         Ok(())
     }
@@ -400,17 +390,13 @@ fn step_error(error: model::StepError) -> CallError {
 }
 
 fn resolve(vr: u32) -> CallResult<Variable> {
-    Variable::from_value_reference(vr).ok_or_else(|| unknown_value_reference(vr))
+    fmi2_layer::resolve(vr, Variable::from_value_reference)
 }
 
 #[cold]
 fn not_finite(vr: u32, value: f64) -> CallError {
     let name = Variable::from_value_reference(vr).map_or("?", Variable::name);
     CallError(format!("{name} = {value}: the inputs or the state are too large to compute with"))
-}
-
-fn unknown_value_reference(vr: u32) -> CallError {
-    CallError(format!("unknown value reference {vr}"))
 }
 
 /// How `fmi2GetReal` reads a variable: the mappings below, resolved at compile time into a table
@@ -471,12 +457,6 @@ const MOTION_SLOT: [u8; MAX_VALUE_REFERENCE as usize + 1] = {
     }
     table
 };
-
-/// Whether every value is finite, in one branch: x·0 is ±0 for a finite x and NaN otherwise.
-#[inline(always)]
-fn all_finite(values: &[f64]) -> bool {
-    values.iter().map(|x| x * 0.0).sum::<f64>() == 0.0
-}
 
 /// Where each FMU input goes in the model's input vector.
 const fn model_input(input: Input) -> model::Input {

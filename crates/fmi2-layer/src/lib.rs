@@ -119,6 +119,26 @@ pub fn no_variables_of_type(type_name: &str, references: &[u32]) -> CallResult {
     }
 }
 
+/// The variable a value reference names, through the FMU's generated `lookup`, or the error an
+/// unknown value reference gets.
+pub fn resolve<V>(vr: u32, lookup: fn(u32) -> Option<V>) -> CallResult<V> {
+    lookup(vr).ok_or_else(|| CallError(format!("unknown value reference {vr}")))
+}
+
+/// `fmi2Set*` of a parameter in `phase`: tunable parameters can be set at any time, fixed ones only
+/// before `fmi2ExitInitializationMode`.
+pub fn check_settable(name: &str, tunable: bool, phase: Phase) -> CallResult {
+    if phase == Phase::StepComplete && !tunable {
+        fail!("{name} is a fixed parameter: it can be set only before fmi2ExitInitializationMode");
+    }
+    Ok(())
+}
+
+/// `fmi2Set*` of an output: always refused.
+pub fn output_not_settable(name: &str) -> CallError {
+    CallError(format!("{name} is an output: it cannot be set"))
+}
+
 /// `fmi2GetRealOutputDerivatives` of an FMU with maxOutputDerivativeOrder 1: refuses any other order
 /// for the output `name`.
 pub fn first_output_derivative(order: i32, name: &str) -> CallResult {
