@@ -60,7 +60,7 @@ impl Discretization {
 /// shorter one), rarely more.
 const CACHED_STEP_SIZES: usize = 4;
 
-/// Discretisations by exact step size, for one parameter set; cleared when the parameters change.
+/// Discretisations by exact step size, for one parameter set; replaced by a new one when the parameters change.
 /// A fixed array, so that stepping never allocates.
 #[derive(Clone, Debug, Default)]
 pub struct DiscretizationCache {
@@ -100,10 +100,6 @@ impl DiscretizationCache {
         self.entries[slot] = Some((key, Discretization::new(system, h)));
         self.oldest = (slot + 1) % CACHED_STEP_SIZES;
         slot
-    }
-
-    pub fn clear(&mut self) {
-        *self = Self::default();
     }
 }
 
@@ -170,7 +166,7 @@ mod tests {
     }
 
     #[test]
-    fn cache_returns_the_same_matrices_and_recomputes_after_clear() {
+    fn cache_returns_the_same_matrices_and_a_new_cache_recomputes() {
         let system = system();
         let mut cache = DiscretizationCache::default();
         let first = cache.get(&system, 1e-3).clone();
@@ -178,7 +174,7 @@ mod tests {
             cache.get(&system, h);
         }
         assert_eq!(cache.get(&system, 1e-3), &first);
-        cache.clear();
+        cache = DiscretizationCache::default();
         let other = StateSpace::new(&Parameters { k: 40_000.0, ..Parameters::default() });
         assert_ne!(cache.get(&other, 1e-3), &first);
     }

@@ -120,10 +120,8 @@ impl HalfVehicle {
     /// Takes effect from the next step; an invalid set is refused and nothing changes.
     pub fn set_parameters(&mut self, parameters: Parameters) -> Result<(), ParameterError> {
         if parameters != self.parameters {
-            self.system = Self::system_of(&parameters)?;
-            self.longest_step = MAX_STIFFNESS_TIMES_STEP / self.system.largest_rate();
-            self.parameters = parameters;
-            self.cache.clear();
+            // A new system, step limit and (empty) cache; the state stays.
+            *self = Self { state: self.state, ..Self::new(parameters)? };
         }
         Ok(())
     }
@@ -156,8 +154,7 @@ impl HalfVehicle {
             None => exact.step_held(&self.state, u),
             Some(slope) => exact.step(&self.state, u, slope),
         };
-        // x·0 is 0 for every finite x and NaN otherwise: one branch for the eight checks.
-        if next.iter().map(|x| x * 0.0).sum::<f64>() != 0.0 {
+        if !all_finite(next.as_slice()) {
             return Err(StepError::Overflow);
         }
         self.state = next;
@@ -175,4 +172,10 @@ impl HalfVehicle {
     pub fn signal(&self, signal: Signal, u: &InputVector) -> f64 {
         self.system.signal(signal, &self.state, u)
     }
+}
+
+/// Whether every value is finite, in one branch: x·0 is ±0 for a finite x and NaN otherwise.
+#[inline(always)]
+pub fn all_finite(values: &[f64]) -> bool {
+    values.iter().map(|x| x * 0.0).sum::<f64>() == 0.0
 }

@@ -106,10 +106,8 @@ impl Signal {
 pub struct StateSpace {
     pub a: SMatrix<f64, STATES, STATES>,
     pub b: SMatrix<f64, STATES, INPUTS>,
-    pub c: SMatrix<f64, SIGNALS, STATES>,
-    pub d: SMatrix<f64, SIGNALS, INPUTS>,
-    /// Cᵀ and Dᵀ: nalgebra stores matrices by column, so these hold each signal's row of C and D
-    /// contiguously, which makes [`StateSpace::signal`] two short dense dot products (it is on the
+    /// C and D, stored transposed (Cᵀ, Dᵀ): nalgebra stores matrices by column, so these hold each
+    /// signal's row of C and D contiguously, which makes [`StateSpace::signal`] two short dense dot products (it is on the
     /// master's hot path: once per output read).
     c_rows: SMatrix<f64, STATES, SIGNALS>,
     d_rows: SMatrix<f64, INPUTS, SIGNALS>,
@@ -117,8 +115,6 @@ pub struct StateSpace {
     /// nalgebra's unrolled fixed-size kernel rather than its generic one for views.
     a_accelerations: SMatrix<f64, 4, STATES>,
     b_accelerations: SMatrix<f64, 4, INPUTS>,
-    /// The largest magnitude in A, checked by every step: kept rather than searched each time.
-    largest_rate: f64,
 }
 
 impl StateSpace {
@@ -190,13 +186,10 @@ impl StateSpace {
         Self {
             a_accelerations: a.fixed_view::<4, STATES>(4, 0).into_owned(),
             b_accelerations: b.fixed_view::<4, INPUTS>(4, 0).into_owned(),
-            largest_rate: a.amax(),
             c_rows: c.transpose(),
             d_rows: d.transpose(),
             a,
             b,
-            c,
-            d,
         }
     }
 
@@ -213,7 +206,7 @@ impl StateSpace {
 
     /// The largest magnitude in A: how fast the fastest mode can be, in 1/s or 1/s².
     pub fn largest_rate(&self) -> f64 {
-        self.largest_rate
+        self.a.amax()
     }
 
     /// The state derivative ẋ = A x + B u.
@@ -275,8 +268,8 @@ mod tests {
                 Some(state) => {
                     let mut unit = StateVector::zeros();
                     unit[state as usize] = 1.0;
-                    assert_eq!(ss.c.row(signal as usize).transpose(), unit, "{signal:?}");
-                    assert_eq!(ss.d.row(signal as usize).norm(), 0.0);
+                    assert_eq!(ss.c_rows.column(signal as usize), unit, "{signal:?}");
+                    assert_eq!(ss.d_rows.column(signal as usize).norm(), 0.0);
                 }
                 None => assert!(signal as usize >= STATES, "{signal:?}"),
             }

@@ -57,10 +57,6 @@ impl<M: Model> Instance<M> {
         Ok(Self { logger, status: Status::Ok, simulation: Simulation::new()?, saved_states: Vec::new() })
     }
 
-    pub fn logger(&self) -> &Logger {
-        &self.logger
-    }
-
     pub fn phase(&self) -> Phase {
         self.simulation.phase
     }

@@ -80,10 +80,6 @@ impl Logger {
         Self { callback, environment, instance_name: c_string(instance_name), enabled: [logging_on; 3] }
     }
 
-    pub fn instance_name(&self) -> &str {
-        self.instance_name.to_str().unwrap_or("?")
-    }
-
     /// `fmi2SetDebugLogging`: no categories means all of them. Unknown names are returned so the
     /// caller can warn about them; the known ones still take effect.
     pub fn set_debug_logging<'a>(&mut self, on: bool, categories: &[&'a str]) -> Vec<&'a str> {

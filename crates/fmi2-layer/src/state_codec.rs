@@ -88,10 +88,7 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
     };
     let mut times = [0.0; 3];
     for value in &mut times {
-        *value = reader.f64()?;
-        if !value.is_finite() {
-            return Err("a stored time is not finite".into());
-        }
+        *value = reader.finite("time")?;
     }
     let model = M::decode(reader.take(M::STATE_LENGTH)?)?;
     Ok(Simulation {
@@ -122,9 +119,7 @@ impl<'a> Reader<'a> {
             Err(format!("the stored {what} is not finite"))
         }
     }
-}
 
-impl<'a> Reader<'a> {
     pub fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
         let end = self.at.checked_add(n).filter(|end| *end <= self.bytes.len());
         let end =
