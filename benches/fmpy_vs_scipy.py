@@ -19,6 +19,7 @@ import scipy.integrate
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests", "python"))
 import reference as ref  # noqa: E402  (the tests' independent model and roads)
 from fmpy_workarounds import input_derivative_buffer_fix  # noqa: E402
+from fmu_driver import input_signals  # noqa: E402
 
 STOP_TIME, H, REPEATS = 10.0, 1e-3, 3
 POSITIONS = ("zv", "theta_v", "za", "theta_a")
@@ -35,7 +36,7 @@ def best_time(run):
 
 def max_relative_error(trajectory, exact):
     """trajectory, exact: (4, n) positions at the same times."""
-    return float(max(np.max(np.abs(a - e)) / np.max(np.abs(e)) for a, e in zip(trajectory, exact)))
+    return float(max(ref.peak_relative_error(a, e) for a, e in zip(trajectory, exact)))
 
 
 def main(fmu_path, output_path):
@@ -47,16 +48,10 @@ def main(fmu_path, output_path):
         rhs, (0.0, STOP_TIME), np.zeros(8), method="DOP853", rtol=1e-12, atol=1e-15, t_eval=t
     ).y[:4]
 
-    signals = np.zeros(len(t), dtype=[("time", float)] + [(n, float) for n in ref.INPUT_NAMES])
-    signals["time"] = t
-    for name, column in zip(ref.INPUT_NAMES, road.inputs(t)):
-        signals[name] = column
+    signals = input_signals(t, road.inputs(t).T)
     # Tabulated just before each point, so that FMPy's slope at a point is the step's own chord
     # (it takes the segment that ends at a table point): see tests/python/test_input_interpolation.
-    lead = signals.copy()
-    lead["time"] = t - 1e-10
-    for name, column in zip(ref.INPUT_NAMES, road.inputs(t - 1e-10)):
-        lead[name] = column
+    lead = input_signals(t - 1e-10, road.inputs(t - 1e-10).T)
 
     def fmpy_run(table, derivatives):
         def run():

@@ -100,7 +100,6 @@ class Slave:
 
     def __init__(self, unzipdir, model_description, *, guid=None, logging_on=False, messages=None, instance_name=None):
         """messages: a list to collect the log in (pass one to keep it when instantiation fails)."""
-        self.md = model_description
         self.vr = {v.name: v.valueReference for v in model_description.modelVariables}
         self.type = {v.name: v.type for v in model_description.modelVariables}
         # (status, category, message) per logger call
@@ -165,13 +164,15 @@ class Slave:
         return "\n".join(f"  [{s}] {c}: {m}" for s, c, m in self.messages) or "  (nothing logged)"
 
 
-def run_steps(slave, u_steps, h, t0=0.0, names=ref.OUTPUT_NAMES, param_changes=None):
+def run_steps(slave, u_steps, h=None, t0=0.0, names=ref.OUTPUT_NAMES, param_changes=None, points=None):
     """Step an initialized slave through u_steps (one input vector per step, held over the step).
 
     Returns name -> array of N+1 samples with the same time semantics as fmpy.simulate_fmu in
     co-simulation: sample 0 is t0 right after initialization (inputs u_steps[0] set), sample n >= 1 is
     t0 + n h read right after the n-th doStep, so it belongs to state x(t_n) with input u_steps[n-1]
-    still applied. param_changes maps a step index to parameters set just before that step."""
+    still applied. param_changes maps a step index to parameters set just before that step.
+    points: the N+1 communication points t_0..t_N instead of t0 + n h (h and t0 are then unused);
+    step n is doStep(t_n, t_n+1 - t_n), as a master with its own time points sends it."""
     param_changes = param_changes or {}
     vrs_in = [slave.vr[n] for n in ref.INPUT_NAMES]
     vrs_out = [slave.vr[n] for n in names]
@@ -183,10 +184,27 @@ def run_steps(slave, u_steps, h, t0=0.0, names=ref.OUTPUT_NAMES, param_changes=N
             rows.append(fmu.getReal(vrs_out))
         if n in param_changes:
             slave.set(**param_changes[n])
-        fmu.doStep(currentCommunicationPoint=t0 + n * h, communicationStepSize=h)
+        if points is None:
+            fmu.doStep(currentCommunicationPoint=t0 + n * h, communicationStepSize=h)
+        else:
+            fmu.doStep(currentCommunicationPoint=points[n], communicationStepSize=points[n + 1] - points[n])
         rows.append(fmu.getReal(vrs_out))
     data = np.array(rows)
     return {name: data[:, i] for i, name in enumerate(names)}
+
+
+def input_signals(t, u):
+    """The structured array fmpy.simulate_fmu takes as input: a time column and one per input.
+
+    Given on exactly the communication grid, FMPy's linear interpolation at each step start
+    (Input.apply(time) before every doStep) returns the grid value itself, so the FMU holds
+    u(t_n) over [t_n, t_n+1) -- the same held values the ZOH reference uses."""
+    dtype = [("time", np.float64)] + [(name, np.float64) for name in ref.INPUT_NAMES]
+    signals = np.zeros(len(t), dtype=dtype)
+    signals["time"] = t
+    for i, name in enumerate(ref.INPUT_NAMES):
+        signals[name] = u[:, i]
+    return signals
 
 
 def held_inputs(u_steps):
@@ -206,5 +224,6 @@ def names_in(message, name):
 
 
 __all__ = [
-    "FMICallException", "Slave", "run_steps", "held_inputs", "reference_outputs", "names_in",
+    "FMICallException", "Slave", "callbacks", "instantiated", "instances",
+    "run_steps", "input_signals", "held_inputs", "reference_outputs", "names_in",
 ]

@@ -14,6 +14,7 @@ Left side at y = +d / +b, positive roll lifts the left side.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -258,6 +259,18 @@ def double_bump_road(length=0.5, height=0.1, speed=8.33, t1=1.0, stop_time=5.0):
 
 
 STUDY_ROADS = {r.name: r for r in (sinusoidal_road(), obstacle_road(), double_bump_road())}
+
+
+@functools.lru_cache(maxsize=None)
+def study_road_continuous(name, h):
+    """continuous_simulate of the study road `name` with the default parameters, sampled at
+    t_n = n h up to its stop time: states (N+1, 8). Computed once per (name, h), as several test
+    modules compare with it; read-only, since every caller shares the one array."""
+    road = STUDY_ROADS[name]
+    t = np.arange(int(round(road.stop_time / h)) + 1) * h
+    x = continuous_simulate(road, t, params(), road.breakpoints)
+    x.setflags(write=False)
+    return x
 
 
 # --------------------------------------------------------------------------------------------------

@@ -44,7 +44,6 @@ class Master:
     """One FMU2Slave with a raw logger that keeps every call's arguments."""
 
     def __init__(self, unzipdir, model_description, *, name="conformance", env=ENVIRONMENT, guid=None, logging_on=False):
-        self.md = model_description
         self.vr = {v.name: v.valueReference for v in model_description.modelVariables}
         self.calls = []
 
@@ -184,9 +183,7 @@ def test_a_percent_sign_in_names_and_values_does_no_harm(master, fmu_path, model
         with pytest.raises(FMICallException):
             m.fmu.setString([m.vr["z0l"]], ["%s%n%d%%"])
         m.fmu.reset()
-        m.fmu.setupExperiment(startTime=0.0)
-        m.fmu.enterInitializationMode()
-        m.fmu.exitInitializationMode()
+        initialized(m)
         m.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
         assert {name_ for _, name_, *_ in m.calls} == {name.encode()}
         assert {fmt for *_, fmt, _ in m.calls} == {b"%s"}

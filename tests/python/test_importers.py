@@ -28,7 +28,8 @@ import numpy as np
 import pytest
 
 import reference as ref
-from test_roads import input_signals
+from fmu_driver import input_signals, run_steps
+from libcosim_workarounds import log_warnings_only, real_samples
 
 H = 1e-3
 NS = 1_000_000  # H in libcosim's integer nanoseconds
@@ -73,12 +74,11 @@ def run_libcosim(fmu_path, u):
     each step). Returns the outputs by name and the observer's time points in nanoseconds."""
     from libcosimpy.CosimEnums import CosimErrorCode, CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimManipulator import CosimManipulator
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
 
-    log_output_level(CosimLogLevel.WARNING)  # its default traces every FMI call
+    log_warnings_only()
     execution = CosimExecution.from_step_size(step_size=NS)
     slave = CosimLocalSlave(fmu_path=fmu_path, instance_name="vehicle")
     index = execution.add_local_slave(local_slave=slave)
@@ -101,15 +101,12 @@ def run_libcosim(fmu_path, u):
 
     outputs, times = {}, None
     for name in ref.OUTPUT_NAMES:
-        # libcosimpy 0.0.6 trims the sample arrays it returns by counting the step numbers equal
-        # to 0, the genuine step 0 included, so a request that starts at step 0 loses its last
-        # sample: step 0 is asked for on its own (with room for 2), then steps 1..N.
-        t0, s0, y0 = observer.time_series_real_samples(index, vr[name], from_step=0, sample_count=2)
-        t1, s1, y1 = observer.time_series_real_samples(index, vr[name], from_step=1, sample_count=N)
-        assert list(s0) + list(s1) == list(range(N + 1)), name
-        outputs[name] = np.array(list(y0) + list(y1))
+        # libcosimpy 0.0.6 loses a sample of a request from step 0: see libcosim_workarounds.
+        sample_times, steps, values = real_samples(observer, index, vr[name], N)
+        assert steps == list(range(N + 1)), name
+        outputs[name] = np.array(values)
         if times is None:
-            times = np.array(list(t0) + list(t1))
+            times = np.array(sample_times)
     return outputs, times
 
 
@@ -132,16 +129,9 @@ def test_libcosim_differs_from_fmpy_only_by_its_time_points(libcosim_run, road, 
     points = [n * NS / 1e9 for n in range(N + 1)]
     slave = make_slave()
     slave.initialize(inputs=u[0])
-    input_vrs = [slave.vr[name] for name in ref.INPUT_NAMES]
-    output_vrs = [slave.vr[name] for name in ref.OUTPUT_NAMES]
-    rows = [slave.fmu.getReal(output_vrs)]
-    for n in range(N):
-        slave.fmu.setReal(input_vrs, list(u[n]))
-        slave.fmu.doStep(currentCommunicationPoint=points[n], communicationStepSize=points[n + 1] - points[n])
-        rows.append(slave.fmu.getReal(output_vrs))
-    data = np.array(rows)
-    for i, name in enumerate(ref.OUTPUT_NAMES):
-        np.testing.assert_array_equal(outputs[name], data[:, i], err_msg=name)
+    got = run_steps(slave, u[:N], points=points)
+    for name in ref.OUTPUT_NAMES:
+        np.testing.assert_array_equal(outputs[name], got[name], err_msg=name)
 
 
 # -- the Rust fmi crate ------------------------------------------------------------------------------

@@ -25,7 +25,7 @@ import pytest
 import scipy.linalg
 
 import reference as ref
-from test_roads import input_signals
+from fmu_driver import input_signals
 
 H = 1e-3
 CONTINUOUS_TOL = 1e-3
@@ -59,7 +59,7 @@ def test_study_roads_within_a_tenth_of_a_percent_of_the_continuous_solution(fmu_
     t = np.arange(int(round(road.stop_time / H)) + 1) * H
     u = road.inputs(t).T
     result = simulate_interpolated(fmu_path, t, road.inputs, road.stop_time)
-    continuous = ref.outputs(ref.continuous_simulate(road, t, p, road.breakpoints).T, u.T, p)
+    continuous = ref.outputs(ref.study_road_continuous(road_name, H).T, u.T, p)
     ref.assert_signals_close(result, continuous, ref.ROAD_SIGNALS, CONTINUOUS_TOL, label=road_name)
 
 

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 import reference as ref
-from fmu_driver import held_inputs, reference_outputs, run_steps
+from fmu_driver import held_inputs, input_signals, reference_outputs, run_steps
 
 H = 1e-3  # the study's step and the FMU's DefaultExperiment step
 ZOH_TOL = 1e-6
@@ -35,27 +35,13 @@ def road_case(request):
     u = road.inputs(t).T  # (n + 1, 6): road heights and analytic rates at each communication point
     u_steps = u[:-1]  # the input held over [t_n, t_n+1)
     x_zoh = ref.zoh_simulate(np.zeros(8), u_steps, H, p)
-    x_cont = ref.continuous_simulate(road, t, p, road.breakpoints)
+    x_cont = ref.study_road_continuous(road.name, H)
     return SimpleNamespace(
-        road=road, p=p, t=t, u=u, u_steps=u_steps,
+        road=road, p=p, t=t, u=u, u_steps=u_steps, x_zoh=x_zoh,
         zoh=reference_outputs(x_zoh, held_inputs(u_steps), p),
         # The continuous solution's outputs with the road at that very instant.
         continuous=ref.outputs(x_cont.T, u.T, p),
     )
-
-
-def input_signals(t, u):
-    """The structured array fmpy.simulate_fmu takes as input: a time column and one per input.
-
-    Given on exactly the communication grid, FMPy's linear interpolation at each step start
-    (Input.apply(time) before every doStep) returns the grid value itself, so the FMU holds
-    u(t_n) over [t_n, t_n+1) -- the same held values the ZOH reference uses."""
-    dtype = [("time", np.float64)] + [(name, np.float64) for name in ref.INPUT_NAMES]
-    signals = np.zeros(len(t), dtype=dtype)
-    signals["time"] = t
-    for i, name in enumerate(ref.INPUT_NAMES):
-        signals[name] = u[:, i]
-    return signals
 
 
 def test_simulate_fmu_matches_both_references(fmu_path, road_case):
@@ -97,7 +83,6 @@ def test_outputs_follow_inputs_set_at_a_communication_point(make_slave, road_cas
     c = road_case
     slave = make_slave()
     slave.initialize(inputs=c.u[0])
-    x = ref.zoh_simulate(np.zeros(8), c.u_steps, H, c.p)
     checked = range(0, len(c.u_steps), 7)  # a spread of points is enough; all of them is slow
     rows = []
     for n, u in enumerate(c.u_steps):
@@ -107,6 +92,6 @@ def test_outputs_follow_inputs_set_at_a_communication_point(make_slave, road_cas
         slave.step(n * H, H)
     got = dict(zip(ref.OUTPUT_NAMES, np.array(rows).T))
     idx = np.array(list(checked))
-    expected = ref.outputs(x[idx].T, c.u_steps[idx].T, c.p)
+    expected = ref.outputs(c.x_zoh[idx].T, c.u_steps[idx].T, c.p)
     ref.assert_signals_close(got, expected, ref.OUTPUT_NAMES, ZOH_TOL,
                              f"{c.road.name}: outputs read after setting the inputs")

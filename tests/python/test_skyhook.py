@@ -18,6 +18,9 @@ import fmpy
 import numpy as np
 import pytest
 
+import reference as ref
+from fmu_driver import input_signals
+
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "skyhook.py"
 
 
@@ -45,13 +48,10 @@ def test_without_gain_the_loop_is_fmpys_passive_run_bit_for_bit(skyhook, fmu_pat
     depends on the state and the actuator forces only (none of them on the road inputs directly),
     so these must agree exactly."""
     t = passive["time"]
-    road = skyhook.sinusoidal_road(t)
-    signals = np.zeros(len(t), dtype=[("time", float)] + [(n, float) for n in (*road, "Fa_l", "Fa_r")])
-    signals["time"] = t
-    for name, values in road.items():
-        signals[name] = values
+    road = skyhook.sinusoidal_road(t)  # z0l, z0r, dz0l, dz0r; the actuator forces stay 0
+    u = np.column_stack([road.get(name, np.zeros(len(t))) for name in ref.INPUT_NAMES])
     reference = fmpy.simulate_fmu(fmu_path, stop_time=skyhook.STOP_TIME, output_interval=skyhook.H,
-                                  input=signals, output=list(skyhook.RECORDED))
+                                  input=input_signals(t, u), output=list(skyhook.RECORDED))
     np.testing.assert_array_equal(reference["time"], t)
     for name in skyhook.RECORDED:
         np.testing.assert_array_equal(passive[name], reference[name], err_msg=name)

@@ -55,7 +55,8 @@ from fmpy.ssp.ssd import read_ssd
 
 import reference as ref
 from conftest import packaged
-from test_roads import input_signals
+from fmu_driver import input_signals
+from libcosim_workarounds import log_warnings_only, real_samples
 
 SSP_VAR = "HALFVEHICLEROLL_SSP"
 H = 1e-3
@@ -207,10 +208,9 @@ def libcosim_ssp(ssp_path):
     output recorded by a time-series observer, samples 0..N."""
     from libcosimpy.CosimEnums import CosimErrorCode, CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
 
-    log_output_level(CosimLogLevel.WARNING)  # its default traces every FMI call
+    log_warnings_only()
     execution = CosimExecution.from_ssp_file(ssp_path=ssp_path)
     assert sorted(info.name.decode() for info in execution.slave_infos()) == ["road", "vehicle"]
     vehicle = execution.slave_index_from_instance_name("vehicle")
@@ -226,13 +226,11 @@ def libcosim_ssp(ssp_path):
 
     outputs = {}
     for name in SIGNALS:
-        # libcosimpy 0.0.6 drops the last sample of a request that starts at step 0 (see
-        # test_importers.run_libcosim): step 0 on its own, then steps 1..N.
-        t0, s0, y0 = observer.time_series_real_samples(vehicle, vr[name], from_step=0, sample_count=2)
-        t1, s1, y1 = observer.time_series_real_samples(vehicle, vr[name], from_step=1, sample_count=N)
-        assert list(s0) + list(s1) == list(range(N + 1)), name
-        assert list(t0) + list(t1) == [n * NS for n in range(N + 1)], name
-        outputs[name] = np.array(list(y0) + list(y1))
+        # libcosimpy 0.0.6 loses a sample of a request from step 0: see libcosim_workarounds.
+        times, steps, values = real_samples(observer, vehicle, vr[name], N)
+        assert steps == list(range(N + 1)), name
+        assert times == [n * NS for n in range(N + 1)], name
+        outputs[name] = np.array(values)
     return outputs
 
 
