@@ -40,8 +40,7 @@ impl SelectedRoad {
         let study = |name: RoadName, values: &[(&str, f64)]| {
             let mut road = Road::study(name);
             for &(setting, value) in values {
-                // `Display` of an f64 reads back to the same f64.
-                road.set(setting, &value.to_string()).map_err(|e| e.to_string())?;
+                road.set_value(setting, value).map_err(|e| e.to_string())?;
             }
             Ok(Self::Study(road))
         };

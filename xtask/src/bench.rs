@@ -8,7 +8,7 @@ use std::process::Command;
 
 use serde_json::Value;
 
-use crate::{bench_sweep, cargo, execute, fmu, test, workspace_root, Result};
+use crate::{bench_sweep, cargo, execute, fmu, read_json, test, workspace_root, Result};
 
 const STEP_SIZES: [&str; 4] = ["0.0001", "0.001", "0.01", "0.1"];
 
@@ -40,11 +40,6 @@ pub fn run() -> Result {
     std::fs::write(&path, &report).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     println!("{report}\n(written to {})", path.display());
     Ok(())
-}
-
-fn read_json(path: &Path) -> Result<Value> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// Criterion's median estimate for a benchmark, in nanoseconds.

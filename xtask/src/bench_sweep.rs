@@ -8,7 +8,7 @@ use std::process::Command;
 
 use serde_json::Value;
 
-use crate::{cargo, execute, workspace_root, Result};
+use crate::{cargo, execute, read_json, workspace_root, Result};
 
 /// The target: five-second runs (1 ms steps) per second on this 2-core machine.
 const TARGET: f64 = 1000.0;
@@ -38,18 +38,13 @@ fn number(json: &Value, key: &str, path: &Path) -> Result<f64> {
     json[key].as_f64().ok_or_else(|| format!("{}: no {key}", path.display()))
 }
 
-fn read(path: &Path) -> Result<Value> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
-}
-
 /// Runs a sweep `command` on the grid, with the FMU and `--out`, `--stats` added; returns the stats.
 fn timed(mut command: Command, fmu: &Path, name: &str, what: &str) -> Result<(Value, std::path::PathBuf)> {
     let bench = workspace_root().join("target/bench");
     let stats = bench.join(format!("{name}.json"));
     command.arg("--fmu").arg(fmu).args(GRID).arg("--out").arg(bench.join(name)).arg("--stats").arg(&stats);
     execute(&mut command, what)?;
-    Ok((read(&stats)?, stats))
+    Ok((read_json(&stats)?, stats))
 }
 
 pub fn measure(fmu: &Path, python: &Path) -> Result<Rates> {

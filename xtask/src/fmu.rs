@@ -2,15 +2,13 @@
 //! modelDescription.xml as `target/fmu/<modelIdentifier>.fmu`.
 
 use std::collections::BTreeMap;
-use std::fs::File;
-use std::io::{BufRead, BufReader, Write};
+use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::Stdio;
 
-use zip::write::SimpleFileOptions;
-use zip::{CompressionMethod, DateTime, ZipWriter};
+use zip::CompressionMethod;
 
-use crate::{cargo, prerequisites, workspace_root, Result};
+use crate::{cargo, prerequisites, read, workspace_root, write_zip, Result};
 
 /// An FMU of the workspace: its package and its modelIdentifier.
 #[derive(Clone, Copy)]
@@ -113,25 +111,12 @@ fn build_libraries(fmus: &[Fmu]) -> Result<BTreeMap<&'static str, Built>> {
 
 /// Writes the `.fmu` (a zip) reproducibly: fixed order, timestamps and permissions.
 fn package(which: Fmu, built: &Built, fmu: &Path) -> Result {
-    let parent = fmu.parent().ok_or("the FMU path has no folder")?;
-    std::fs::create_dir_all(parent).map_err(|e| format!("cannot create {}: {e}", parent.display()))?;
+    let model_description = read(&built.model_description)?;
+    let library = read(&built.library)?;
+    let library_name = format!("binaries/linux64/{}.so", which.model_identifier);
     let entries = [
-        ("modelDescription.xml".to_string(), &built.model_description),
-        (format!("binaries/linux64/{}.so", which.model_identifier), &built.library),
+        ("modelDescription.xml", &model_description[..], CompressionMethod::Deflated),
+        (library_name.as_str(), &library[..], CompressionMethod::Deflated),
     ];
-    // Written next to the target and renamed, so that a reader never sees half an FMU.
-    let partial = fmu.with_extension("fmu.partial");
-    let file = File::create(&partial).map_err(|e| format!("cannot create {}: {e}", partial.display()))?;
-    let mut zip = ZipWriter::new(file);
-    let options = SimpleFileOptions::default()
-        .compression_method(CompressionMethod::Deflated)
-        .last_modified_time(DateTime::default())
-        .unix_permissions(0o644);
-    for (name, source) in entries {
-        let bytes = std::fs::read(source).map_err(|e| format!("cannot read {}: {e}", source.display()))?;
-        zip.start_file(name.as_str(), options).map_err(|e| format!("zip {name}: {e}"))?;
-        zip.write_all(&bytes).map_err(|e| format!("zip {name}: {e}"))?;
-    }
-    zip.finish().map_err(|e| format!("finishing {}: {e}", partial.display()))?;
-    std::fs::rename(&partial, fmu).map_err(|e| format!("cannot move the FMU into place: {e}"))
+    write_zip(fmu, &entries, "FMU")
 }

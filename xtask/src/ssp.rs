@@ -18,16 +18,14 @@
 //! order, timestamps and permissions, through a `.partial` file renamed into place.
 
 use std::fmt::Write as _;
-use std::fs::File;
-use std::io::{Read, Write};
+use std::io::Read;
 use std::path::{Path, PathBuf};
 
 use quick_xml::events::Event;
 use quick_xml::{Reader, XmlVersion};
-use zip::write::SimpleFileOptions;
-use zip::{CompressionMethod, DateTime, ZipArchive, ZipWriter};
+use zip::{CompressionMethod, ZipArchive};
 
-use crate::{fmu, workspace_root, Result};
+use crate::{fmu, read, workspace_root, write_zip, Result};
 
 /// The system's name, also the package's file stem.
 const SYSTEM: &str = "HalfVehicleOnRoad";
@@ -81,11 +79,7 @@ pub fn write(vehicle_fmu: &Path, road_fmu: &Path, ssp: &Path) -> Result {
         (VEHICLE.source, &vehicle_bytes, CompressionMethod::Stored),
         (ROAD.source, &road_bytes, CompressionMethod::Stored),
     ];
-    package(&entries, ssp)
-}
-
-fn read(path: &Path) -> Result<Vec<u8>> {
-    std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))
+    write_zip(ssp, &entries, "SSP")
 }
 
 /// A scalar variable of a model description, as far as the SSD needs it.
@@ -246,32 +240,17 @@ fn escape(text: &str) -> String {
     text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
-/// Writes the zip `ssp` from (name, bytes, compression) entries, in that order, with fixed
-/// timestamps and permissions; next to the target and renamed, so that a reader never sees half.
-fn package(entries: &[(&str, &[u8], CompressionMethod)], ssp: &Path) -> Result {
-    let parent = ssp.parent().ok_or("the SSP path has no folder")?;
-    std::fs::create_dir_all(parent).map_err(|e| format!("cannot create {}: {e}", parent.display()))?;
-    let partial = ssp.with_extension("ssp.partial");
-    let file = File::create(&partial).map_err(|e| format!("cannot create {}: {e}", partial.display()))?;
-    let mut zip = ZipWriter::new(file);
-    for &(name, bytes, compression) in entries {
-        let options = SimpleFileOptions::default()
-            .compression_method(compression)
-            .last_modified_time(DateTime::default())
-            .unix_permissions(0o644);
-        zip.start_file(name, options).map_err(|e| format!("zip {name}: {e}"))?;
-        zip.write_all(bytes).map_err(|e| format!("zip {name}: {e}"))?;
-    }
-    zip.finish().map_err(|e| format!("finishing {}: {e}", partial.display()))?;
-    std::fs::rename(&partial, ssp).map_err(|e| format!("cannot move the SSP into place: {e}"))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     use std::collections::BTreeMap;
+    use std::fs::File;
+    use std::io::Write;
     use std::path::PathBuf;
+
+    use zip::write::SimpleFileOptions;
+    use zip::ZipWriter;
 
     fn variables(list: &[(&str, &str, &str)]) -> Vec<Variable> {
         list.iter()

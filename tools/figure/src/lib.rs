@@ -28,10 +28,15 @@ pub fn render_png(
     encode_png(&pixels, width, height)
 }
 
+/// The smallest and the largest of `values` (NaNs ignored); (+∞, −∞) for no values at all.
+pub fn extent(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)))
+}
+
 /// The span of `values` with margins `below` and `above` (fractions of the span), so that no point
 /// sits on the frame; a flat signal gets a span of its own, and no values at all one around 0.
 pub fn padded_range(values: impl Iterator<Item = f64>, below: f64, above: f64) -> (f64, f64) {
-    let (low, high) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    let (low, high) = extent(values);
     let span = high - low;
     // No values at all gives an infinite negative span.
     if span.is_nan() || span <= 0.0 {

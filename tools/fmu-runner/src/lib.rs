@@ -21,7 +21,7 @@ pub const FMU_VARIABLE: &str = "HALFVEHICLEROLL_FMU";
 pub fn packaged_fmu() -> PathBuf {
     let path = std::env::var_os(FMU_VARIABLE)
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target/fmu/HalfVehicleRoll.fmu"));
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..").join(cli::DEFAULT_FMU));
     assert!(
         path.exists(),
         "{} is missing: package it with `cargo xtask fmu` (or point {FMU_VARIABLE} at an FMU)",

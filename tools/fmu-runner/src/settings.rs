@@ -105,6 +105,12 @@ pub fn parse_parameter(assignment: &Assignment) -> Result<f64, String> {
     }
 }
 
+/// The message for an FMU that refuses the `parameters` given with `--set`, for the reason `error`.
+pub fn refused_parameters(parameters: &[(&Variable, f64)], error: impl std::fmt::Display) -> String {
+    let given: Vec<String> = parameters.iter().map(|(v, x)| format!("{} = {x}", v.name)).collect();
+    format!("the FMU refuses the parameters given with --set ({}): {error}", given.join(", "))
+}
+
 pub fn parameter_names(fmu: &Fmu) -> String {
     fmu.of_causality(Causality::Parameter).map(|v| v.name.as_str()).collect::<Vec<_>>().join(", ")
 }

@@ -7,6 +7,50 @@ use std::f64::consts::PI;
 
 use super::*;
 
+/// For the statistical tests, which sample long profiles.
+impl Iso8608Road {
+    /// The road at t_0, t_0 + Δt, …, t_0 + (count − 1) Δt: the same as [`Self::at`] at each time
+    /// (to ~1e-12 relative), several times faster, since between exact evaluations every 256 samples
+    /// each harmonic's e^(ikx) is turned by e^(ikVΔt) with a complex product instead of a sine and a
+    /// cosine.
+    fn samples(&self, t0: f64, dt: f64, count: usize) -> Vec<RoadSample> {
+        const EXACT_EVERY: usize = 256;
+        let speed = self.settings.speed;
+        // Each harmonic's e^(ikx) and e^(ikVΔt), (cos, sin, turn cos, turn sin). The loops below index
+        // slices in `while` loops: in a debug build, where the statistical tests run them ~10⁸ times,
+        // that is several times faster than iterators or Vec indexing.
+        let harmonics: &[Harmonic] = &self.harmonics;
+        let mut states: Vec<[f64; 4]> = harmonics
+            .iter()
+            .map(|harmonic| {
+                let (sin, cos) = (harmonic.wavenumber * speed * dt).sin_cos();
+                [1.0, 0.0, cos, sin]
+            })
+            .collect();
+        let states: &mut [[f64; 4]] = &mut states;
+        let mut samples = Vec::with_capacity(count);
+        for index in 0..count {
+            if index % EXACT_EVERY == 0 {
+                let x = speed * (t0 + index as f64 * dt);
+                for (state, harmonic) in states.iter_mut().zip(harmonics) {
+                    let (sin, cos) = (harmonic.wavenumber * x).sin_cos();
+                    (state[0], state[1]) = (cos, sin);
+                }
+            }
+            let mut sums = Sums::default();
+            let mut i = 0;
+            while i < states.len() {
+                let [c, s, turn_c, turn_s] = states[i];
+                sums.add(&harmonics[i], (c, s));
+                (states[i][0], states[i][1]) = (c * turn_c - s * turn_s, c * turn_s + s * turn_c);
+                i += 1;
+            }
+            samples.push(sums.sample(speed));
+        }
+        samples
+    }
+}
+
 fn road(class: RoadClass, seed: u64) -> Iso8608Road {
     Iso8608Road::new(&Iso8608Settings::new(class, 20.0, seed)).unwrap()
 }

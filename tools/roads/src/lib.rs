@@ -248,23 +248,48 @@ impl Road {
         self.name.specs().iter().any(|spec| spec.name == name)
     }
 
+    /// The settings whose value differs from the study's road of the same name, each with the
+    /// study's value, in the order of [`Road::settings`].
+    pub fn changed_settings(&self) -> impl Iterator<Item = (Setting, f64)> + '_ {
+        let study = Self::study(self.name);
+        self.settings().zip(self.name.specs()).filter_map(move |(setting, spec)| {
+            let original = study.get(spec.dimension);
+            (setting.value != original).then_some((setting, original))
+        })
+    }
+
     /// Sets the setting `name` from its text, as given on a command line; refuses what would not
     /// make a road and leaves the road unchanged then.
     pub fn set(&mut self, name: &str, text: &str) -> Result<(), SettingError> {
-        let road = self.name;
-        let spec = road
-            .specs()
-            .iter()
-            .find(|spec| spec.name == name)
-            .ok_or_else(|| SettingError::Unknown { road, name: name.to_string() })?;
+        let spec = self.spec(name)?;
         let value: f64 = text.trim().parse().map_err(|_| SettingError::NotANumber {
-            road,
+            road: self.name,
             name: name.to_string(),
             text: text.to_string(),
         })?;
+        self.set_spec(spec, value)
+    }
+
+    /// Sets the setting `name` to `value`; refuses what would not make a road and leaves the road
+    /// unchanged then.
+    pub fn set_value(&mut self, name: &str, value: f64) -> Result<(), SettingError> {
+        let spec = self.spec(name)?;
+        self.set_spec(spec, value)
+    }
+
+    /// The spec of this road's setting `name`.
+    fn spec(&self, name: &str) -> Result<&'static Spec, SettingError> {
+        let road = self.name;
+        road.specs()
+            .iter()
+            .find(|spec| spec.name == name)
+            .ok_or_else(|| SettingError::Unknown { road, name: name.to_string() })
+    }
+
+    fn set_spec(&mut self, spec: &Spec, value: f64) -> Result<(), SettingError> {
         spec.dimension.check(value).map_err(|requirement| SettingError::OutOfRange {
-            road,
-            name: name.to_string(),
+            road: self.name,
+            name: spec.name.to_string(),
             value,
             requirement,
         })?;
@@ -291,10 +316,11 @@ impl Road {
                 RoadSample { left: wave(h / 2.0), right: wave(h) }
             }
             RoadName::Obstacle | RoadName::DoubleBump => {
-                let (left, right) = self.bump_starts();
-                let under =
-                    |starts: &[f64]| starts.iter().map(|&start| self.bump(t, start)).fold(Profile::default(), Add::add);
-                RoadSample { left: under(&left), right: under(&right) }
+                let [left, right] = self.bump_starts();
+                let under = |starts: BumpStarts| {
+                    starts.times().iter().map(|&start| self.bump(t, start)).fold(Profile::default(), Add::add)
+                };
+                RoadSample { left: under(left), right: under(right) }
             }
         }
     }
@@ -302,9 +328,10 @@ impl Road {
     /// The times where the road's second derivative jumps (the edges of the bumps), in order:
     /// where a numerical integrator of the continuous road should not step across.
     pub fn breakpoints(&self) -> Vec<f64> {
-        let (left, right) = self.bump_starts();
+        let [left, right] = self.bump_starts();
         let duration = self.bump_duration();
-        let mut times: Vec<f64> = left.iter().chain(&right).flat_map(|&start| [start, start + duration]).collect();
+        let mut times: Vec<f64> =
+            left.times().iter().chain(right.times()).flat_map(|&start| [start, start + duration]).collect();
         times.sort_by(f64::total_cmp);
         times.dedup();
         times
@@ -319,17 +346,18 @@ impl Road {
         self.get(Dimension::Length) / self.get(Dimension::Speed)
     }
 
-    /// When each bump starts under the left and under the right wheel.
-    fn bump_starts(&self) -> (Vec<f64>, Vec<f64>) {
+    /// When each bump starts under the left and under the right wheel: no allocation, since
+    /// [`Road::at`] needs them at every instant.
+    fn bump_starts(&self) -> [BumpStarts; 2] {
         let t1 = self.get(Dimension::Start);
         match self.name {
-            RoadName::Sinusoidal => (vec![], vec![]),
-            RoadName::Obstacle => (vec![t1], vec![]),
+            RoadName::Sinusoidal => [BumpStarts::NONE, BumpStarts::NONE],
+            RoadName::Obstacle => [BumpStarts::one(t1), BumpStarts::NONE],
             RoadName::DoubleBump => {
                 // t_n = t_1 + (n − 1) T: the left wheel meets bumps at t_1 and t_3, the right wheel
                 // one bump duration later at t_2 and t_4.
                 let t = |n: u32| t1 + f64::from(n - 1) * self.bump_duration();
-                (vec![t(1), t(3)], vec![t(2), t(4)])
+                [BumpStarts::two(t(1), t(3)), BumpStarts::two(t(2), t(4))]
             }
         }
     }
@@ -348,5 +376,28 @@ impl Road {
             rate: half_height * omega * phase.sin(),
             acceleration: half_height * omega * omega * phase.cos(),
         }
+    }
+}
+
+/// When the bumps under one wheel start, in order: at most two per wheel on the study's roads.
+#[derive(Clone, Copy)]
+struct BumpStarts {
+    starts: [f64; 2],
+    count: usize,
+}
+
+impl BumpStarts {
+    const NONE: Self = Self { starts: [0.0; 2], count: 0 };
+
+    fn one(start: f64) -> Self {
+        Self { starts: [start, 0.0], count: 1 }
+    }
+
+    fn two(first: f64, second: f64) -> Self {
+        Self { starts: [first, second], count: 2 }
+    }
+
+    fn times(&self) -> &[f64] {
+        &self.starts[..self.count]
     }
 }

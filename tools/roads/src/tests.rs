@@ -120,44 +120,37 @@ fn key_values_of_the_double_bump() {
     }
 }
 
-#[test]
-fn rates_are_central_differences_of_heights() {
+/// On every road, at every sample time and under each wheel, `derivative` of the profile against
+/// the central difference of `value`, to 1e-6 of the derivative's peak.
+fn assert_central_differences(value: fn(&Profile) -> f64, derivative: fn(&Profile) -> f64) {
     let delta = 1e-6;
     for name in RoadName::ALL {
         let road = road(name);
-        let scale = peak(&road, |s| [s.left.rate, s.right.rate]);
+        let scale = peak(&road, |s| [derivative(&s.left), derivative(&s.right)]);
         for t in sample_times(&road) {
             let (before, after, now) = (road.at(t - delta), road.at(t + delta), road.at(t));
             for (wheel, b, a, n) in
                 [("left", before.left, after.left, now.left), ("right", before.right, after.right, now.right)]
             {
-                let difference = (a.height - b.height) / (2.0 * delta);
-                assert!((difference - n.rate).abs() < 1e-6 * scale, "{name} {wheel} t={t}: {difference} vs {}", n.rate);
+                let difference = (value(&a) - value(&b)) / (2.0 * delta);
+                assert!(
+                    (difference - derivative(&n)).abs() < 1e-6 * scale,
+                    "{name} {wheel} t={t}: {difference} vs {}",
+                    derivative(&n)
+                );
             }
         }
     }
 }
 
 #[test]
+fn rates_are_central_differences_of_heights() {
+    assert_central_differences(|p| p.height, |p| p.rate);
+}
+
+#[test]
 fn second_derivatives_are_central_differences_of_rates() {
-    let delta = 1e-6;
-    for name in RoadName::ALL {
-        let road = road(name);
-        let scale = peak(&road, |s| [s.left.acceleration, s.right.acceleration]);
-        for t in sample_times(&road) {
-            let (before, after, now) = (road.at(t - delta), road.at(t + delta), road.at(t));
-            for (wheel, b, a, n) in
-                [("left", before.left, after.left, now.left), ("right", before.right, after.right, now.right)]
-            {
-                let difference = (a.rate - b.rate) / (2.0 * delta);
-                assert!(
-                    (difference - n.acceleration).abs() < 1e-6 * scale,
-                    "{name} {wheel} t={t}: {difference} vs {}",
-                    n.acceleration
-                );
-            }
-        }
-    }
+    assert_central_differences(|p| p.rate, |p| p.acceleration);
 }
 
 /// Height and rate are continuous where a bump begins and ends (the 1 − cos shape starts and ends
@@ -238,6 +231,22 @@ fn bad_settings_are_refused_with_a_clear_message_and_change_nothing() {
         assert_eq!(error.to_string(), message);
         assert_eq!(road, Road::study(name), "a refused setting leaves the road as it was");
     }
+}
+
+#[test]
+fn a_value_is_set_as_its_text_would_be_and_changes_are_listed_against_the_study() {
+    let mut by_value = road(RoadName::Obstacle);
+    assert_eq!(by_value.changed_settings().count(), 0);
+    by_value.set_value("V", 4.165).unwrap();
+    by_value.set_value("t1", 1.0).unwrap();
+    let mut by_text = road(RoadName::Obstacle);
+    by_text.set("V", "4.165").unwrap();
+    assert_eq!(by_value, by_text);
+    let changed: Vec<(&str, f64, f64)> = by_value.changed_settings().map(|(s, was)| (s.name, s.value, was)).collect();
+    assert_eq!(changed, [("V", 4.165, 8.33)]);
+    assert_eq!(by_value.set_value("L", -1.0).unwrap_err().to_string(), by_text.set("L", "-1").unwrap_err().to_string());
+    assert_eq!(by_value.set_value("x", 1.0).unwrap_err().to_string(), by_text.set("x", "1").unwrap_err().to_string());
+    assert_eq!(by_value, by_text, "a refused value leaves the road as it was");
 }
 
 #[test]

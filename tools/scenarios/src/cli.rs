@@ -2,13 +2,10 @@
 
 use std::path::PathBuf;
 
-use fmu_runner::cli::flag_and_value;
+use fmu_runner::cli::{flag_and_value, parse_step, DEFAULT_FMU, STUDY_STEP};
 use fmu_runner::settings::parse_assignment;
 pub use fmu_runner::settings::Assignment;
 use roads::{Road, RoadName};
-
-/// The study's communication step, and the FMU's DefaultExperiment stepSize.
-const STUDY_STEP: f64 = 1e-3;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Options {
@@ -33,7 +30,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
     let mut roads = Vec::new();
     let mut options = Options {
         roads: Vec::new(),
-        fmu: PathBuf::from("target/fmu/HalfVehicleRoll.fmu"),
+        fmu: PathBuf::from(DEFAULT_FMU),
         out: PathBuf::from("target/scenarios"),
         assignments: Vec::new(),
         step: STUDY_STEP,
@@ -69,13 +66,6 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
 fn unknown_road(name: &str) -> String {
     let known: Vec<&str> = RoadName::ALL.iter().map(|road| road.as_str()).collect();
     format!("unknown road \"{name}\"; the roads are {} (or all)", known.join(", "))
-}
-
-fn parse_step(text: &str) -> Result<f64, String> {
-    match text.trim().parse::<f64>() {
-        Ok(step) if step.is_finite() && step > 0.0 => Ok(step),
-        _ => Err(format!("--step {text}: the communication step must be a number of seconds > 0")),
-    }
 }
 
 /// The help text, with every road's settings and the study's values.

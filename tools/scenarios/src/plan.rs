@@ -1,14 +1,12 @@
 //! From the command line to what is run: every `--set` resolved to an FMU parameter or a road
 //! setting and checked, before anything is simulated or written.
 
+use fmu_runner::cli::check_communication_points;
 use fmu_runner::drive::InputMode;
 use fmu_runner::{settings, Fmu, Variable};
 use roads::Road;
 
 use crate::cli::Options;
-
-/// More rows than this per road is a mistyped `--step`, not a study.
-const MAX_COMMUNICATION_POINTS: f64 = 1e7;
 
 #[derive(Debug)]
 pub struct Plan<'fmu> {
@@ -23,14 +21,7 @@ pub fn plan<'fmu>(options: &Options, fmu: &'fmu Fmu) -> Result<Plan<'fmu>, Strin
     let mut roads: Vec<Road> = options.roads.iter().map(|&name| Road::study(name)).collect();
     let parameters = settings::apply(&options.assignments, &mut roads, fmu)?;
     for road in &roads {
-        let points = road.duration() / options.step;
-        if points > MAX_COMMUNICATION_POINTS {
-            return Err(format!(
-                "--step {} gives {points:.0} communication points on the {} road, more than {MAX_COMMUNICATION_POINTS:.0}",
-                options.step,
-                road.name()
-            ));
-        }
+        check_communication_points(road, options.step)?;
     }
     let input_mode = InputMode::best_for(fmu, options.hold);
     Ok(Plan { roads, parameters, step: options.step, input_mode })

@@ -33,6 +33,18 @@ struct Panel {
     zoom_to_bumps: bool,
 }
 
+/// A panel of one body output over the whole run, in black, with the variable's name as its legend.
+macro_rules! body_panel {
+    ($title:literal, $quantity:literal, $variable:literal) => {
+        Panel {
+            title: $title,
+            quantity: $quantity,
+            curves: &[Curve { variable: $variable, legend: $variable, colour: BODY }],
+            zoom_to_bumps: false,
+        }
+    };
+}
+
 /// Row by row, two panels a row.
 const PANELS: [Panel; 6] = [
     Panel {
@@ -44,36 +56,11 @@ const PANELS: [Panel; 6] = [
         ],
         zoom_to_bumps: true,
     },
-    Panel {
-        title: "Body heave displacement",
-        quantity: "z_v",
-        curves: &[Curve { variable: "zv", legend: "zv", colour: BODY }],
-        zoom_to_bumps: false,
-    },
-    Panel {
-        title: "Body heave velocity",
-        quantity: "dz_v/dt",
-        curves: &[Curve { variable: "zv_dot", legend: "zv_dot", colour: BODY }],
-        zoom_to_bumps: false,
-    },
-    Panel {
-        title: "Body heave acceleration",
-        quantity: "d²z_v/dt²",
-        curves: &[Curve { variable: "zv_ddot", legend: "zv_ddot", colour: BODY }],
-        zoom_to_bumps: false,
-    },
-    Panel {
-        title: "Body roll angle",
-        quantity: "θ_v",
-        curves: &[Curve { variable: "theta_v", legend: "theta_v", colour: BODY }],
-        zoom_to_bumps: false,
-    },
-    Panel {
-        title: "Body roll rate",
-        quantity: "dθ_v/dt",
-        curves: &[Curve { variable: "theta_v_dot", legend: "theta_v_dot", colour: BODY }],
-        zoom_to_bumps: false,
-    },
+    body_panel!("Body heave displacement", "z_v", "zv"),
+    body_panel!("Body heave velocity", "dz_v/dt", "zv_dot"),
+    body_panel!("Body heave acceleration", "d²z_v/dt²", "zv_ddot"),
+    body_panel!("Body roll angle", "θ_v", "theta_v"),
+    body_panel!("Body roll rate", "dθ_v/dt", "theta_v_dot"),
 ];
 
 pub fn render(run: &Run, fmu: &Fmu) -> Result<Vec<u8>, String> {

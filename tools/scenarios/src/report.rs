@@ -3,7 +3,7 @@
 
 use std::fmt::Write;
 
-use roads::{Road, RoadName};
+use roads::RoadName;
 
 use fmu_runner::drive::InputMode;
 use fmu_runner::output::significant;
@@ -114,17 +114,8 @@ pub fn render(runs: &[Run], fmu: &Fmu, fmu_file: &str) -> Result<String, String>
 fn changes_from_the_study(runs: &[Run]) -> Vec<String> {
     let mut changes = Vec::new();
     for run in runs {
-        let study = Road::study(run.road.name());
-        for (setting, original) in run.road.settings().zip(study.settings()) {
-            if setting.value != original.value {
-                changes.push(format!(
-                    "{}.{} = {} instead of {}",
-                    run.road.name(),
-                    setting.name,
-                    setting.value,
-                    original.value
-                ));
-            }
+        for (setting, original) in run.road.changed_settings() {
+            changes.push(format!("{}.{} = {} instead of {original}", run.road.name(), setting.name, setting.value));
         }
     }
     for (variable, value) in runs.first().map_or(&[][..], |run| &run.parameters) {

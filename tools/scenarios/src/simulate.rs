@@ -2,7 +2,7 @@
 
 use fmi::fmi2::schema::Causality;
 use fmu_runner::drive::{self, InputMode, RoadTable, StartError, ROAD_INPUTS};
-use fmu_runner::{Fmu, Variable};
+use fmu_runner::{settings, Fmu, Variable};
 use roads::Road;
 
 use crate::plan::Plan;
@@ -39,10 +39,7 @@ pub fn run<'fmu>(fmu: &'fmu Fmu, road: &Road, plan: &Plan) -> Result<Run<'fmu>, 
     let table = RoadTable::sample(road, plan.step);
     let (given, values): (Vec<u32>, Vec<f64>) = plan.parameters.iter().map(|(v, x)| (v.value_reference, *x)).unzip();
     drive::start(&mut instance, road.duration(), &given, &values).map_err(|e| match e {
-        StartError::Parameters(e) => {
-            let settings: Vec<String> = plan.parameters.iter().map(|(v, x)| format!("{} = {x}", v.name)).collect();
-            format!("the FMU refuses the parameters given with --set ({}): {e}", settings.join(", "))
-        }
+        StartError::Parameters(e) => settings::refused_parameters(&plan.parameters, e),
         StartError::Call(e) => fail(e),
     })?;
     let mut parameter_values = vec![0.0; parameters.len()];

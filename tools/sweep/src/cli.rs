@@ -2,12 +2,9 @@
 
 use std::path::PathBuf;
 
-use fmu_runner::cli::flag_and_value;
+use fmu_runner::cli::{flag_and_value, parse_step, DEFAULT_FMU, STUDY_STEP};
 use fmu_runner::settings::{parse_assignment, road_names, Assignment};
 use roads::RoadName;
-
-/// The study's communication step, and the FMU's DefaultExperiment stepSize.
-pub const STUDY_STEP: f64 = 1e-3;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Common {
@@ -43,7 +40,7 @@ pub fn parse(
     let mut road = None;
     let mut common = Common {
         road: RoadName::Sinusoidal,
-        fmu: PathBuf::from("target/fmu/HalfVehicleRoll.fmu"),
+        fmu: PathBuf::from(DEFAULT_FMU),
         varies: Vec::new(),
         assignments: Vec::new(),
         threads: std::thread::available_parallelism().map_or(1, |n| n.get()),
@@ -77,13 +74,7 @@ pub fn parse(
                     _ => return Err(format!("--threads {text}: expected a whole number from 1 to 1024")),
                 };
             }
-            "--step" => {
-                let text = value("a step in seconds")?;
-                common.step = match text.trim().parse::<f64>() {
-                    Ok(step) if step.is_finite() && step > 0.0 => step,
-                    _ => return Err(format!("--step {text}: the communication step must be a number of seconds > 0")),
-                };
-            }
+            "--step" => common.step = parse_step(&value("a step in seconds")?)?,
             _ if specific(&flag, &mut value)? => {}
             _ => return Err(format!("unknown option {arg}\n\n{usage}")),
         }

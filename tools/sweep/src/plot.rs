@@ -5,7 +5,7 @@ use figure::plotters::prelude::*;
 use figure::plotters::style::colors::colormaps::ViridisRGB;
 use figure::plotters::style::text_anchor::{HPos, Pos, VPos};
 use figure::plotters::style::{FontStyle, RGBColor};
-use figure::{drawing, house_style, padded_range, render_png, tick_label, FONT};
+use figure::{drawing, extent, house_style, padded_range, render_png, tick_label, FONT};
 
 use crate::study::{Characteristics, Study};
 
@@ -58,6 +58,8 @@ pub struct Figure<'a> {
     pub comfort: Comfort,
     pub points: &'a [Vec<f64>],
     pub runs: &'a [Characteristics],
+    /// Each run's [`Comfort::criteria`].
+    pub criteria: &'a [(f64, f64)],
     pub on_front: &'a [bool],
     pub default_point: &'a [f64],
     pub default_run: &'a Characteristics,
@@ -82,7 +84,7 @@ fn describe(study: &Study, point: &[f64]) -> String {
 
 pub fn render(figure: &Figure) -> Result<Vec<u8>, String> {
     let study = figure.study;
-    let criteria: Vec<(f64, f64)> = figure.runs.iter().map(|c| figure.comfort.criteria(c)).collect();
+    let criteria = figure.criteria;
     let default = figure.comfort.criteria(figure.default_run);
     let (x_range, y_range) = (
         padded_range(criteria.iter().map(|p| p.0).chain([default.0]), 0.06, 0.06),
@@ -90,8 +92,7 @@ pub fn render(figure: &Figure) -> Result<Vec<u8>, String> {
     );
     let colour_by = study.varied[0];
     let colour_values: Vec<f64> = figure.points.iter().map(|p| p[0]).collect();
-    let colour_range =
-        colour_values.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| (lo.min(v), hi.max(v)));
+    let colour_range = extent(colour_values.iter().copied());
     let colour = |value: f64| {
         let (low, high) = colour_range;
         let s = if high > low { (value - low) / (high - low) } else { 0.5 };
@@ -125,8 +126,7 @@ pub fn render(figure: &Figure) -> Result<Vec<u8>, String> {
             .zip(0..)
             .map(|(v, i)| {
                 let values: Vec<f64> = figure.points.iter().map(|p| p[i]).collect();
-                let (low, high) =
-                    values.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| (lo.min(v), hi.max(v)));
+                let (low, high) = extent(values.iter().copied());
                 let mut distinct = values.clone();
                 distinct.sort_by(f64::total_cmp);
                 distinct.dedup();

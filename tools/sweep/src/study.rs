@@ -6,14 +6,12 @@
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Mutex;
 
+use fmu_runner::cli::check_communication_points;
 use fmu_runner::drive::{self, InputMode, RoadTable, StartError};
 use fmu_runner::settings::{self, Assignment};
 use fmu_runner::{Fmu, Instance, Variable};
 use indicatif::ProgressBar;
 use roads::{Road, RoadName};
-
-/// More communication points than this per run is a mistyped `--step`, not a study.
-const MAX_COMMUNICATION_POINTS: f64 = 1e7;
 
 /// A characteristic of a run: the maximum of one FMU output over the run, or the RMS of f1.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -142,17 +140,8 @@ impl<'fmu> Study<'fmu> {
                 Ok(variable)
             })
             .collect::<Result<Vec<_>, String>>()?;
-        if !(step.is_finite() && step > 0.0) {
-            return Err(format!("--step {step}: the communication step must be a number of seconds > 0"));
-        }
-        let points = road.duration() / step;
-        if points > MAX_COMMUNICATION_POINTS {
-            return Err(format!(
-                "--step {step} gives {points:.0} communication points on the {} road, more than \
-                 {MAX_COMMUNICATION_POINTS:.0}",
-                road.name()
-            ));
-        }
+        // `step` is a parsed `--step` (fmu_runner::cli::parse_step): finite and > 0.
+        check_communication_points(&road, step)?;
         let mut outputs = [0; 5];
         for (reference, characteristic) in outputs.iter_mut().zip(&CHARACTERISTICS) {
             *reference = match fmu.variable(characteristic.output) {
@@ -196,25 +185,26 @@ impl<'fmu> Study<'fmu> {
     /// reported at once.
     pub fn validate(&self, axes: &[(&str, &[f64])], points: impl Iterator<Item = Vec<f64>>) -> Result<(), String> {
         let mut instance = self.fmu.instantiate("validation")?;
-        let (references, values) = self.parameters(&[]);
-        if let Err(e) = instance.set_real(&references[..self.fixed.len()], &values[..self.fixed.len()]) {
-            let given: Vec<String> = self.fixed.iter().map(|(v, x)| format!("{} = {x}", v.name)).collect();
-            return Err(format!("the FMU refuses the parameters given with --set ({}): {e}", given.join(", ")));
+        // The fixed parameters alone, then with one varied value after them at a time.
+        let (mut references, mut values) = self.parameters(&[]);
+        if let Err(e) = instance.set_real(&references, &values) {
+            return Err(settings::refused_parameters(&self.fixed, e));
         }
         let mut refused = Vec::new();
-        for (variable, (text, values)) in self.varied.iter().zip(axes) {
-            let mut distinct: Vec<f64> = values.to_vec();
+        for (variable, (text, axis)) in self.varied.iter().zip(axes) {
+            let mut distinct: Vec<f64> = axis.to_vec();
             distinct.sort_by(f64::total_cmp);
             distinct.dedup();
+            references.push(variable.value_reference);
             for value in distinct {
-                let (mut references, mut values) = self.parameters(&[]);
-                references.push(variable.value_reference);
                 values.push(value);
                 if let Err(e) = instance.set_real(&references, &values) {
                     refused.push(format!("--vary {text}: the FMU refuses {} = {value}: {e}", variable.name));
                     instance.reset()?;
                 }
+                values.pop();
             }
+            references.pop();
         }
         if !refused.is_empty() {
             return Err(format!("{}\nnothing was run", refused.join("\n")));

@@ -4,7 +4,6 @@
 //! `optimize --help` tells the options.
 
 use std::process::ExitCode;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use fmu_runner::output::significant;
@@ -109,11 +108,8 @@ fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
         ProgressStyle::with_template("{spinner} [{elapsed_precise}] {pos} runs, {per_sec}")
             .map_err(|e| e.to_string())?,
     );
-    let runs = AtomicUsize::new(0);
-    let evaluate = |points: &[Vec<f64>]| {
-        runs.fetch_add(points.len(), Ordering::Relaxed);
-        study.run_all(points.len(), &|i| points[i].clone(), options.threads, &progress)
-    };
+    let evaluate =
+        |points: &[Vec<f64>]| study.run_all(points.len(), &|i| points[i].clone(), options.threads, &progress);
     let started = Instant::now();
     let range: Vec<(f64, f64)> = bounds.iter().map(|b| (b.low, b.high)).collect();
     let outcome = optimize(&range, &problem, &evaluate, settings)?;
@@ -124,7 +120,8 @@ fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
     text += &format!(
         "\n{} runs in {seconds:.1} s: a swarm of {} particles over {} iterations ({} runs, seed {}), then \
          Nelder-Mead ({} runs) from the swarm's best, {}.\n",
-        runs.load(Ordering::Relaxed),
+        // The swarm's runs, Nelder-Mead's, and the optimum's own.
+        outcome.swarm_evaluations + outcome.polish_evaluations + 1,
         settings.particles,
         settings.iterations,
         outcome.swarm_evaluations,
@@ -172,8 +169,7 @@ fn report(
         let constraints: Vec<&str> = problem.constraints.iter().map(|c| c.text.as_str()).collect();
         text += &format!(" subject to {}", constraints.join(", "));
     }
-    let study_road = roads::Road::study(study.road.name());
-    let changed = study.road.settings().zip(study_road.settings()).filter(|(s, original)| s.value != original.value);
+    let changed = study.road.changed_settings();
     let mut fixed: Vec<String> = changed.map(|(s, _)| format!("{} = {} {}", s.name, s.value, s.unit)).collect();
     fixed.extend(study.fixed.iter().map(|(v, x)| format!("{} = {x} {}", v.name, v.unit)));
     if !fixed.is_empty() {

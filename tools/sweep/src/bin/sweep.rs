@@ -68,7 +68,8 @@ fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
     let names: Vec<(&str, &str)> = grid.axes.iter().map(|a| (a.name.as_str(), a.text.as_str())).collect();
     let study = Study::new(&fmu, options.road, &options.assignments, &names, options.step)?;
     let axes: Vec<(&str, &[f64])> = grid.axes.iter().map(|a| (a.text.as_str(), &a.values[..])).collect();
-    study.validate(&axes, (0..grid.len()).map(|i| grid.point(i)))?;
+    let points: Vec<Vec<f64>> = (0..grid.len()).map(|i| grid.point(i)).collect();
+    study.validate(&axes, points.iter().cloned())?;
 
     let default_point = study.default_point()?;
     let default_run = study.run_all(1, &|_| default_point.clone(), 1, &ProgressBar::hidden())?[0];
@@ -81,11 +82,10 @@ fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
             }),
     );
     let started = Instant::now();
-    let runs = study.run_all(grid.len(), &|i| grid.point(i), options.threads, &progress)?;
+    let runs = study.run_all(points.len(), &|i| points[i].clone(), options.threads, &progress)?;
     let seconds = started.elapsed().as_secs_f64();
     progress.finish_and_clear();
 
-    let points: Vec<Vec<f64>> = (0..grid.len()).map(|i| grid.point(i)).collect();
     let criteria: Vec<(f64, f64)> = runs.iter().map(|c| comfort.criteria(c)).collect();
     let on_front = pareto::front(&criteria);
     let parameters: Vec<&str> = grid.axes.iter().map(|a| a.name.as_str()).collect();
@@ -94,6 +94,7 @@ fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
         comfort,
         points: &points,
         runs: &runs,
+        criteria: &criteria,
         on_front: &on_front,
         default_point: &default_point,
         default_run: &default_run,
