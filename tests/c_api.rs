@@ -10,7 +10,7 @@ use fmi_sys::fmi2::*;
 use halfvehicleroll::fmi2::exports::*;
 use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
 
-use common::{messages_of, record_log_messages};
+use common::{errors_of, instantiate, messages_of};
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
@@ -22,15 +22,6 @@ struct Fmu {
     _callbacks: Box<fmi2CallbackFunctions>,
 }
 
-fn instantiate(name: &str, guid: &str, kind: fmi2Type) -> (fmi2Component, Box<fmi2CallbackFunctions>) {
-    record_log_messages();
-    let callbacks = common::recording_callbacks();
-    let (name, guid) = (CString::new(name).unwrap(), CString::new(guid).unwrap());
-    // SAFETY: valid strings and callbacks that outlive the instance.
-    let component = unsafe { fmi2Instantiate(name.as_ptr(), kind, guid.as_ptr(), null(), &*callbacks, 0, 0) };
-    (component, callbacks)
-}
-
 impl Fmu {
     fn new(name: &str) -> Self {
         let (component, callbacks) = instantiate(name, GUID, fmi2Type_fmi2CoSimulation);
@@ -39,10 +30,16 @@ impl Fmu {
     }
 
     fn initialized(name: &str) -> Self {
+        Self::initialized_with(name, 0.0, None)
+    }
+
+    /// Initialized for an experiment from `start` (to `stop` if given).
+    fn initialized_with(name: &str, start: f64, stop: Option<f64>) -> Self {
         let fmu = Self::new(name);
         // SAFETY (this and every call below): a live component and arrays of the announced lengths.
         unsafe {
-            assert_eq!(fmi2SetupExperiment(fmu.component, 0, 0.0, 0.0, 0, 0.0), OK);
+            let (stop_defined, stop) = (fmi2Boolean::from(stop.is_some()), stop.unwrap_or(0.0));
+            assert_eq!(fmi2SetupExperiment(fmu.component, 0, 0.0, start, stop_defined, stop), OK);
             assert_eq!(fmi2EnterInitializationMode(fmu.component), OK);
             assert_eq!(fmi2ExitInitializationMode(fmu.component), OK);
         }
@@ -70,13 +67,9 @@ impl Fmu {
         unsafe { fmi2Reset(self.component) }
     }
 
-    /// The error messages this instance has logged.
-    fn errors(&self) -> Vec<String> {
-        messages_of(&self.name).into_iter().filter(|(l, _)| *l == log::Level::Error).map(|(_, m)| m).collect()
-    }
-
+    /// Asserts that one of the error messages this instance has logged contains all of `words`.
     fn assert_error_mentions(&self, words: &[&str]) {
-        let errors = self.errors();
+        let errors = errors_of(&self.name);
         let found = errors.iter().any(|m| words.iter().all(|w| m.contains(w)));
         assert!(found, "no error message with {words:?} in {errors:?}");
     }
@@ -234,12 +227,7 @@ fn calls_out_of_order_are_refused() {
 
 #[test]
 fn steps_must_follow_each_other_within_the_stop_time() {
-    let fmu = Fmu::new("timing");
-    unsafe {
-        assert_eq!(fmi2SetupExperiment(fmu.component, 0, 0.0, 1.0, 1, 2.0), OK);
-        assert_eq!(fmi2EnterInitializationMode(fmu.component), OK);
-        assert_eq!(fmi2ExitInitializationMode(fmu.component), OK);
-    }
+    let fmu = Fmu::initialized_with("timing", 1.0, Some(2.0));
     assert_eq!(fmu.step(1.0 + 1e-13, 0.5), OK, "a master's rounding is accepted");
     let mut time = 0.0;
     assert_eq!(unsafe { fmi2GetRealStatus(fmu.component, fmi2StatusKind_fmi2LastSuccessfulTime, &mut time) }, OK);
@@ -252,12 +240,7 @@ fn steps_must_follow_each_other_within_the_stop_time() {
         ("timing-zero", 0.0, 0.0, ["communicationStepSize = 0", "> 0"]),
         ("timing-nan", 0.0, f64::NAN, ["communicationStepSize = NaN", "> 0"]),
     ] {
-        let fmu = Fmu::new(name);
-        unsafe {
-            assert_eq!(fmi2SetupExperiment(fmu.component, 0, 0.0, 0.0, 1, 2.0), OK);
-            assert_eq!(fmi2EnterInitializationMode(fmu.component), OK);
-            assert_eq!(fmi2ExitInitializationMode(fmu.component), OK);
-        }
+        let fmu = Fmu::initialized_with(name, 0.0, Some(2.0));
         assert_eq!(fmu.step(t, h), ERROR);
         fmu.assert_error_mentions(&words);
     }

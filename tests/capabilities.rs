@@ -21,15 +21,22 @@ struct Fmu(fmi2Component);
 // SAFETY (every unsafe block in this file): a live component from fmi2Instantiate and arrays of the
 // announced lengths, as the standard requires of a master.
 impl Fmu {
-    fn initialized() -> Self {
+    /// A fresh instance, in Instantiated.
+    fn new() -> Self {
         let (name, guid) = (CString::new("capabilities").unwrap(), CString::new(GUID).unwrap());
+        let c =
+            unsafe { fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 0) };
+        assert!(!c.is_null());
+        Self(c)
+    }
+
+    fn initialized() -> Self {
+        let fmu = Self::new();
         unsafe {
-            let c = fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 0);
-            assert!(!c.is_null());
-            assert_eq!(fmi2EnterInitializationMode(c), OK);
-            assert_eq!(fmi2ExitInitializationMode(c), OK);
-            Self(c)
+            assert_eq!(fmi2EnterInitializationMode(fmu.0), OK);
+            assert_eq!(fmi2ExitInitializationMode(fmu.0), OK);
         }
+        fmu
     }
 
     fn set(&self, vrs: &[u32], values: &[f64]) {
@@ -75,11 +82,7 @@ impl Fmu {
     }
 
     fn serialize(&self, state: fmi2FMUstate) -> Vec<u8> {
-        let mut size = 0;
-        assert_eq!(unsafe { fmi2SerializedFMUstateSize(self.0, state, &mut size) }, OK);
-        let mut bytes = vec![0u8; size];
-        assert_eq!(unsafe { fmi2SerializeFMUstate(self.0, state, bytes.as_mut_ptr().cast(), size) }, OK);
-        bytes
+        common::serialize_state(self.0, state).unwrap_or_else(|(f, status)| panic!("{f} returned {status}"))
     }
 
     fn deserialize(&self, bytes: &[u8]) -> Result<fmi2FMUstate, fmi2Status> {
@@ -101,10 +104,6 @@ fn road_vrs() -> [u32; 4] {
     [Input::z0l, Input::z0r, Input::dz0l, Input::dz0r].map(Input::value_reference)
 }
 
-fn all_outputs() -> Vec<u32> {
-    Output::ALL.iter().map(|o| o.value_reference()).collect()
-}
-
 /// Drives the sinusoidal road with slopes for `steps` steps of `h` and returns all outputs after each.
 fn drive(fmu: &Fmu, steps: usize, h: f64) -> Vec<Vec<f64>> {
     (0..steps)
@@ -116,7 +115,7 @@ fn drive(fmu: &Fmu, steps: usize, h: f64) -> Vec<Vec<f64>> {
             let slopes: Vec<f64> = road.iter().zip(&ahead).map(|(a, b)| (b - a) / h).collect();
             fmu.set_slopes(&road_vrs(), &slopes);
             fmu.step(h);
-            fmu.get(&all_outputs())
+            fmu.get(&common::output_vrs())
         })
         .collect()
 }
@@ -217,7 +216,7 @@ fn ramps_are_integrated_exactly_whatever_the_step() {
     for _ in 0..100 {
         fine.step(1e-3);
     }
-    let (a, b) = (coarse.get(&all_outputs()), fine.get(&all_outputs()));
+    let (a, b) = (coarse.get(&common::output_vrs()), fine.get(&common::output_vrs()));
     // Accelerations and forces are differences of large tyre terms (k_t·z_0 ≈ 10⁴ N here), so they
     // are compared at the scale of those terms, not of their small sum.
     for (i, (x, y)) in a.iter().zip(&b).enumerate() {
@@ -239,7 +238,7 @@ fn output_derivatives_match_finite_differences() {
     let slopes = [0.05, -0.1, 0.4, 0.2];
     fmu.set(&vrs, &road);
     fmu.set_slopes(&vrs, &slopes);
-    let outputs = all_outputs();
+    let outputs = common::output_vrs();
     let mut derivatives = vec![0.0; outputs.len()];
     let orders = vec![1; outputs.len()];
     let status = unsafe {
@@ -268,7 +267,7 @@ fn output_derivatives_match_finite_differences() {
 /// an input), and in the states (perturbing the initial state before initialisation).
 #[test]
 fn directional_derivatives_match_finite_differences() {
-    let outputs = all_outputs();
+    let outputs = common::output_vrs();
     let directional = |fmu: &Fmu, known: u32| {
         let mut result = vec![0.0; outputs.len()];
         let status = unsafe {
@@ -315,14 +314,10 @@ fn directional_derivatives_match_finite_differences() {
     for (state, start_name) in states {
         let start = halfvehicleroll::variables::Parameter::ALL.into_iter().find(|p| p.name() == start_name).unwrap();
         let at = |value: f64| {
-            let (name, guid) = (CString::new("directional").unwrap(), CString::new(GUID).unwrap());
-            unsafe {
-                let c = fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 0);
-                let fmu = Fmu(c);
-                fmu.set(&[start.value_reference(), Input::z0l.value_reference()], &[value, 0.01]);
-                assert_eq!(fmi2EnterInitializationMode(c), OK);
-                fmu
-            }
+            let fmu = Fmu::new();
+            fmu.set(&[start.value_reference(), Input::z0l.value_reference()], &[value, 0.01]);
+            assert_eq!(unsafe { fmi2EnterInitializationMode(fmu.0) }, OK);
+            fmu
         };
         let base = at(0.002);
         let derivative = directional(&base, state.value_reference());

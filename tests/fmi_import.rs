@@ -9,7 +9,7 @@ use fmi::traits::FmiImport;
 use halfvehicleroll::model::{HalfVehicle, InputVector, Parameters, Signal};
 use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
 
-use common::{messages_of, packaged_fmu, record_log_messages, sinusoidal_road};
+use common::{errors_of, messages_of, packaged_fmu, record_log_messages, sinusoidal_road};
 
 fn import() -> Fmi2Import {
     fmi::import::from_path(packaged_fmu()).expect("the packaged FMU loads")
@@ -77,8 +77,7 @@ fn bad_input_through_the_fmi_crate_is_an_error_with_a_message() {
     assert!(fmu.do_step(0.0, 1e-3, true).is_err(), "doStep before initialisation");
     fmu.reset().unwrap();
     assert!(fmu.set_real(&[Parameter::k.value_reference()], &[-1.0]).is_err());
-    let errors: Vec<String> =
-        messages_of("bad-input").into_iter().filter(|(level, _)| *level == log::Level::Error).map(|(_, m)| m).collect();
+    let errors = errors_of("bad-input");
     assert!(errors.iter().any(|m| m.contains("fmi2DoStep") && m.contains("illegal call sequence")), "{errors:?}");
     assert!(errors.iter().any(|m| m.contains("parameter k = -1")), "{errors:?}");
 }

@@ -15,10 +15,10 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::ptr::{null, null_mut};
 
-use fmi::fmi2::import::Fmi2Import;
-use fmi::traits::FmiImport;
 use fmi_sys::fmi2::*;
-use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
+use halfvehicleroll::variables::{Input, Parameter, GUID};
+
+use common::extracted_library;
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
@@ -26,14 +26,6 @@ const ERROR: fmi2Status = fmi2Status_fmi2Error;
 const LIBRARY: &str = "HVR_LEAKS_LIBRARY";
 const LIVES: &str = "HVR_LEAKS_LIVES";
 const MODE: &str = "HVR_LEAKS_MODE";
-
-/// The packaged FMU, extracted; the shared library's path. The import owns the folder.
-fn extracted_library() -> (Fmi2Import, PathBuf) {
-    let import: Fmi2Import = fmi::import::from_path(common::packaged_fmu()).expect("the packaged FMU extracts");
-    let library = import.archive_path().join(import.shared_lib_path("HalfVehicleRoll").expect("a supported platform"));
-    assert!(library.exists(), "{} missing", library.display());
-    (import, library)
-}
 
 /// One life of an instance, as a careful master lives it, with every kind of allocation the FMU
 /// makes: instance, step-matrix cache (several step sizes), FMU states (new and updated in place),
@@ -51,7 +43,7 @@ unsafe fn life(fmu: &Fmi2Binding, n: usize, free_states: bool) {
         stepFinished: None,
         componentEnvironment: null_mut(),
     };
-    let outputs: Vec<u32> = Output::ALL.iter().map(|o| o.value_reference()).collect();
+    let outputs = common::output_vrs();
     let mut y = vec![0.0; outputs.len()];
     let road = [Input::z0l, Input::z0r].map(Input::value_reference);
     let k = Parameter::k.value_reference();
@@ -225,33 +217,18 @@ fn describe(output: &std::process::Output) -> String {
     )
 }
 
-/// valgrind, installed with apt-get if it is missing and we are root (as on CI), else the exact
-/// command to install it: a leak test must not skip silently.
+/// valgrind, which `cargo xtask test` installs (prerequisites::ensure_valgrind): a leak test must
+/// not skip silently.
 fn valgrind() -> PathBuf {
-    let find = || {
-        std::env::var_os("PATH")
-            .into_iter()
-            .flat_map(|paths| std::env::split_paths(&paths).collect::<Vec<_>>())
-            .map(|dir| dir.join("valgrind"))
-            .find(|path| path.is_file())
-    };
-    if let Some(path) = find() {
-        return path;
-    }
-    let root = Command::new("id").arg("-u").output().is_ok_and(|o| String::from_utf8_lossy(&o.stdout).trim() == "0");
-    if root {
-        let install =
-            |args: &[&str]| Command::new("apt-get").args(args).env("DEBIAN_FRONTEND", "noninteractive").status();
-        let installed = install(&["install", "-y", "valgrind"]).is_ok_and(|s| s.success())
-            || (install(&["update"]).is_ok_and(|s| s.success())
-                && install(&["install", "-y", "valgrind"]).is_ok_and(|s| s.success()));
-        if installed {
-            if let Some(path) = find() {
-                return path;
-            }
-        }
-    }
-    panic!("valgrind is needed for the leak test and is not installed: run `sudo apt-get install -y valgrind`");
+    std::env::var_os("PATH")
+        .into_iter()
+        .flat_map(|paths| std::env::split_paths(&paths).collect::<Vec<_>>())
+        .map(|dir| dir.join("valgrind"))
+        .find(|path| path.is_file())
+        .expect(
+            "valgrind is needed for the leak test and is not on PATH: run the tests through `cargo xtask test`, \
+             which installs it, or install it with `sudo apt-get install -y valgrind`",
+        )
 }
 
 const MEMCHECK: [&str; 6] = [

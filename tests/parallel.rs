@@ -9,8 +9,6 @@ use std::ffi::CString;
 use std::ptr::{null, null_mut};
 use std::sync::Barrier;
 
-use fmi::fmi2::import::Fmi2Import;
-use fmi::traits::FmiImport;
 use fmi_sys::fmi2::*;
 use halfvehicleroll::fmi2::exports as direct;
 use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
@@ -193,7 +191,7 @@ impl Run {
     fn advance(&mut self, count: usize) {
         let (fns, c, s) = (self.fns, self.instance.0, self.scenario);
         let road = [Input::z0l, Input::z0r, Input::dz0l, Input::dz0r].map(Input::value_reference);
-        let outputs: Vec<u32> = Output::ALL.iter().map(|o| o.value_reference()).collect();
+        let outputs = common::output_vrs();
         let mut y = vec![0.0; outputs.len()];
         for _ in 0..count {
             if self.done() {
@@ -348,8 +346,7 @@ fn parallel_instances_give_the_sequential_results_bit_for_bit() {
 
 #[test]
 fn parallel_instances_of_the_packaged_library_give_the_sequential_results_bit_for_bit() {
-    let import: Fmi2Import = fmi::import::from_path(common::packaged_fmu()).expect("the packaged FMU extracts");
-    let library = import.archive_path().join(import.shared_lib_path("HalfVehicleRoll").unwrap());
+    let (_import, library) = common::extracted_library();
     // SAFETY: the FMU's own shared library.
     let binding = unsafe { Fmi2Binding::new(&library) }.expect("loads");
     check(loaded(&binding));

@@ -22,12 +22,12 @@ use std::ptr::{null, null_mut};
 use fmi_sys::fmi2::*;
 use halfvehicleroll::fmi2::exports::*;
 use halfvehicleroll::model::{HalfVehicle, Parameters, MAX_STIFFNESS_TIMES_STEP};
-use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
+use halfvehicleroll::variables::{Input, Output, Parameter, GUID, LOG_CATEGORIES};
 use proptest::prelude::*;
 use proptest::sample::select;
 use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
 
-use common::{record_log_messages, take_messages_of};
+use common::{all_real_vrs, take_messages_of, unique_name};
 use fmi2_standard::{Function, State};
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
@@ -76,12 +76,6 @@ fn kind(vr: u32) -> Kind {
 fn is_state_output(vr: u32) -> bool {
     use Output::*;
     [zv, zv_dot, theta_v, theta_v_dot, za, za_dot, theta_a, theta_a_dot].iter().any(|o| o.value_reference() == vr)
-}
-
-fn known_vrs() -> Vec<u32> {
-    let inputs = Input::ALL.iter().map(|v| v.value_reference());
-    let outputs = Output::ALL.iter().map(|v| v.value_reference());
-    inputs.chain(outputs).chain(Parameter::ALL.iter().map(|p| p.value_reference())).collect()
 }
 
 /// README: masses, inertias, stiffnesses, d and b must be > 0, dampings >= 0; the initial state
@@ -170,7 +164,7 @@ fn real() -> BoxedStrategy<f64> {
 
 fn vr() -> BoxedStrategy<u32> {
     let odd = vec![0, 7, 100, 124, 200, 211, 300, 309, 1000, u32::MAX];
-    prop_oneof![8 => select(known_vrs()), 1 => select(odd), 1 => any::<u32>()].boxed()
+    prop_oneof![8 => select(all_real_vrs()), 1 => select(odd), 1 => any::<u32>()].boxed()
 }
 
 /// Which arrays of a call are NULL (bit i: the i-th array argument).
@@ -198,11 +192,9 @@ enum Category {
     Null,
 }
 
-const CATEGORIES: [&str; 3] = ["logStatusError", "logStatusWarning", "logCalls"];
-
 fn category() -> BoxedStrategy<Category> {
     prop_oneof![
-        4 => (0..3usize).prop_map(Category::Known),
+        4 => (0..LOG_CATEGORIES.len()).prop_map(Category::Known),
         1 => select(vec!["", "logAll", "log%s%n%d", "LOGCALLS", "logCalls "]).prop_map(Category::Unknown),
         1 => Just(Category::Null),
     ]
@@ -526,7 +518,6 @@ fn op(range: Range) -> BoxedStrategy<Op> {
 struct Model {
     state: State,
     parameters: [f64; Parameter::COUNT],
-    start: f64,
     stop: Option<f64>,
     /// A value outside the moderate range was accepted: later calls may then be refused by the
     /// FMU's bounds (a step too long for the rates, an overflow).
@@ -538,7 +529,6 @@ impl Model {
         Self {
             state: State::Instantiated,
             parameters: Parameter::ALL.map(Parameter::start),
-            start: 0.0,
             stop: None,
             extreme: false,
         }
@@ -589,24 +579,13 @@ struct Run {
     log: Vec<String>,
 }
 
-fn unique_name(prefix: &str) -> String {
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    static COUNTER: AtomicUsize = AtomicUsize::new(0);
-    format!("{prefix}%{}", COUNTER.fetch_add(1, Ordering::Relaxed))
-}
-
 // SAFETY (every unsafe block below): a live component from fmi2Instantiate, FMU states it handed
 // out and has not freed, arrays of the announced lengths (or NULL) and writable out-pointers (or
 // NULL), as the standard's contract lets a master pass.
 impl Run {
     fn new(prefix: &str, strict: bool) -> Self {
-        record_log_messages();
-        let name = unique_name(prefix);
-        let callbacks = common::recording_callbacks();
-        let (c_name, guid) = (CString::new(name.clone()).unwrap(), CString::new(GUID).unwrap());
-        let c = unsafe {
-            fmi2Instantiate(c_name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), null(), &*callbacks, 0, 0)
-        };
+        let name = unique_name(prefix, '%');
+        let (c, callbacks) = common::instantiate(&name, GUID, fmi2Type_fmi2CoSimulation);
         assert!(!c.is_null());
         let mut run = Self {
             c,
@@ -634,11 +613,22 @@ impl Run {
 
     /// The serialized bytes of a live state (calls legal in every state).
     fn serialize(&self, state: fmi2FMUstate) -> Result<Vec<u8>, TestCaseError> {
-        let mut size = 0;
-        prop_assert_eq!(unsafe { fmi2SerializedFMUstateSize(self.c, state, &mut size) }, OK);
-        let mut bytes = vec![0u8; size];
-        prop_assert_eq!(unsafe { fmi2SerializeFMUstate(self.c, state, bytes.as_mut_ptr().cast(), size) }, OK);
-        Ok(bytes)
+        common::serialize_state(self.c, state)
+            .map_err(|(function, status)| TestCaseError::fail(format!("{function} returned {status}, not {OK}")))
+    }
+
+    /// The current state through its bytes and back (calls legal in every state): fmi2GetFMUstate,
+    /// serialized, deserialized, both states freed again. The status of fmi2DeSerializeFMUstate.
+    fn round_trip(&self) -> Result<fmi2Status, TestCaseError> {
+        let mut state = null_mut();
+        prop_assert_eq!(unsafe { fmi2GetFMUstate(self.c, &mut state) }, OK);
+        let bytes = self.serialize(state)?;
+        let mut back = null_mut();
+        let status = unsafe { fmi2DeSerializeFMUstate(self.c, bytes.as_ptr().cast(), bytes.len(), &mut back) };
+        for mut s in [state, back] {
+            prop_assert_eq!(unsafe { fmi2FreeFMUstate(self.c, &mut s) }, OK);
+        }
+        Ok(status)
     }
 
     /// fmi2LastSuccessfulTime, where it can be asked without changing anything.
@@ -716,7 +706,7 @@ impl Run {
                 let names: Vec<Option<CString>> = categories
                     .iter()
                     .map(|c| match c {
-                        Category::Known(i) => Some(CString::new(CATEGORIES[*i]).unwrap()),
+                        Category::Known(i) => Some(CString::new(LOG_CATEGORIES[*i]).unwrap()),
                         Category::Unknown(s) => Some(CString::new(*s).unwrap()),
                         Category::Null => None,
                     })
@@ -753,10 +743,9 @@ impl Run {
                     // The standard says nothing of a meaningless tolerance; it is only a hint.
                     expect = Expect::OkOrError;
                 }
-                let (start, stop) = (*start, *stop);
+                let stop = *stop;
                 let effect: Box<dyn FnOnce(&mut Run)> = Box::new(move |run| {
                     if let Some(m) = &mut run.model {
-                        m.start = start;
                         m.stop = stop;
                     }
                 });
@@ -1223,33 +1212,37 @@ impl Drop for Watchdog {
 
 const LIMIT: std::time::Duration = std::time::Duration::from_secs(240);
 
+/// What every property test starts with: a watchdog of [`LIMIT`] for `test`, and a runner of 256
+/// cases (see [`config`]).
+fn watched_runner(test: &'static str) -> (Watchdog, TestRunner) {
+    (watchdog(test, LIMIT), TestRunner::new(config(256)))
+}
+
+/// Random call sequences with values of `range`, each on a fresh instance, `strict` as in [`Run`].
+fn sequence_property(test: &'static str, range: Range, strict: bool) {
+    let (_watchdog, mut runner) = watched_runner(test);
+    runner.run(&sequences(range), |ops| run_sequence(&ops, strict)).unwrap();
+}
+
 #[test]
 fn random_call_sequences_get_the_statuses_that_are_due() {
-    let _watchdog = watchdog("random_call_sequences_get_the_statuses_that_are_due", LIMIT);
-    let mut runner = TestRunner::new(config(256));
-    runner.run(&sequences(Range::Moderate), |ops| run_sequence(&ops, false)).unwrap();
+    sequence_property("random_call_sequences_get_the_statuses_that_are_due", Range::Moderate, false);
 }
 
 /// A NaN (or infinity) among the values of a set is always fmi2Error, whatever the state, the other
 /// values and references, and the call leaves every value as it was.
 #[test]
 fn a_non_finite_value_is_always_refused_and_changes_nothing() {
-    let _watchdog = watchdog("a_non_finite_value_is_always_refused_and_changes_nothing", LIMIT);
+    let (_watchdog, mut runner) = watched_runner("a_non_finite_value_is_always_refused_and_changes_nothing");
     let setup = prop::collection::vec(op(Range::Moderate), 0..16);
-    let bad = (prop::collection::vec((vr(), real()), 0..4), 0..5usize, select(known_vrs()), non_finite());
-    let mut runner = TestRunner::new(config(256));
+    let bad = (prop::collection::vec((vr(), real()), 0..4), 0..5usize, select(all_real_vrs()), non_finite());
     runner
         .run(&(setup, bad), |(ops, (mut entries, at, vr, nan))| {
             let mut run = Run::new("nan", false);
             for op in &ops {
                 run.apply(op)?;
             }
-            let readable = known_vrs();
-            let read = |run: &Run| {
-                let mut values = vec![0.0; readable.len()];
-                let status = unsafe { fmi2GetReal(run.c, readable.as_ptr(), readable.len(), values.as_mut_ptr()) };
-                (status == OK).then(|| values.iter().map(|v| v.to_bits()).collect::<Vec<u64>>())
-            };
+            let read = |run: &Run| common::all_real_bits(run.c).ok();
             let before = match &run.model {
                 Some(m) if Function::GetReal.legal_in().contains(&m.state) => read(&run),
                 _ => None,
@@ -1309,22 +1302,11 @@ fn valid_state_bytes(parameters: &[(usize, f64)], inputs: &[f64; 6], steps: usiz
 fn check_accepted_state(run: &Run, state: fmi2FMUstate, step: bool) -> Result<(), TestCaseError> {
     let c = run.c;
     prop_assert_eq!(unsafe { fmi2SetFMUstate(c, state) }, OK);
-    let vrs = known_vrs();
+    let vrs = all_real_vrs();
     let mut values = vec![0.0; vrs.len()];
     let read = unsafe { fmi2GetReal(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
     prop_assert!(read == OK || read == ERROR, "fmi2GetReal: {}", read);
-    let mut again = null_mut();
-    prop_assert_eq!(unsafe { fmi2GetFMUstate(c, &mut again) }, OK);
-    let bytes = run.serialize(again)?;
-    let mut round_trip = null_mut();
-    prop_assert_eq!(
-        unsafe { fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), bytes.len(), &mut round_trip) },
-        OK,
-        "an accepted state must serialize into bytes that deserialize"
-    );
-    for mut s in [again, round_trip] {
-        prop_assert_eq!(unsafe { fmi2FreeFMUstate(c, &mut s) }, OK);
-    }
+    prop_assert_eq!(run.round_trip()?, OK, "an accepted state must serialize into bytes that deserialize");
     // Whatever it holds, the next calls answer with a status and never crash.
     prop_assert_eq!(unsafe { fmi2SetFMUstate(c, state) }, OK);
     let mut t = 0.0;
@@ -1337,7 +1319,7 @@ fn check_accepted_state(run: &Run, state: fmi2FMUstate, step: bool) -> Result<()
         if run.strict && status == OK {
             // What the step computed is finite, and its state round-trips.
             // Outputs are finite, or (inputs near f64's limits overflow them) refused with a reason.
-            let outputs: Vec<u32> = Output::ALL.iter().map(|o| o.value_reference()).collect();
+            let outputs = common::output_vrs();
             let mut y = vec![0.0; outputs.len()];
             let read = unsafe { fmi2GetReal(c, outputs.as_ptr(), outputs.len(), y.as_mut_ptr()) };
             if read == ERROR {
@@ -1348,15 +1330,7 @@ fn check_accepted_state(run: &Run, state: fmi2FMUstate, step: bool) -> Result<()
             }
             prop_assert_eq!(read, OK);
             prop_assert!(y.iter().all(|v| v.is_finite()), "outputs {:?} after fmi2DoStep returned fmi2OK", y);
-            let mut after = null_mut();
-            prop_assert_eq!(unsafe { fmi2GetFMUstate(c, &mut after) }, OK);
-            let bytes = run.serialize(after)?;
-            let mut back = null_mut();
-            let status = unsafe { fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), bytes.len(), &mut back) };
-            prop_assert_eq!(status, OK, "the state after an fmi2OK step does not deserialize");
-            for mut s in [after, back] {
-                prop_assert_eq!(unsafe { fmi2FreeFMUstate(c, &mut s) }, OK);
-            }
+            prop_assert_eq!(run.round_trip()?, OK, "the state after an fmi2OK step does not deserialize");
         }
     }
     prop_assert_eq!(unsafe { fmi2Reset(c) }, OK);
@@ -1369,9 +1343,8 @@ fn source_state() -> impl Strategy<Value = (Vec<(usize, f64)>, [f64; 6], usize)>
 
 #[test]
 fn damaged_serialized_states_are_refused_or_work() {
-    let _watchdog = watchdog("damaged_serialized_states_are_refused_or_work", LIMIT);
+    let (_watchdog, mut runner) = watched_runner("damaged_serialized_states_are_refused_or_work");
     let damage = prop::collection::vec(mutation(Range::Moderate), 1..5);
-    let mut runner = TestRunner::new(config(256));
     runner
         .run(
             &(source_state(), damage, any::<bool>(), any::<bool>()),
@@ -1422,13 +1395,12 @@ fn damaged_serialized_states_are_refused_or_work() {
 
 #[test]
 fn random_bytes_are_refused() {
-    let _watchdog = watchdog("random_bytes_are_refused", LIMIT);
+    let (_watchdog, mut runner) = watched_runner("random_bytes_are_refused");
     // Random bytes, also behind the right header (magic, version, GUID) and with a right checksum.
     let original = valid_state_bytes(&[], &[0.0; 6], 1);
     let header = 8 + 2 + 2 + GUID.len() + 4;
     let random = prop::collection::vec(any::<u8>(), 0..800);
     let behind_header = prop::collection::vec(any::<u8>(), original.len() - header..=original.len() - header);
-    let mut runner = TestRunner::new(config(256));
     runner
         .run(&(random, behind_header, 0..3u8), |(random, rest, how)| {
             let bytes = match how {
@@ -1466,18 +1438,15 @@ fn random_bytes_are_refused() {
 /// and that every state the FMU serialized deserializes, after any value it accepted.
 #[test]
 fn random_call_sequences_never_report_non_finite_values_as_ok() {
-    let _watchdog = watchdog("random_call_sequences_never_report_non_finite_values_as_ok", LIMIT);
-    let mut runner = TestRunner::new(config(256));
-    runner.run(&sequences(Range::Full), |ops| run_sequence(&ops, true)).unwrap();
+    sequence_property("random_call_sequences_never_report_non_finite_values_as_ok", Range::Full, true);
 }
 
 /// Damaged states with any values in their fields (huge and tiny ones too): refused, or they work,
 /// stepping from them included.
 #[test]
 fn damaged_states_with_any_values_are_refused_or_work() {
-    let _watchdog = watchdog("damaged_states_with_any_values_are_refused_or_work", LIMIT);
+    let (_watchdog, mut runner) = watched_runner("damaged_states_with_any_values_are_refused_or_work");
     let damage = prop::collection::vec(mutation(Range::Full), 1..5);
-    let mut runner = TestRunner::new(config(256));
     runner
         .run(&(source_state(), damage), |((parameters, inputs, steps), damage)| {
             let damaged = reseal(mutate(&valid_state_bytes(&parameters, &inputs, steps), &damage));
@@ -1542,25 +1511,17 @@ fn accepted_values_never_lead_to_non_finite_results_reported_as_ok() {
     for (case, values, h) in cases {
         let run = Run::new("non-finite", true);
         let c = run.c;
-        let outputs: Vec<u32> = Output::ALL.iter().map(|o| o.value_reference()).collect();
+        let outputs = common::output_vrs();
         let mut y = vec![0.0; outputs.len()];
         let (vrs, vs): (Vec<u32>, Vec<f64>) = values.iter().copied().unzip();
-        let (set, step, get, deserialized) = unsafe {
+        let (set, step, get) = unsafe {
             let set = fmi2SetReal(c, vrs.as_ptr(), vrs.len(), vs.as_ptr());
             fmi2EnterInitializationMode(c);
             fmi2ExitInitializationMode(c);
             let step = fmi2DoStep(c, 0.0, h, 0);
-            let get = fmi2GetReal(c, outputs.as_ptr(), outputs.len(), y.as_mut_ptr());
-            let mut state = null_mut();
-            fmi2GetFMUstate(c, &mut state);
-            let bytes = run.serialize(state).unwrap();
-            let mut back = null_mut();
-            let deserialized = fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), bytes.len(), &mut back);
-            for mut s in [state, back] {
-                fmi2FreeFMUstate(c, &mut s);
-            }
-            (set, step, get, deserialized)
+            (set, step, fmi2GetReal(c, outputs.as_ptr(), outputs.len(), y.as_mut_ptr()))
         };
+        let deserialized = run.round_trip().unwrap();
         let non_finite = y.iter().filter(|v| !v.is_finite()).count();
         // Either the value (or step) is refused, or everything after it is finite and round-trips.
         let refused = set == ERROR || step == ERROR;

@@ -11,7 +11,7 @@
 mod common;
 mod fmi2_standard;
 
-use std::ffi::{CStr, CString};
+use std::ffi::CStr;
 use std::ptr::{null, null_mut};
 
 use fmi_sys::fmi2::*;
@@ -19,7 +19,7 @@ use halfvehicleroll::fmi2::exports::*;
 use halfvehicleroll::fmi2::state_machine::{Call, Phase};
 use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
 
-use common::{messages_of, record_log_messages};
+use common::{all_real_vrs, errors_of, messages_of, unique_name};
 use fmi2_standard::*;
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
@@ -158,21 +158,10 @@ struct Fmu {
     freed: bool,
 }
 
-fn unique_name(prefix: &str) -> String {
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    static COUNTER: AtomicUsize = AtomicUsize::new(0);
-    format!("{prefix}#{}", COUNTER.fetch_add(1, Ordering::Relaxed))
-}
-
 impl Fmu {
     fn new(prefix: &str) -> Self {
-        record_log_messages();
-        let name = unique_name(prefix);
-        let callbacks = common::recording_callbacks();
-        let (c_name, guid) = (CString::new(name.clone()).unwrap(), CString::new(GUID).unwrap());
-        let c = unsafe {
-            fmi2Instantiate(c_name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), null(), &*callbacks, 0, 0)
-        };
+        let name = unique_name(prefix, '#');
+        let (c, callbacks) = common::instantiate(&name, GUID, fmi2Type_fmi2CoSimulation);
         assert!(!c.is_null(), "fmi2Instantiate {name}");
         Self { c, name, _callbacks: callbacks, freed: false }
     }
@@ -193,12 +182,7 @@ impl Fmu {
 
     /// Every Real variable's value, as bits, or the status of a failed fmi2GetReal.
     fn all_values(&self) -> Result<Vec<u64>, fmi2Status> {
-        let vrs = all_real_vrs();
-        let mut values = vec![0.0; vrs.len()];
-        match unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) } {
-            OK => Ok(values.iter().map(|v| v.to_bits()).collect()),
-            status => Err(status),
-        }
+        common::all_real_bits(self.c)
     }
 
     fn free(&mut self) {
@@ -215,14 +199,7 @@ impl Drop for Fmu {
     }
 }
 
-fn all_real_vrs() -> Vec<u32> {
-    let inputs = Input::ALL.iter().map(|v| v.value_reference());
-    let outputs = Output::ALL.iter().map(|v| v.value_reference());
-    inputs.chain(outputs).chain(Parameter::ALL.iter().map(|v| v.value_reference())).collect()
-}
-
 /// What some calls need beforehand, obtained by calls that are legal in every state.
-#[derive(Default)]
 struct Prepared {
     state: fmi2FMUstate,
     bytes: Vec<u8>,
@@ -240,13 +217,8 @@ impl Prepared {
             unsafe {
                 assert_eq!(fmi2GetFMUstate(fmu.c, &mut prepared.state), OK, "preparing {function:?}");
                 if function == DeSerializeFMUstate {
-                    let mut size = 0;
-                    assert_eq!(fmi2SerializedFMUstateSize(fmu.c, prepared.state, &mut size), OK);
-                    prepared.bytes = vec![0; size];
-                    assert_eq!(
-                        fmi2SerializeFMUstate(fmu.c, prepared.state, prepared.bytes.as_mut_ptr().cast(), size),
-                        OK
-                    );
+                    prepared.bytes = common::serialize_state(fmu.c, prepared.state)
+                        .unwrap_or_else(|(f, status)| panic!("preparing {function:?}: {f} returned {status}"));
                 }
             }
         }
@@ -567,7 +539,7 @@ fn the_fmus_own_table_is_the_standards() {
 
 /// A complete run from a just-instantiated instance: all outputs after each step, as bits.
 fn reference_run(c: fmi2Component) -> Vec<u64> {
-    let outputs: Vec<u32> = Output::ALL.iter().map(|o| o.value_reference()).collect();
+    let outputs = common::output_vrs();
     let road = [Input::z0l, Input::z0r].map(Input::value_reference);
     let mut bits = Vec::new();
     unsafe {
@@ -721,8 +693,7 @@ fn status_inquiries_answer_what_they_can_and_discard_the_rest() {
         // A null out-pointer for an answered kind is an argument error.
         assert_eq!(fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, null_mut()), ERROR);
     }
-    let errors: Vec<String> =
-        messages_of(&fmu.name).into_iter().filter(|(l, _)| *l == log::Level::Error).map(|(_, m)| m).collect();
+    let errors = errors_of(&fmu.name);
     assert!(errors.len() == 1 && errors[0].contains("fmi2GetRealStatus"), "{errors:?}");
 }
 

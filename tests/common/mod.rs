@@ -1,13 +1,22 @@
-//! Helpers shared by the Rust integration tests: the packaged FMU's path, a logger that keeps
-//! messages per instance, and the sinusoidal test road.
+//! Helpers shared by the Rust integration tests: the packaged FMU's path (and its extracted
+//! library), a logger that keeps messages per instance, instances of the linked library with that
+//! logger, the variables' value references, and the sinusoidal test road.
 
 #![allow(dead_code)] // each test binary uses its own part of this module
 
 use std::collections::HashMap;
+use std::ffi::CString;
 use std::path::PathBuf;
+use std::ptr::{null, null_mut};
 use std::sync::{Mutex, Once};
 
-use halfvehicleroll::variables::Output;
+use fmi::fmi2::import::Fmi2Import;
+use fmi::traits::FmiImport;
+use fmi_sys::fmi2::{fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Status, fmi2Status_fmi2OK, fmi2Type};
+use halfvehicleroll::fmi2::exports::{fmi2GetReal, fmi2Instantiate, fmi2SerializeFMUstate, fmi2SerializedFMUstateSize};
+use halfvehicleroll::variables::{Input, Output, Parameter};
+
+const OK: fmi2Status = fmi2Status_fmi2OK;
 
 /// The 12 outputs that are the four degrees of freedom with their rates and accelerations: what a
 /// master reads every step in the benchmarks.
@@ -33,6 +42,26 @@ pub fn packaged_fmu() -> PathBuf {
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu/HalfVehicleRoll.fmu"));
     assert!(path.exists(), "{} is missing: run `cargo xtask test` (or `cargo xtask fmu` first)", path.display());
     path
+}
+
+/// The packaged FMU, extracted; the shared library's path. The import owns the folder.
+pub fn extracted_library() -> (Fmi2Import, PathBuf) {
+    let import: Fmi2Import = fmi::import::from_path(packaged_fmu()).expect("the packaged FMU extracts");
+    let library = import.archive_path().join(import.shared_lib_path("HalfVehicleRoll").expect("a supported platform"));
+    assert!(library.exists(), "{} missing", library.display());
+    (import, library)
+}
+
+/// The value references of every output, in declaration order.
+pub fn output_vrs() -> Vec<u32> {
+    Output::ALL.iter().map(|o| o.value_reference()).collect()
+}
+
+/// The value references of every Real variable: inputs, outputs, then parameters.
+pub fn all_real_vrs() -> Vec<u32> {
+    let inputs = Input::ALL.iter().map(|v| v.value_reference());
+    let outputs = Output::ALL.iter().map(|v| v.value_reference());
+    inputs.chain(outputs).chain(Parameter::ALL.iter().map(|v| v.value_reference())).collect()
 }
 
 /// One message that reached the FMI logger: (level, text).
@@ -74,6 +103,11 @@ pub fn messages_of(instance_name: &str) -> Vec<Message> {
     all.as_ref().and_then(|m| m.get(instance_name)).cloned().unwrap_or_default()
 }
 
+/// The text of the error messages logged so far by the instance called `instance_name`.
+pub fn errors_of(instance_name: &str) -> Vec<String> {
+    messages_of(instance_name).into_iter().filter(|(level, _)| *level == log::Level::Error).map(|(_, m)| m).collect()
+}
+
 /// The messages logged by `instance_name` since the last call, which forgets them.
 pub fn take_messages_of(instance_name: &str) -> Vec<Message> {
     let mut all = MESSAGES.lock().unwrap_or_else(|e| e.into_inner());
@@ -88,8 +122,52 @@ pub fn recording_callbacks() -> Box<fmi_sys::fmi2::fmi2CallbackFunctions> {
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
+        componentEnvironment: null_mut(),
     })
+}
+
+/// `prefix`, `separator` and a number no other call in this process gave.
+pub fn unique_name(prefix: &str, separator: char) -> String {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    static COUNTER: AtomicUsize = AtomicUsize::new(0);
+    format!("{prefix}{separator}{}", COUNTER.fetch_add(1, Ordering::Relaxed))
+}
+
+/// fmi2Instantiate of the linked library, visible and without logging on, with the recording
+/// logger above: the component (NULL if refused) and the callbacks, which must outlive it.
+pub fn instantiate(name: &str, guid: &str, kind: fmi2Type) -> (fmi2Component, Box<fmi2CallbackFunctions>) {
+    let callbacks = recording_callbacks();
+    let (name, guid) = (CString::new(name).unwrap(), CString::new(guid).unwrap());
+    // SAFETY: valid strings and callbacks that outlive the instance (the caller keeps them).
+    let component = unsafe { fmi2Instantiate(name.as_ptr(), kind, guid.as_ptr(), null(), &*callbacks, 0, 0) };
+    (component, callbacks)
+}
+
+/// Every Real variable's value ([`all_real_vrs`]) as bits, or the status of a failed fmi2GetReal.
+pub fn all_real_bits(c: fmi2Component) -> Result<Vec<u64>, fmi2Status> {
+    let vrs = all_real_vrs();
+    let mut values = vec![0.0; vrs.len()];
+    // SAFETY: the caller's live component; arrays of the announced length.
+    match unsafe { fmi2GetReal(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) } {
+        OK => Ok(values.iter().map(|v| v.to_bits()).collect()),
+        status => Err(status),
+    }
+}
+
+/// The bytes of a live FMU state: fmi2SerializedFMUstateSize, then fmi2SerializeFMUstate into a
+/// buffer of that size. On failure, the function that failed and its status.
+pub fn serialize_state(c: fmi2Component, state: fmi2FMUstate) -> Result<Vec<u8>, (&'static str, fmi2Status)> {
+    let mut size = 0;
+    // SAFETY: the caller's live component and a state it handed out; a buffer of `size` bytes.
+    match unsafe { fmi2SerializedFMUstateSize(c, state, &mut size) } {
+        OK => {}
+        status => return Err(("fmi2SerializedFMUstateSize", status)),
+    }
+    let mut bytes = vec![0u8; size];
+    match unsafe { fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr().cast(), size) } {
+        OK => Ok(bytes),
+        status => Err(("fmi2SerializeFMUstate", status)),
+    }
 }
 
 /// The study's sinusoidal road at time t: (z0l, z0r, dz0l, dz0r).

@@ -41,6 +41,23 @@ fn glob_llvm_libclang() -> bool {
     })
 }
 
+/// The leak tests (tests/leaks.rs) run the packaged library under valgrind's memcheck.
+pub fn ensure_valgrind() -> Result {
+    if valgrind_present() {
+        return Ok(());
+    }
+    install_debian_packages(&["valgrind"], "valgrind (needed by the leak tests, tests/leaks.rs)")?;
+    if valgrind_present() {
+        Ok(())
+    } else {
+        Err("valgrind is still not found after installing the valgrind package; put it on PATH".into())
+    }
+}
+
+fn valgrind_present() -> bool {
+    Command::new("valgrind").arg("--version").output().is_ok_and(|o| o.status.success())
+}
+
 /// The Python tests need a CPython 3 with the venv module.
 pub fn ensure_python_venv() -> Result {
     let works =

@@ -11,6 +11,8 @@ const ROAD_FMU_VARIABLE: &str = "ROADPROFILE_FMU";
 const SSP_VARIABLE: &str = "HALFVEHICLEROLL_SSP";
 
 pub fn run() -> Result {
+    // The leak tests' valgrind first: a machine without it stops before the builds, not after them.
+    prerequisites::ensure_valgrind()?;
     let fmus = fmu::build_all()?;
     let system = ssp::write_default(&fmus)?;
     eprintln!("xtask: packaged {}, {} and {}", fmus.vehicle.display(), fmus.road.display(), system.display());
