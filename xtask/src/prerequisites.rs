@@ -7,14 +7,25 @@ use crate::{execute, Result};
 
 /// `fmi-sys` generates its FMI headers' bindings with bindgen, which loads libclang.
 pub fn ensure_libclang() -> Result {
-    if libclang_present() {
+    ensure(
+        libclang_present,
+        "libclang-dev",
+        "libclang (needed by bindgen in fmi-sys)",
+        "libclang is still not found after installing libclang-dev; set LIBCLANG_PATH to its folder",
+    )
+}
+
+/// Installs the Debian `package` when `present` says the machine lacks what it provides (`what`),
+/// then checks again.
+fn ensure(present: fn() -> bool, package: &str, what: &str, still_missing: &str) -> Result {
+    if present() {
         return Ok(());
     }
-    install_debian_packages(&["libclang-dev"], "libclang (needed by bindgen in fmi-sys)")?;
-    if libclang_present() {
+    install_debian_packages(&[package], what)?;
+    if present() {
         Ok(())
     } else {
-        Err("libclang is still not found after installing libclang-dev; set LIBCLANG_PATH to its folder".into())
+        Err(still_missing.into())
     }
 }
 
@@ -43,15 +54,12 @@ fn glob_llvm_libclang() -> bool {
 
 /// The leak tests (tests/leaks.rs) run the packaged library under valgrind's memcheck.
 pub fn ensure_valgrind() -> Result {
-    if valgrind_present() {
-        return Ok(());
-    }
-    install_debian_packages(&["valgrind"], "valgrind (needed by the leak tests, tests/leaks.rs)")?;
-    if valgrind_present() {
-        Ok(())
-    } else {
-        Err("valgrind is still not found after installing the valgrind package; put it on PATH".into())
-    }
+    ensure(
+        valgrind_present,
+        "valgrind",
+        "valgrind (needed by the leak tests, tests/leaks.rs)",
+        "valgrind is still not found after installing the valgrind package; put it on PATH",
+    )
 }
 
 fn valgrind_present() -> bool {
