@@ -1,88 +1,77 @@
-//! What the builds and tests need from the machine, installed where that is possible.
+//! What the builds and tests need from the machine, checked where the program that uses it looks,
+//! and installed with Debian's packages where that is possible.
 
-use std::path::Path;
+mod search;
+
+use std::path::PathBuf;
 use std::process::Command;
+
+use search::{find_libclang, find_program, ThisMachine};
 
 use crate::{execute, Result};
 
-/// `fmi-sys` generates its FMI headers' bindings with bindgen, which loads libclang.
+/// `fmi-sys` generates its FMI headers' bindings with bindgen, which loads libclang at build time.
 pub fn ensure_libclang() -> Result {
     ensure(
-        libclang_present,
-        "libclang-dev",
-        "libclang (needed by bindgen in fmi-sys)",
-        "libclang is still not found after installing libclang-dev; set LIBCLANG_PATH to its folder",
+        || find_libclang(&ThisMachine),
+        &["libclang-dev"],
+        "libclang (bindgen in fmi-sys loads it to read the FMI headers)",
+        "libclang is still not found where bindgen looks after installing libclang-dev; \
+         set LIBCLANG_PATH to the folder that holds libclang.so",
     )
+    .map(|_| ())
 }
 
-/// Installs the Debian `package` when `present` says the machine lacks what it provides (`what`),
-/// then checks again.
-fn ensure(present: fn() -> bool, package: &str, what: &str, still_missing: &str) -> Result {
-    if present() {
-        return Ok(());
-    }
-    install_debian_packages(&[package], what)?;
-    if present() {
-        Ok(())
-    } else {
-        Err(still_missing.into())
-    }
-}
-
-fn libclang_present() -> bool {
-    if let Some(dir) = std::env::var_os("LIBCLANG_PATH") {
-        return Path::new(&dir).exists();
-    }
-    let Ok(output) = Command::new("ldconfig").arg("-p").output() else {
-        return false;
-    };
-    String::from_utf8_lossy(&output.stdout).lines().any(|l| l.trim_start().starts_with("libclang"))
-        || glob_llvm_libclang()
-}
-
-/// Debian puts libclang under /usr/lib/llvm-N/lib, which bindgen also searches.
-fn glob_llvm_libclang() -> bool {
-    let Ok(entries) = std::fs::read_dir("/usr/lib") else {
-        return false;
-    };
-    entries.flatten().filter(|e| e.file_name().to_string_lossy().starts_with("llvm-")).any(|e| {
-        std::fs::read_dir(e.path().join("lib"))
-            .map(|libs| libs.flatten().any(|l| l.file_name().to_string_lossy().starts_with("libclang")))
-            .unwrap_or(false)
-    })
-}
-
-/// The leak tests (tests/leaks.rs) run the packaged library under valgrind's memcheck.
+/// The leak tests (tests/leaks.rs) run the packaged library under the `valgrind` on PATH.
 pub fn ensure_valgrind() -> Result {
+    let works = || find_program(&ThisMachine, "valgrind").filter(|v| succeeds(Command::new(v).arg("--version")));
     ensure(
-        valgrind_present,
-        "valgrind",
-        "valgrind (needed by the leak tests, tests/leaks.rs)",
-        "valgrind is still not found after installing the valgrind package; put it on PATH",
+        works,
+        &["valgrind"],
+        "valgrind (the leak tests, tests/leaks.rs, run under it)",
+        "valgrind is still not found on PATH after installing the valgrind package",
+    )
+    .map(|_| ())
+}
+
+/// The `python3` on PATH, able to create a virtual environment with pip (its `venv` and
+/// `ensurepip` modules, which Debian ships apart as python3-venv): the interpreter that the Python
+/// tests' environment is made from.
+pub fn python_with_venv() -> Result<PathBuf> {
+    let works = || {
+        find_program(&ThisMachine, "python3")
+            .filter(|python| succeeds(Command::new(python).args(["-c", "import venv, ensurepip"])))
+    };
+    ensure(
+        works,
+        &["python3", "python3-venv"],
+        "Python 3 with its venv module (the FMPy tests run in a virtual environment)",
+        "the python3 on PATH still cannot create a virtual environment after installing python3-venv \
+         (is it Debian's /usr/bin/python3?); put a python3 with the venv and ensurepip modules first on PATH",
     )
 }
 
-fn valgrind_present() -> bool {
-    Command::new("valgrind").arg("--version").output().is_ok_and(|o| o.status.success())
+fn succeeds(command: &mut Command) -> bool {
+    command.output().is_ok_and(|o| o.status.success())
 }
 
-/// The Python tests need a CPython 3 with the venv module.
-pub fn ensure_python_venv() -> Result {
-    let works =
-        Command::new("python3").args(["-c", "import venv, ensurepip"]).output().is_ok_and(|o| o.status.success());
-    if works {
-        return Ok(());
+/// Finds what `find` looks for; if it is missing, installs the Debian `packages` that provide it
+/// (`what`) and looks again.
+fn ensure(find: impl Fn() -> Option<PathBuf>, packages: &[&str], what: &str, still_missing: &str) -> Result<PathBuf> {
+    if let Some(found) = find() {
+        return Ok(found);
     }
-    install_debian_packages(&["python3", "python3-venv"], "Python 3 with venv (for the FMPy tests)")
+    install_debian_packages(packages, what)?;
+    find().ok_or_else(|| still_missing.to_string())
 }
 
 /// Installs Debian packages with apt-get when running as root; otherwise says exactly what to run.
 fn install_debian_packages(packages: &[&str], purpose: &str) -> Result {
     let command_line = format!("apt-get update && apt-get install -y {}", packages.join(" "));
-    let is_root = Command::new("id").arg("-u").output().is_ok_and(|o| o.stdout.starts_with(b"0"));
-    let has_apt = Command::new("apt-get").arg("--version").output().is_ok_and(|o| o.status.success());
+    let is_root = Command::new("id").arg("-u").output().is_ok_and(|o| o.stdout.starts_with(b"0\n"));
+    let has_apt = succeeds(Command::new("apt-get").arg("--version"));
     if !(is_root && has_apt) {
-        return Err(format!("{purpose} is missing; install it with:\n  sudo {command_line}"));
+        return Err(format!("{purpose} is missing; install it with:\n  sudo sh -c '{command_line}'"));
     }
     eprintln!("xtask: {purpose} is missing; running: {command_line}");
     execute(Command::new("apt-get").arg("update").arg("-q"), "apt-get update")?;

@@ -30,7 +30,6 @@ pub fn run() -> Result {
 
 /// The virtual environment with the pinned requirements, created or refreshed when they changed.
 pub fn python_environment() -> Result<PathBuf> {
-    prerequisites::ensure_python_venv()?;
     let root = workspace_root();
     let venv = root.join("tests/python/.venv");
     let python = venv.join("bin/python");
@@ -40,8 +39,9 @@ pub fn python_environment() -> Result<PathBuf> {
     if python.exists() && std::fs::read_to_string(&stamp).is_ok_and(|installed| installed == requirements) {
         return Ok(python);
     }
-    eprintln!("xtask: creating the Python environment {}", venv.display());
-    execute(Command::new("python3").args(["-m", "venv", "--clear"]).arg(&venv), "python3 -m venv")?;
+    let base = prerequisites::python_with_venv()?;
+    eprintln!("xtask: creating the Python environment {} with {}", venv.display(), base.display());
+    execute(Command::new(&base).args(["-m", "venv", "--clear"]).arg(&venv), "python3 -m venv")?;
     execute(
         Command::new(&python)
             .args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check", "-r"])
