@@ -40,7 +40,7 @@ from decimal import Decimal
 
 import numpy as np
 
-# The study's roads and their settings (tools/roads, /work/shared/model-reference.md).
+# The study's roads and their settings (tools/roads, docs/model.md "The test roads").
 ROADS = {
     "sinusoidal": {"h": 0.102, "lambda": 24.4, "V": 24.4, "duration": 5.0},
     "obstacle": {"h": 0.058, "L": 0.97, "V": 8.33, "t1": 1.0, "duration": 4.0},

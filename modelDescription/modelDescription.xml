@@ -10,7 +10,7 @@
   author="HalfVehicleRoll developers"
   version="0.1.0"
   license="MIT OR Apache-2.0"
-  generationTool="HalfVehicleRoll build.rs"
+  generationTool="written by hand; GUID filled in at build time by the HalfVehicleRoll workspace's model-description crate"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -38,7 +38,7 @@
   <LogCategories>
     <Category name="logStatusError" description="Calls that fail: bad arguments, wrong call order, invalid parameters"/>
     <Category name="logStatusWarning" description="Calls that succeed with a warning"/>
-    <Category name="logCalls" description="Every FMI call with its arguments"/>
+    <Category name="logCalls" description="Every FMI call with its arguments (a call illegal in the current state is reported under logStatusError instead)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="5" stepSize="0.001"/>
   <ModelVariables>

@@ -65,6 +65,7 @@ fn sinusoidal_road_matches_the_model_and_the_study() {
         assert!((peak - adams).abs() / adams < 0.15, "peak {peak} vs ADAMS {adams}");
     }
     let calls = messages_of("sinusoidal");
+    assert!(calls.iter().any(|(_, m)| m.starts_with("fmi2Instantiate(")), "logCalls traces the instantiation");
     assert!(calls.iter().any(|(_, m)| m.starts_with("fmi2DoStep(")), "logCalls traces the steps");
     assert!(calls.iter().all(|(level, _)| *level == log::Level::Info), "no warning or error: {calls:?}");
 }

@@ -414,9 +414,15 @@ fn check_cell(setup: Setup, function: Function, failures: &mut Vec<String>) {
     let mut prepared = Prepared::for_call(function, &fmu);
     // Read only where reading is legal: an illegal read would itself move the instance on.
     let before = GetReal.legal_in().contains(&from).then(|| fmu.all_values());
+    let log_calls = [c"logCalls".as_ptr()];
+    assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, 1, 1, log_calls.as_ptr()) }, OK, "{cell}: logCalls on");
     let count = fmu.message_count();
     let (status, written) = invoke(function, &mut fmu, &mut prepared, setup.time());
     let messages = fmu.messages_since(count);
+    let traced = format!("{}(", function.name());
+    if legal && !messages.iter().any(|(_, m)| m.starts_with(&traced)) {
+        failures.push(format!("{cell}: legal, but logCalls did not trace it (messages: {messages:?})"));
+    }
     let errors: Vec<&String> =
         messages.iter().filter(|(level, _)| *level == log::Level::Error).map(|(_, m)| m).collect();
 

@@ -4,7 +4,7 @@ use std::fmt;
 
 /// The parameters of the 4-DOF roll-plane model, named after the study's symbols.
 ///
-/// Defaults are the Land Rover Defender 110 values of the shared model reference; `d` and `b` are not
+/// Defaults are the Land Rover Defender 110 values of docs/model.md, "Parameters"; `d` and `b` are not
 /// published by the study (see their field docs).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Parameters {

@@ -3,8 +3,8 @@
 //! Built from the geometry of the four force elements rather than transcribed term by term: each
 //! spring/damper acts along a row vector G (its deflection is G·q) and each tyre along H, so the
 //! stiffness matrix is Σ k GᵀG, the damping matrix Σ c GᵀG and the road enters through k_t Hᵀ and
-//! c_t Hᵀ. This is the shared reference's derivation, in matrix form; the tests check it against the
-//! scalar equations.
+//! c_t Hᵀ. This is the derivation of docs/model.md ("Equations of motion"), in matrix form; the tests
+//! check it against the scalar equations.
 
 use nalgebra::{Matrix4, RowVector4, SMatrix, SVector, Vector4};
 
@@ -243,7 +243,7 @@ mod tests {
         StateVector::from_column_slice(&values)
     }
 
-    /// The four equations of motion of the shared reference, written out term by term.
+    /// The four equations of motion of docs/model.md ("Equations of motion"), written out term by term.
     fn reference_accelerations(p: &Parameters, x: &StateVector, u: &InputVector) -> [f64; 4] {
         let (zv, tv, za, ta, dzv, dtv, dza, dta) = (x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]);
         let (z0l, z0r, dz0l, dz0r, fal, far) = (u[0], u[1], u[2], u[3], u[4], u[5]);

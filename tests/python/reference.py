@@ -1,10 +1,10 @@
 """Independent reference model of the 4-DOF roll-plane half vehicle, and the three study roads.
 
-Everything here is written from /work/shared/model-reference.md, not from the FMU's sources: the four
-equations of motion are typed in as scalar equations (forces first, then Newton/Euler per body), and
-the matrices needed for the exact zero-order-hold solution are obtained by *probing* those scalar
-equations with unit vectors. So a sign or lever-arm slip in the FMU's matrix assembly cannot be
-repeated here by construction.
+Everything here is written from docs/model.md, not from the FMU's sources: the four equations of
+motion are typed in as scalar equations (forces first, then Newton/Euler per body), and the matrices
+needed for the exact zero-order-hold solution are obtained by *probing* those scalar equations with
+unit vectors. So a sign or lever-arm slip in the FMU's matrix assembly cannot be repeated here by
+construction.
 
 Conventions (the FMU's, see modelDescription.xml):
   x = (zv, theta_v, za, theta_a, zv_dot, theta_v_dot, za_dot, theta_a_dot)
@@ -21,7 +21,7 @@ import numpy as np
 import scipy.integrate
 import scipy.linalg
 
-# The study's / FMU's default parameters (model-reference.md, "Parameters").
+# The study's / FMU's default parameters (docs/model.md, "Parameters").
 DEFAULT_PARAMS = {
     "m_v": 2125.0,
     "I_vx": 744.0,
@@ -69,7 +69,7 @@ def params(**overrides) -> dict:
 
 
 # --------------------------------------------------------------------------------------------------
-# The scalar model (model-reference.md, "Equations of motion")
+# The scalar model (docs/model.md, "Equations of motion")
 # --------------------------------------------------------------------------------------------------
 
 def forces(x, u, p):
@@ -101,7 +101,7 @@ def rhs(x, u, p):
 
 
 def outputs(x, u, p) -> dict:
-    """All FMU outputs for state(s) x with input(s) u currently applied (model-reference.md and the
+    """All FMU outputs for state(s) x with input(s) u currently applied (docs/model.md and the
     descriptions in modelDescription.xml)."""
     x = np.asarray(x, dtype=float)
     u = np.asarray(u, dtype=float)
@@ -192,7 +192,7 @@ def continuous_simulate(road, t_eval, p, breakpoints=(), x0=None):
 
 
 # --------------------------------------------------------------------------------------------------
-# The three study roads (model-reference.md, "The three test roads")
+# The three study roads (docs/model.md, "The test roads")
 # --------------------------------------------------------------------------------------------------
 
 @dataclass(frozen=True)

@@ -52,7 +52,8 @@ def test_parameters_and_their_defaults(model_description):
     fixed = {n: v for n, v in params.items() if v.variability == "fixed"}
     assert {n: v.valueReference for n, v in tunable.items()} == EXPECTED_TUNABLE
     assert {n: v.valueReference for n, v in fixed.items()} == EXPECTED_START
-    # The defaults are the study's numbers (model-reference.md), which the references here use too.
+    # The defaults are the study's numbers (docs/model.md, "Parameters"), which the references here
+    # use too.
     assert {n: float(v.start) for n, v in tunable.items()} == ref.DEFAULT_PARAMS
     assert all(float(v.start) == 0.0 for v in fixed.values())
 

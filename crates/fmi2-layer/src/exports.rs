@@ -152,6 +152,7 @@ pub unsafe fn set_debug_logging<M: Model>(
             names.push(unsafe { read_c_string(p) }.ok_or_else(|| CallError("a category is NULL".into()))?);
         }
         let names: Vec<&str> = names.iter().map(|n| n.as_ref()).collect();
+        instance.trace(|| format!("fmi2SetDebugLogging(loggingOn={loggingOn}, categories={names:?})"));
         instance.set_debug_logging(loggingOn != 0, &names);
         Ok(())
     })
@@ -167,7 +168,7 @@ pub unsafe fn instantiate<M: Model>(
     fmuGUID: fmi2String,
     _fmuResourceLocation: fmi2String,
     functions: *const fmi2CallbackFunctions,
-    _visible: fmi2Boolean,
+    visible: fmi2Boolean,
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
     guard(std::ptr::null_mut(), || {
@@ -200,7 +201,13 @@ pub unsafe fn instantiate<M: Model>(
             }
         }
         match Instance::<M>::new(logger) {
-            Ok(instance) => Box::into_raw(Box::new(Handle { tag: Handle::<M>::LIVE, instance })).cast(),
+            Ok(instance) => {
+                instance.trace(|| {
+                    let (name, guid) = (name.as_deref().unwrap_or(""), M::GUID);
+                    format!("fmi2Instantiate(instanceName={name:?}, fmuType={fmuType}, fmuGUID={guid:?}, visible={visible}, loggingOn={loggingOn})")
+                });
+                Box::into_raw(Box::new(Handle { tag: Handle::<M>::LIVE, instance })).cast()
+            }
             Err(CallError(message)) => {
                 eprintln!("{}: fmi2Instantiate: {message}", M::MODEL_IDENTIFIER);
                 std::ptr::null_mut()
@@ -212,6 +219,7 @@ pub unsafe fn instantiate<M: Model>(
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
     guard((), || {
         if let Some(handle) = handle::<M>(c) {
+            handle.instance.trace(|| "fmi2FreeInstance()".into());
             handle.tag = 0;
             // SAFETY: `c` came from Box::into_raw in fmi2Instantiate and is freed exactly once: the
             // tag was live and is now cleared.
@@ -238,6 +246,7 @@ pub unsafe fn setup_experiment<M: Model>(
 
 pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, Call::EnterInitializationMode, |instance| {
+        instance.trace(|| "fmi2EnterInitializationMode()".into());
         instance.enter_initialization_mode();
         Ok(())
     })
@@ -245,6 +254,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Statu
 
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, Call::ExitInitializationMode, |instance| {
+        instance.trace(|| "fmi2ExitInitializationMode()".into());
         instance.exit_initialization_mode();
         Ok(())
     })
@@ -252,13 +262,17 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status
 
 pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, Call::Terminate, |instance| {
+        instance.trace(|| "fmi2Terminate()".into());
         instance.terminate();
         Ok(())
     })
 }
 
 pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(c, Call::Reset, Instance::<M>::reset)
+    with_instance::<M>(c, Call::Reset, |instance| {
+        instance.trace(|| "fmi2Reset()".into());
+        instance.reset()
+    })
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -274,6 +288,7 @@ pub unsafe fn get_real<M: Model>(
     with_instance::<M>(c, Call::GetReal, |instance| {
         // SAFETY: the standard's contract: vr and value hold nvr elements each.
         let (references, values) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
+        instance.trace(move || format!("fmi2GetReal(vr={references:?})"));
         instance.get_real(references, values)
     })
 }
@@ -301,6 +316,7 @@ pub unsafe fn get_integer<M: Model>(
     with_instance::<M>(c, Call::GetInteger, |instance| {
         // SAFETY: the standard's contract: vr and value hold nvr elements each.
         let (references, values) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
+        instance.trace(move || format!("fmi2GetInteger(vr={references:?})"));
         instance.get_integer(references, values)
     })
 }
@@ -329,9 +345,10 @@ fn no_variables<M: Model, T>(
     nvr: usize,
     value: *const T,
 ) -> fmi2Status {
-    with_instance::<M>(c, call, |_| {
+    with_instance::<M>(c, call, |instance| {
         // SAFETY: the standard's contract: vr and value hold nvr elements each.
         let references = unsafe { slice(vr, nvr, "vr[]")? };
+        instance.trace(|| format!("{}(vr={references:?})", call.name()));
         // SAFETY: as above; only checked for null, never read.
         unsafe { slice(value, nvr, "value[]")? };
         crate::no_variables_of_type(type_name, references)
@@ -396,6 +413,7 @@ unsafe fn keep_state<M: Model>(
 
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
     with_instance::<M>(c, Call::GetFMUstate, |instance| {
+        instance.trace(|| format!("fmi2GetFMUstate(FMUstate={FMUstate:?})"));
         let simulation = instance.simulation().clone();
         // SAFETY: the standard's contract: FMUstate points to one fmi2FMUstate.
         unsafe { keep_state(instance, FMUstate, simulation) }
@@ -403,13 +421,17 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, FMUstate: *mut fmi2FMUst
 }
 
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    with_instance::<M>(c, Call::SetFMUstate, |instance| instance.restore_state(FMUstate))
+    with_instance::<M>(c, Call::SetFMUstate, |instance| {
+        instance.trace(|| format!("fmi2SetFMUstate(FMUstate={FMUstate:?})"));
+        instance.restore_state(FMUstate)
+    })
 }
 
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
     with_instance::<M>(c, Call::FreeFMUstate, |instance| {
         // SAFETY: the standard's contract: FMUstate points to one fmi2FMUstate.
         let Some(slot) = (unsafe { FMUstate.as_mut() }) else { return Ok(()) };
+        instance.trace(|| format!("fmi2FreeFMUstate(*FMUstate={:?})", *slot));
         if !slot.is_null() {
             instance.free_state(*slot)?;
             *slot = std::ptr::null_mut();
@@ -424,6 +446,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     size: *mut usize,
 ) -> fmi2Status {
     with_instance::<M>(c, Call::SerializedFMUstateSize, |instance| {
+        instance.trace(|| format!("fmi2SerializedFMUstateSize(FMUstate={FMUstate:?})"));
         instance.saved_state(FMUstate)?;
         // SAFETY: the standard's contract: size points to one writable size_t.
         unsafe { write_out(size, state_codec::serialized_length::<M>(), "size") }
@@ -437,6 +460,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     size: usize,
 ) -> fmi2Status {
     with_instance::<M>(c, Call::SerializeFMUstate, |instance| {
+        instance.trace(|| format!("fmi2SerializeFMUstate(FMUstate={FMUstate:?}, size={size})"));
         let bytes = state_codec::encode(instance.saved_state(FMUstate)?);
         if size < bytes.len() {
             return Err(CallError(format!(
@@ -460,6 +484,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     with_instance::<M>(c, Call::DeSerializeFMUstate, |instance| {
         // SAFETY: the standard's contract: serializedState holds `size` readable bytes.
         let bytes = unsafe { slice(serializedState.cast::<u8>(), size, "serializedState") }?;
+        instance.trace(|| format!("fmi2DeSerializeFMUstate(size={size})"));
         let simulation = state_codec::decode(bytes).map_err(CallError)?;
         // SAFETY: the standard's contract: FMUstate points to one fmi2FMUstate.
         unsafe { keep_state(instance, FMUstate, simulation) }
@@ -485,6 +510,9 @@ pub unsafe fn get_directional_derivative<M: Model>(
                 slice_mut(dvUnknown, nUnknown, "dvUnknown[]")?,
             )
         };
+        instance.trace(move || {
+            format!("fmi2GetDirectionalDerivative(vUnknown_ref={unknowns:?}, vKnown_ref={knowns:?}, dvKnown={seed:?})")
+        });
         instance.get_directional_derivative(unknowns, knowns, seed, result)
     })
 }
@@ -522,6 +550,7 @@ pub unsafe fn get_real_output_derivatives<M: Model>(
         // SAFETY: the standard's contract: vr, order and value hold nvr elements each.
         let (references, orders, values) =
             unsafe { (slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice_mut(value, nvr, "value[]")?) };
+        instance.trace(move || format!("fmi2GetRealOutputDerivatives(vr={references:?}, order={orders:?})"));
         instance.get_output_derivatives(references, orders, values)
     })
 }
@@ -540,7 +569,10 @@ pub unsafe fn do_step<M: Model>(
 
 pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
     // The state table makes this an illegal call in every state: no step is ever pending.
-    with_instance::<M>(c, Call::CancelStep, |_| Ok(()))
+    with_instance::<M>(c, Call::CancelStep, |instance| {
+        instance.trace(|| "fmi2CancelStep()".into());
+        Ok(())
+    })
 }
 
 /// A status kind this FMU has no value for: steps never pend, so only fmi2LastSuccessfulTime (Real)
@@ -553,12 +585,25 @@ fn no_status<M: Model>(instance: &mut Instance<M>, function: &str, kind: fmi2Sta
     Ok(())
 }
 
+/// A status query: traced, then answered by `answer`.
+fn status_query<M: Model>(
+    c: fmi2Component,
+    call: Call,
+    kind: fmi2StatusKind,
+    answer: impl FnOnce(&mut Instance<M>) -> CallResult,
+) -> fmi2Status {
+    with_instance::<M>(c, call, |instance| {
+        instance.trace(|| format!("{}(s={kind})", call.name()));
+        answer(instance)
+    })
+}
+
 pub unsafe fn get_status<M: Model>(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2Status) -> fmi2Status {
-    with_instance::<M>(c, Call::GetStatus, |instance| no_status(instance, "fmi2GetStatus", s))
+    status_query::<M>(c, Call::GetStatus, s, |instance| no_status(instance, "fmi2GetStatus", s))
 }
 
 pub unsafe fn get_real_status<M: Model>(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
-    with_instance::<M>(c, Call::GetRealStatus, |instance| match s {
+    status_query::<M>(c, Call::GetRealStatus, s, |instance| match s {
         // SAFETY: the standard's contract: `value` points to one writable fmi2Real.
         fmi2StatusKind_fmi2LastSuccessfulTime => unsafe { write_out(value, instance.time(), "value") },
         _ => no_status(instance, "fmi2GetRealStatus", s),
@@ -570,11 +615,11 @@ pub unsafe fn get_integer_status<M: Model>(
     s: fmi2StatusKind,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
-    with_instance::<M>(c, Call::GetIntegerStatus, |instance| no_status(instance, "fmi2GetIntegerStatus", s))
+    status_query::<M>(c, Call::GetIntegerStatus, s, |instance| no_status(instance, "fmi2GetIntegerStatus", s))
 }
 
 pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
-    with_instance::<M>(c, Call::GetBooleanStatus, |instance| match s {
+    status_query::<M>(c, Call::GetBooleanStatus, s, |instance| match s {
         // The FMU never asks the master to stop.
         // SAFETY: the standard's contract: `value` points to one writable fmi2Boolean.
         fmi2StatusKind_fmi2Terminated => unsafe { write_out(value, 0, "value") },
@@ -583,5 +628,5 @@ pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, s: fmi2StatusKind, 
 }
 
 pub unsafe fn get_string_status<M: Model>(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
-    with_instance::<M>(c, Call::GetStringStatus, |instance| no_status(instance, "fmi2GetStringStatus", s))
+    status_query::<M>(c, Call::GetStringStatus, s, |instance| no_status(instance, "fmi2GetStringStatus", s))
 }

@@ -1,7 +1,8 @@
 //! The FMI 2.0 Co-Simulation boundary that every FMU of this workspace shares: the exported `fmi2*`
 //! functions, the state machine, the logger, FMU states and their serialization. An FMU is a type
 //! implementing [`Model`] (safe Rust over its generated variable table) plus one line,
-//! `fmi2_layer::export_fmi2!(TheModel);`, which defines the 34 C functions for it.
+//! `fmi2_layer::export_fmi2!(TheModel, log_categories = crate::variables::LOG_CATEGORIES);`, which
+//! defines the 34 C functions for it.
 //!
 //! - [`exports`]: generic bodies of the exported functions, the only place with `unsafe` and C types.
 //! - [`instance`]: one instance: the state machine's phase, the experiment, the time, the model.
@@ -175,7 +176,13 @@ pub const fn declares_log_categories(declared: &[&str]) -> bool {
 
 /// Defines every `fmi2*` function of FMI 2.0 Co-Simulation for the [`Model`] `$model`, each a thin
 /// `extern "C"` shim over [`exports`], with its signature checked against the standard's header at
-/// compile time. Invoke it once per FMU library, in the module its tests import the functions from.
+/// compile time. Invoke it once per FMU library, in the module its tests import the functions from,
+/// with the FMU's generated `LOG_CATEGORIES` (the LogCategories of its modelDescription.xml, which
+/// must be the layer's three, checked at compile time):
+///
+/// ```ignore
+/// fmi2_layer::export_fmi2!(HalfVehicleFmu, log_categories = crate::variables::LOG_CATEGORIES);
+/// ```
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty, log_categories = $categories:expr) => {

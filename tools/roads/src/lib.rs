@@ -1,4 +1,4 @@
-//! The study's three test roads (/work/shared/model-reference.md, "The three test roads"): the road
+//! The study's three test roads (docs/model.md, "The test roads"): the road
 //! height under the left and the right tyre at time t, with its first and second time derivatives,
 //! every dimension of a road adjustable by name, and the study's values as defaults.
 //!

@@ -1,6 +1,6 @@
-//! Every road against model-reference.md's formulas, typed in again here; its rates and second
-//! derivatives against finite differences of what it returns; its continuity where bumps begin and
-//! end; and its settings.
+//! Every road against the formulas of docs/model.md ("The test roads"), typed in again here; its
+//! rates and second derivatives against finite differences of what it returns; its continuity where
+//! bumps begin and end; and its settings.
 
 use std::f64::consts::PI;
 

@@ -21,7 +21,7 @@ const CHARACTERISTICS: [(&str, &str); 5] = [
     ("f4", r"max \|θ_v\| = max f4"),
 ];
 
-/// The study's ADAMS/CAR maxima (model-reference.md, "Published ADAMS/CAR results"), in the order
+/// The study's ADAMS/CAR maxima (docs/model.md, "Validation against the study"), in the order
 /// of [`CHARACTERISTICS`].
 fn published(road: RoadName) -> [f64; 5] {
     match road {

@@ -1,6 +1,6 @@
 //! The CSV time series against the continuous-time solution with the continuous road: the scalar
-//! equations of model-reference.md, typed in here, integrated by RK4 with 10 µs steps that never
-//! straddle a bump's edge.
+//! equations of docs/model.md ("Equations of motion"), typed in here, integrated by RK4 with 10 µs
+//! steps that never straddle a bump's edge.
 //!
 //! Interpolated inputs follow the road over each step to within its curvature, so the FMU must
 //! agree to 0.1 % of each signal's peak; held inputs lag the road by about half a step, which on
@@ -14,7 +14,7 @@ use roads::{Road, RoadName, RoadSample};
 
 use common::{packaged_fmu, scenarios_ok, Table};
 
-/// The study's vehicle (model-reference.md, "Parameters").
+/// The study's vehicle (docs/model.md, "Parameters").
 struct Vehicle {
     m_v: f64,
     i_vx: f64,
