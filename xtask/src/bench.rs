@@ -8,12 +8,14 @@ use std::process::Command;
 
 use serde_json::Value;
 
-use crate::{bench_sweep, cargo, execute, fmu, read_json, test, workspace_root, Result};
+use crate::workspace::{cargo, execute, read_json, workspace_root, Result};
+use crate::{bench_sweep, fmu, test};
 
 const STEP_SIZES: [&str; 4] = ["0.0001", "0.001", "0.01", "0.1"];
 
 pub fn run() -> Result {
-    let fmu::Packaged { vehicle: fmu, vehicle_library: library, .. } = fmu::build_all()?;
+    let fmus = fmu::build_all()?;
+    let fmu::Packaged { path: fmu, library, .. } = fmus.of(&fmu::VEHICLE);
     let root = workspace_root();
     let criterion = root.join("target/criterion");
     // Stale estimates from an earlier run must not end up in this report.
@@ -23,17 +25,17 @@ pub fn run() -> Result {
     execute(
         cargo()
             .args(["bench", "--bench", "fmu_step", "--", "--warm-up-time", "1", "--measurement-time", "3"])
-            .env("HALFVEHICLEROLL_LIBRARY", &library),
+            .env("HALFVEHICLEROLL_LIBRARY", library),
         "the native benchmarks",
     )?;
     execute(cargo().args(["test", "--quiet", "--test", "allocations"]), "the allocation test")?;
     let python = test::python_environment()?;
     let python_results = root.join("target/bench/python.json");
     execute(
-        Command::new(&python).arg(root.join("benches/fmpy_vs_scipy.py")).arg(&fmu).arg(&python_results),
+        Command::new(&python).arg(root.join("benches/fmpy_vs_scipy.py")).arg(fmu).arg(&python_results),
         "the Python benchmarks",
     )?;
-    let sweep = bench_sweep::measure(&fmu, &python)?;
+    let sweep = bench_sweep::measure(fmu, &python)?;
     let native = read_json(&root.join("target/bench/native.json"))?;
     let report = render(&criterion, &native, &read_json(&python_results)?, &sweep)?;
     let path = root.join("target/bench/report.md");

@@ -8,7 +8,7 @@ use std::process::Command;
 
 use serde_json::Value;
 
-use crate::{cargo, execute, read_json, workspace_root, Result};
+use crate::workspace::{cargo, execute, read_json, workspace_root, Result};
 
 /// The target: five-second runs (1 ms steps) per second on this 2-core machine.
 const TARGET: f64 = 1000.0;

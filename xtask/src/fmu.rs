@@ -1,5 +1,5 @@
-//! Builds the release libraries of the workspace's FMUs and packages each with its
-//! modelDescription.xml as `target/fmu/<modelIdentifier>.fmu`.
+//! The workspace's FMUs, written down once ([`FMUS`]): their release libraries built and each
+//! packaged with its modelDescription.xml as `target/fmu/<modelIdentifier>.fmu`.
 
 use std::collections::BTreeMap;
 use std::io::{BufRead, BufReader};
@@ -8,44 +8,64 @@ use std::process::Stdio;
 
 use zip::CompressionMethod;
 
-use crate::{cargo, prerequisites, read, workspace_root, write_zip, Result};
+use crate::prerequisites;
+use crate::workspace::{cargo, read, workspace_root, write_zip, Result};
 
-/// An FMU of the workspace: its package and its modelIdentifier.
-#[derive(Clone, Copy)]
-struct Fmu {
-    package: &'static str,
-    model_identifier: &'static str,
+/// An FMU of the workspace: its package, its modelIdentifier, and the environment variable that
+/// tells the tests where its packaged `.fmu` is.
+pub struct Fmu {
+    pub package: &'static str,
+    pub model_identifier: &'static str,
+    pub test_variable: &'static str,
 }
 
-const VEHICLE: Fmu = Fmu { package: "halfvehicleroll", model_identifier: "HalfVehicleRoll" };
-const ROAD: Fmu = Fmu { package: "roadprofile", model_identifier: "RoadProfile" };
+pub const VEHICLE: Fmu =
+    Fmu { package: "halfvehicleroll", model_identifier: "HalfVehicleRoll", test_variable: "HALFVEHICLEROLL_FMU" };
+pub const ROAD: Fmu = Fmu { package: "roadprofile", model_identifier: "RoadProfile", test_variable: "ROADPROFILE_FMU" };
 
-/// The packaged FMUs, with the vehicle's release library (which the benchmarks load directly).
+/// Every FMU of the workspace, in the order they are packaged: a new FMU is one more entry here.
+pub const FMUS: [&Fmu; 2] = [&VEHICLE, &ROAD];
+
+/// One packaged FMU: the `.fmu` and its release library (which the benchmarks load directly).
 pub struct Packaged {
-    pub vehicle: PathBuf,
-    pub vehicle_library: PathBuf,
-    pub road: PathBuf,
+    pub fmu: &'static Fmu,
+    pub path: PathBuf,
+    pub library: PathBuf,
 }
 
-/// Builds and packages both FMUs; returns the path of the vehicle's `.fmu`.
+/// The packaged FMUs of [`FMUS`], in its order.
+pub struct AllPackaged(Vec<Packaged>);
+
+impl AllPackaged {
+    pub fn iter(&self) -> impl Iterator<Item = &Packaged> {
+        self.0.iter()
+    }
+
+    /// The packaged `fmu`, which [`build_all`] always packages.
+    pub fn of(&self, fmu: &Fmu) -> &Packaged {
+        self.0.iter().find(|p| p.fmu.package == fmu.package).expect("build_all packages every FMU of FMUS")
+    }
+}
+
+/// Builds every FMU and returns the path of the vehicle's `.fmu`.
 pub fn build() -> Result<PathBuf> {
-    build_all().map(|packaged| packaged.vehicle)
+    build_all().map(|packaged| packaged.of(&VEHICLE).path.clone())
 }
 
-/// Builds both FMUs in one cargo run and packages each.
-pub fn build_all() -> Result<Packaged> {
+/// Builds every FMU of [`FMUS`] in one cargo run and packages each as
+/// `target/fmu/<modelIdentifier>.fmu`.
+pub fn build_all() -> Result<AllPackaged> {
     prerequisites::ensure_libclang()?;
-    let mut built = build_libraries(&[VEHICLE, ROAD])?;
-    let mut package_fmu = |fmu: Fmu| -> Result<(PathBuf, PathBuf)> {
+    let mut built = build_libraries(&FMUS)?;
+    let mut all = Vec::new();
+    for fmu in FMUS {
         let artifacts =
             built.remove(fmu.package).ok_or_else(|| format!("cargo build did not build {}", fmu.package))?;
         let path = workspace_root().join("target/fmu").join(format!("{}.fmu", fmu.model_identifier));
         package(fmu, &artifacts, &path)?;
-        Ok((path, artifacts.library))
-    };
-    let (vehicle, vehicle_library) = package_fmu(VEHICLE)?;
-    let (road, _) = package_fmu(ROAD)?;
-    Ok(Packaged { vehicle, vehicle_library, road })
+        all.push(Packaged { fmu, path, library: artifacts.library });
+    }
+    Ok(AllPackaged(all))
 }
 
 /// What `cargo build` reports for one package: the shared library and the build script's output
@@ -55,7 +75,7 @@ struct Built {
     model_description: PathBuf,
 }
 
-fn build_libraries(fmus: &[Fmu]) -> Result<BTreeMap<&'static str, Built>> {
+fn build_libraries(fmus: &[&Fmu]) -> Result<BTreeMap<&'static str, Built>> {
     let mut command = cargo();
     command.args(["build", "--release", "--lib", "--message-format=json-render-diagnostics"]);
     for fmu in fmus {
@@ -110,7 +130,7 @@ fn build_libraries(fmus: &[Fmu]) -> Result<BTreeMap<&'static str, Built>> {
 }
 
 /// Writes the `.fmu` (a zip) reproducibly: fixed order, timestamps and permissions.
-fn package(which: Fmu, built: &Built, fmu: &Path) -> Result {
+fn package(which: &Fmu, built: &Built, fmu: &Path) -> Result {
     let model_description = read(&built.model_description)?;
     let library = read(&built.library)?;
     let library_name = format!("binaries/linux64/{}.so", which.model_identifier);

@@ -8,7 +8,7 @@ use std::process::Command;
 
 use search::{find_libclang, find_program, ThisMachine};
 
-use crate::{execute, Result};
+use crate::workspace::{execute, Result};
 
 /// `fmi-sys` generates its FMI headers' bindings with bindgen, which loads libclang at build time.
 pub fn ensure_libclang() -> Result {

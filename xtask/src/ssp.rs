@@ -25,7 +25,8 @@ use quick_xml::events::Event;
 use quick_xml::{Reader, XmlVersion};
 use zip::{CompressionMethod, ZipArchive};
 
-use crate::{fmu, read, workspace_root, write_zip, Result};
+use crate::fmu;
+use crate::workspace::{read, workspace_root, write_zip, Result};
 
 /// The system's name, also the package's file stem.
 const SYSTEM: &str = "HalfVehicleOnRoad";
@@ -60,9 +61,9 @@ pub fn build() -> Result<PathBuf> {
 }
 
 /// Writes `target/ssp/HalfVehicleOnRoad.ssp` from the packaged FMUs; returns its path.
-pub fn write_default(fmus: &fmu::Packaged) -> Result<PathBuf> {
+pub fn write_default(fmus: &fmu::AllPackaged) -> Result<PathBuf> {
     let ssp = workspace_root().join("target/ssp").join(format!("{SYSTEM}.ssp"));
-    write(&fmus.vehicle, &fmus.road, &ssp)?;
+    write(&fmus.of(&fmu::VEHICLE).path, &fmus.of(&fmu::ROAD).path, &ssp)?;
     Ok(ssp)
 }
 

@@ -3,11 +3,10 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::{cargo, execute, fmu, prerequisites, ssp, workspace_root, Result};
+use crate::workspace::{cargo, execute, workspace_root, Result};
+use crate::{fmu, prerequisites, ssp};
 
-/// The variables that tell every test which packaged FMU to load.
-const FMU_VARIABLE: &str = "HALFVEHICLEROLL_FMU";
-const ROAD_FMU_VARIABLE: &str = "ROADPROFILE_FMU";
+/// The variable that tells the tests where the packaged SSP is (each FMU's is in `fmu::FMUS`).
 const SSP_VARIABLE: &str = "HALFVEHICLEROLL_SSP";
 
 pub fn run() -> Result {
@@ -15,10 +14,16 @@ pub fn run() -> Result {
     prerequisites::ensure_valgrind()?;
     let fmus = fmu::build_all()?;
     let system = ssp::write_default(&fmus)?;
-    eprintln!("xtask: packaged {}, {} and {}", fmus.vehicle.display(), fmus.road.display(), system.display());
     let with_fmus = |command: &mut Command| {
-        command.env(FMU_VARIABLE, &fmus.vehicle).env(ROAD_FMU_VARIABLE, &fmus.road).env(SSP_VARIABLE, &system);
+        for packaged in fmus.iter() {
+            command.env(packaged.fmu.test_variable, &packaged.path);
+        }
+        command.env(SSP_VARIABLE, &system);
     };
+    for packaged in fmus.iter() {
+        eprintln!("xtask: packaged {}", packaged.path.display());
+    }
+    eprintln!("xtask: packaged {}", system.display());
     let mut rust = cargo();
     with_fmus(rust.args(["test", "--workspace"]));
     execute(&mut rust, "the Rust tests")?;

@@ -5,7 +5,8 @@
 //! The tools load the FMU with the `fmi` crate, whose `fmi-sys` needs libclang to build; xtask
 //! itself stays free of both and only builds and starts them.
 
-use crate::{cargo, execute, fmu, workspace_root, Result};
+use crate::fmu;
+use crate::workspace::{cargo, execute, workspace_root, Result};
 
 /// A tool: its package, its binary, and the output folder under target/ it writes by default
 /// (None: it writes no files).
