@@ -40,7 +40,7 @@ from decimal import Decimal
 
 import numpy as np
 
-# The study's roads and their settings (tools/roads, docs/model.md "The test roads").
+# The study's roads and their settings (crates/roads, docs/model.md "The test roads").
 ROADS = {
     "sinusoidal": {"h": 0.102, "lambda": 24.4, "V": 24.4, "duration": 5.0},
     "obstacle": {"h": 0.058, "L": 0.97, "V": 8.33, "t1": 1.0, "duration": 4.0},
@@ -57,7 +57,7 @@ class Refused(Exception):
 
 
 # --------------------------------------------------------------------------------------------------
-# The roads: the same expressions, in the same order, as tools/roads
+# The roads: the same expressions, in the same order, as crates/roads
 # --------------------------------------------------------------------------------------------------
 
 def road_at(name, s, t):
@@ -87,7 +87,7 @@ def road_at(name, s, t):
 
 
 def communication_points(duration, step):
-    """t_n = n step up to the duration, the last step shortened if need be (as tools/fmu-runner)."""
+    """t_n = n step up to the duration, the last step shortened if need be (as crates/fmu-driver)."""
     ratio = duration / step
     whole = float(round(ratio))
     steps = whole if abs(ratio - whole) <= 1e-9 * max(whole, 1.0) else float(math.ceil(ratio))

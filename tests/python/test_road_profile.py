@@ -7,7 +7,7 @@
   the left/right coherence, seeds, and the fade-in from flat;
 - exact output derivatives; and bad parameters refused with fmi2Error and a message.
 
-The statistical bounds are those of the road library's own tests (tools/roads): a finite run of a
+The statistical bounds are those of the road library's own tests (crates/roads): a finite run of a
 sum of harmonics estimates the class variance within a few percent, see there for why.
 """
 

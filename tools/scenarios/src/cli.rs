@@ -2,9 +2,9 @@
 
 use std::path::PathBuf;
 
-use fmu_runner::cli::{flag_and_value, parse_step, DEFAULT_FMU, STUDY_STEP};
-use fmu_runner::settings::parse_assignment;
-pub use fmu_runner::settings::Assignment;
+use fmu_driver::cli::{flag_and_value, parse_step, DEFAULT_FMU, STUDY_STEP};
+use fmu_driver::settings::parse_assignment;
+pub use fmu_driver::settings::Assignment;
 use roads::{Road, RoadName};
 
 #[derive(Clone, Debug, PartialEq)]

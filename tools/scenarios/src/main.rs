@@ -13,10 +13,10 @@ mod simulate;
 use std::process::ExitCode;
 
 use cli::Command;
-use fmu_runner::{output, Fmu};
+use fmu_driver::{output, Fmu};
 
 fn main() -> ExitCode {
-    fmu_runner::cli::main("scenarios", run)
+    fmu_driver::cli::main("scenarios", run)
 }
 
 fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
@@ -29,7 +29,7 @@ fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
     };
     let fmu = Fmu::load(&options.fmu)?;
     let plan = plan::plan(&options, &fmu)?;
-    if plan.input_mode == fmu_runner::drive::InputMode::Hold && !options.hold {
+    if plan.input_mode == fmu_driver::drive::InputMode::Hold && !options.hold {
         eprintln!("scenarios: the FMU does not declare canInterpolateInputs: inputs are held over each step");
     }
     // Everything is simulated and drawn before the first file is written.
@@ -44,7 +44,7 @@ fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
         options.fmu.file_name().map_or_else(|| options.fmu.display().to_string(), |n| n.to_string_lossy().into());
     files.push(("report.md".to_string(), report::render(&runs, &fmu, &fmu_file)?.into_bytes()));
     for path in output::write_all_or_nothing(&options.out, &files)? {
-        fmu_runner::cli::print(&format!("{}\n", path.display()));
+        fmu_driver::cli::print(&format!("{}\n", path.display()));
     }
     Ok(())
 }

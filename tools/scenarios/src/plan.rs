@@ -1,9 +1,9 @@
 //! From the command line to what is run: every `--set` resolved to an FMU parameter or a road
 //! setting and checked, before anything is simulated or written.
 
-use fmu_runner::cli::check_communication_points;
-use fmu_runner::drive::InputMode;
-use fmu_runner::{settings, Fmu, Variable};
+use fmu_driver::cli::check_communication_points;
+use fmu_driver::drive::InputMode;
+use fmu_driver::{settings, Fmu, Variable};
 use roads::Road;
 
 use crate::cli::Options;

@@ -5,8 +5,8 @@ use figure::plotters::prelude::*;
 use figure::plotters::style::text_anchor::{HPos, Pos, VPos};
 use figure::plotters::style::{FontStyle, RGBColor};
 use figure::{drawing, house_style, padded_range, render_png, tick_label, FONT};
-use fmu_runner::drive::InputMode;
-use fmu_runner::Fmu;
+use fmu_driver::drive::InputMode;
+use fmu_driver::Fmu;
 
 use crate::simulate::Run;
 

@@ -5,9 +5,9 @@ use std::fmt::Write;
 
 use roads::RoadName;
 
-use fmu_runner::drive::InputMode;
-use fmu_runner::output::significant;
-use fmu_runner::{Fmu, Variable};
+use fmu_driver::drive::InputMode;
+use fmu_driver::output::significant;
+use fmu_driver::{Fmu, Variable};
 
 use crate::simulate::Run;
 

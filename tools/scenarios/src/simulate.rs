@@ -1,8 +1,8 @@
 //! One road through one FMU instance, every output recorded at every communication point.
 
 use fmi::fmi2::schema::Causality;
-use fmu_runner::drive::{self, InputMode, RoadTable, StartError, ROAD_INPUTS};
-use fmu_runner::{settings, Fmu, Variable};
+use fmu_driver::drive::{self, InputMode, RoadTable, StartError, ROAD_INPUTS};
+use fmu_driver::{settings, Fmu, Variable};
 use roads::Road;
 
 use crate::plan::Plan;

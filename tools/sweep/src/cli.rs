@@ -2,8 +2,8 @@
 
 use std::path::PathBuf;
 
-use fmu_runner::cli::{flag_and_value, parse_step, DEFAULT_FMU, STUDY_STEP};
-use fmu_runner::settings::{parse_assignment, road_names, Assignment};
+use fmu_driver::cli::{flag_and_value, parse_step, DEFAULT_FMU, STUDY_STEP};
+use fmu_driver::settings::{parse_assignment, road_names, Assignment};
 use roads::RoadName;
 
 #[derive(Clone, Debug, PartialEq)]

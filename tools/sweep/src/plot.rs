@@ -139,8 +139,8 @@ pub fn render(figure: &Figure) -> Result<Vec<u8>, String> {
             subtitle += &format!("; set: {}", fixed.join(", "));
         }
         let inputs = match study.input_mode {
-            fmu_runner::drive::InputMode::Interpolate => "inputs interpolated",
-            fmu_runner::drive::InputMode::Hold => "inputs held",
+            fmu_driver::drive::InputMode::Interpolate => "inputs interpolated",
+            fmu_driver::drive::InputMode::Hold => "inputs held",
         };
         subtitle += &format!(" · step {} s, {inputs} · max and RMS over each run", study.step);
         header.draw_text(&subtitle, &centre(19.0, FontStyle::Normal), (WIDTH as i32 / 2, 58)).map_err(drawing)?;

@@ -6,10 +6,10 @@
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Mutex;
 
-use fmu_runner::cli::check_communication_points;
-use fmu_runner::drive::{self, InputMode, RoadTable, StartError};
-use fmu_runner::settings::{self, Assignment};
-use fmu_runner::{Fmu, Instance, Variable};
+use fmu_driver::cli::check_communication_points;
+use fmu_driver::drive::{self, InputMode, RoadTable, StartError};
+use fmu_driver::settings::{self, Assignment};
+use fmu_driver::{Fmu, Instance, Variable};
 use indicatif::ProgressBar;
 use roads::{Road, RoadName};
 
@@ -140,7 +140,7 @@ impl<'fmu> Study<'fmu> {
                 Ok(variable)
             })
             .collect::<Result<Vec<_>, String>>()?;
-        // `step` is a parsed `--step` (fmu_runner::cli::parse_step): finite and > 0.
+        // `step` is a parsed `--step` (fmu_driver::cli::parse_step): finite and > 0.
         check_communication_points(&road, step)?;
         let mut outputs = [0; 5];
         for (reference, characteristic) in outputs.iter_mut().zip(&CHARACTERISTICS) {

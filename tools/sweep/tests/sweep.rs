@@ -6,7 +6,7 @@ mod common;
 use std::collections::BTreeSet;
 
 use common::{files_in, run, run_ok};
-use fmu_runner::testing::Table as Csv;
+use fmu_driver::testing::Table as Csv;
 
 const SWEEP: &str = env!("CARGO_BIN_EXE_sweep");
 

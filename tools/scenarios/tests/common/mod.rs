@@ -5,8 +5,8 @@
 use std::process::{Command, Output};
 
 /// The FMU that `cargo xtask test` packaged (or `cargo xtask fmu`, into target/fmu).
-pub use fmu_runner::packaged_fmu;
-pub use fmu_runner::testing::Table;
+pub use fmu_driver::packaged_fmu;
+pub use fmu_driver::testing::Table;
 
 /// Runs the scenarios binary on the packaged FMU with `args`.
 pub fn scenarios(args: &[&str]) -> Output {

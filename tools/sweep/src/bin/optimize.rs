@@ -6,8 +6,8 @@
 use std::process::ExitCode;
 use std::time::Instant;
 
-use fmu_runner::output::significant;
-use fmu_runner::Fmu;
+use fmu_driver::output::significant;
+use fmu_driver::Fmu;
 use indicatif::{ProgressBar, ProgressStyle};
 use sweep::cli;
 use sweep::grid::parse_bounds;
@@ -52,7 +52,7 @@ description's start values of the varied parameters, with the --set values) and 
 ";
 
 fn main() -> ExitCode {
-    fmu_runner::cli::main("optimize", run)
+    fmu_driver::cli::main("optimize", run)
 }
 
 fn whole(flag: &str, text: &str, at_least: u64) -> Result<u64, String> {
@@ -129,7 +129,7 @@ fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
         outcome.polish_evaluations,
         describe(&study, &outcome.swarm_point)
     );
-    fmu_runner::cli::print(&text);
+    fmu_driver::cli::print(&text);
     Ok(())
 }
 

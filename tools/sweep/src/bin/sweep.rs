@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use fmu_runner::{output, Fmu};
+use fmu_driver::{output, Fmu};
 use indicatif::{ProgressBar, ProgressState, ProgressStyle};
 use sweep::grid::{parse_axis, Grid};
 use sweep::plot::{Comfort, Figure};
@@ -46,7 +46,7 @@ default design (the model description's start values of the varied parameters, r
 ";
 
 fn main() -> ExitCode {
-    fmu_runner::cli::main("sweep", run)
+    fmu_driver::cli::main("sweep", run)
 }
 
 fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
@@ -134,7 +134,7 @@ fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
     for path in written {
         summary += &format!("{}\n", path.display());
     }
-    fmu_runner::cli::print(&summary);
+    fmu_driver::cli::print(&summary);
     Ok(())
 }
 

@@ -6,7 +6,7 @@ use std::collections::BTreeSet;
 use std::path::Path;
 use std::process::{Command, Output};
 
-pub use fmu_runner::packaged_fmu;
+pub use fmu_driver::packaged_fmu;
 
 /// Runs `binary` (a path from CARGO_BIN_EXE_*) on the packaged FMU with `args`.
 pub fn run(binary: &str, args: &[&str]) -> Output {

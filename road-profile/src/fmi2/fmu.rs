@@ -5,7 +5,7 @@ use fmi2_layer::state_codec::Reader as StateReader;
 use fmi2_layer::{fail, CallError, CallResult, Model, Phase};
 use roads::{Profile, RoadSample};
 
-use crate::road::{RoadSettings, SelectedRoad};
+use crate::model::road::{RoadSettings, SelectedRoad};
 use crate::variables::{Output, Parameter, Variable, GUID, MODEL_IDENTIFIER};
 
 /// The road behind one instance, and the settings it was built from.
