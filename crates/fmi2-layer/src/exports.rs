@@ -17,11 +17,12 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 pub use fmi_sys::fmi2;
 use fmi_sys::fmi2::*;
 
+use crate::error::{CallError, CallResult};
 use crate::instance::{Instance, Simulation};
 use crate::logger::{read_c_string, Category, Logger, Status};
+use crate::model::Model;
 use crate::state_codec;
 use crate::state_machine::Call;
-use crate::{CallError, CallResult, Model};
 
 /// What `fmi2GetTypesPlatform` returns.
 pub const TYPES_PLATFORM: &CStr = c"default";
@@ -279,18 +280,50 @@ pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
 // Variables
 // ---------------------------------------------------------------------------------------------
 
+/// The typed getters: `get` reads `nvr` values into the master's array.
+///
+/// # Safety
+/// The standard's contract: `vr` and `value` hold `nvr` elements each.
+unsafe fn get_values<M: Model, T: std::fmt::Debug>(
+    c: fmi2Component,
+    call: Call,
+    (vr, nvr, value): (*const fmi2ValueReference, usize, *mut T),
+    get: fn(&Instance<M>, &[u32], &mut [T]) -> CallResult,
+) -> fmi2Status {
+    with_instance::<M>(c, call, |instance| {
+        // SAFETY: per this function's contract.
+        let (references, values) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
+        instance.trace(move || format!("{}(vr={references:?})", call.name()));
+        get(instance, references, values)
+    })
+}
+
+/// The typed setters: `set` applies all `nvr` values of the master's array, or none.
+///
+/// # Safety
+/// The standard's contract: `vr` and `value` hold `nvr` elements each.
+unsafe fn set_values<M: Model, T: std::fmt::Debug>(
+    c: fmi2Component,
+    call: Call,
+    (vr, nvr, value): (*const fmi2ValueReference, usize, *const T),
+    set: fn(&mut Instance<M>, &[u32], &[T]) -> CallResult,
+) -> fmi2Status {
+    with_instance::<M>(c, call, |instance| {
+        // SAFETY: per this function's contract.
+        let (references, values) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
+        instance.trace(move || format!("{}(vr={references:?}, value={values:?})", call.name()));
+        set(instance, references, values)
+    })
+}
+
 pub unsafe fn get_real<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance::<M>(c, Call::GetReal, |instance| {
-        // SAFETY: the standard's contract: vr and value hold nvr elements each.
-        let (references, values) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
-        instance.trace(move || format!("fmi2GetReal(vr={references:?})"));
-        instance.get_real(references, values)
-    })
+    // SAFETY: the caller keeps the standard's contract.
+    unsafe { get_values(c, Call::GetReal, (vr, nvr, value), Instance::<M>::get_real) }
 }
 
 pub unsafe fn set_real<M: Model>(
@@ -299,12 +332,8 @@ pub unsafe fn set_real<M: Model>(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    with_instance::<M>(c, Call::SetReal, |instance| {
-        // SAFETY: the standard's contract: vr and value hold nvr elements each.
-        let (references, values) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
-        instance.trace(move || format!("fmi2SetReal(vr={references:?}, value={values:?})"));
-        instance.set_real(references, values)
-    })
+    // SAFETY: the caller keeps the standard's contract.
+    unsafe { set_values(c, Call::SetReal, (vr, nvr, value), Instance::<M>::set_real) }
 }
 
 pub unsafe fn get_integer<M: Model>(
@@ -313,12 +342,8 @@ pub unsafe fn get_integer<M: Model>(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    with_instance::<M>(c, Call::GetInteger, |instance| {
-        // SAFETY: the standard's contract: vr and value hold nvr elements each.
-        let (references, values) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
-        instance.trace(move || format!("fmi2GetInteger(vr={references:?})"));
-        instance.get_integer(references, values)
-    })
+    // SAFETY: the caller keeps the standard's contract.
+    unsafe { get_values(c, Call::GetInteger, (vr, nvr, value), Instance::<M>::get_integer) }
 }
 
 pub unsafe fn set_integer<M: Model>(
@@ -327,12 +352,8 @@ pub unsafe fn set_integer<M: Model>(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    with_instance::<M>(c, Call::SetInteger, |instance| {
-        // SAFETY: the standard's contract: vr and value hold nvr elements each.
-        let (references, values) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
-        instance.trace(move || format!("fmi2SetInteger(vr={references:?}, value={values:?})"));
-        instance.set_integer(references, values)
-    })
+    // SAFETY: the caller keeps the standard's contract.
+    unsafe { set_values(c, Call::SetInteger, (vr, nvr, value), Instance::<M>::set_integer) }
 }
 
 /// The Boolean and String getters and setters: no FMU here has such variables, so any value
@@ -351,7 +372,7 @@ fn no_variables<M: Model, T>(
         instance.trace(|| format!("{}(vr={references:?})", call.name()));
         // SAFETY: as above; only checked for null, never read.
         unsafe { slice(value, nvr, "value[]")? };
-        crate::no_variables_of_type(type_name, references)
+        crate::model::no_variables_of_type(type_name, references)
     })
 }
 

@@ -1,9 +1,11 @@
 //! One FMU instance: the state machine's phase, the experiment, the time and the model behind
 //! them. Safe Rust: the exports hand it checked slices and strings, and it answers with `Result`.
 
+use crate::error::{CallError, CallResult};
+use crate::fail;
 use crate::logger::{Category, Logger, Status};
+use crate::model::Model;
 use crate::state_machine::{Call, Phase};
-use crate::{fail, CallError, CallResult, Model};
 
 /// Relative tolerance on a master's `currentCommunicationPoint`: rounding in a master's time
 /// arithmetic must not fail a run, a step from the wrong time must.
@@ -271,11 +273,11 @@ mod tests {
         }
 
         fn get_real(&self, _: f64, references: &[u32], _: &mut [f64]) -> CallResult {
-            crate::no_variables_of_type("Real", references)
+            crate::model::no_variables_of_type("Real", references)
         }
 
         fn set_real(&mut self, _: Phase, references: &[u32], _: &[f64]) -> CallResult {
-            crate::no_variables_of_type("Real", references)
+            crate::model::no_variables_of_type("Real", references)
         }
 
         fn step(&mut self, _: f64, _: f64) -> CallResult {

@@ -11,8 +11,8 @@
 //! GUID, which is checked on reading.
 
 use crate::instance::{Experiment, Simulation};
+use crate::model::Model;
 use crate::state_machine::Phase;
-use crate::Model;
 
 const FORMAT_VERSION: u16 = 1;
 const PHASES: [Phase; 5] =

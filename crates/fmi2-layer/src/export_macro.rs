@@ -1,0 +1,91 @@
+//! [`crate::export_fmi2!`]: the C functions of one FMU library, as thin shims over [`crate::exports`].
+
+/// Whether `declared` (the generated LOG_CATEGORIES of an FMU) are exactly the layer's categories,
+/// in order: [`crate::export_fmi2!`] checks it at compile time.
+pub const fn declares_log_categories(declared: &[&str]) -> bool {
+    let ours = crate::logger::CATEGORY_NAMES;
+    if declared.len() != ours.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < ours.len() {
+        let (a, b) = (declared[i].as_bytes(), ours[i].as_bytes());
+        if a.len() != b.len() {
+            return false;
+        }
+        let mut j = 0;
+        while j < a.len() {
+            if a[j] != b[j] {
+                return false;
+            }
+            j += 1;
+        }
+        i += 1;
+    }
+    true
+}
+
+/// Defines every `fmi2*` function of FMI 2.0 Co-Simulation for the [`Model`](crate::Model) `$model`,
+/// each a thin `extern "C"` shim over [`crate::exports`], with its signature checked against the
+/// standard's header at compile time. Invoke it once per FMU library, in the module its tests
+/// import the functions from, with the FMU's generated `LOG_CATEGORIES` (the LogCategories of its
+/// modelDescription.xml, which must be the layer's three, checked at compile time):
+///
+/// ```ignore
+/// fmi2_layer::export_fmi2!(HalfVehicleFmu, log_categories = crate::variables::LOG_CATEGORIES);
+/// ```
+///
+/// The 31 functions that take an instance come from the one list in `state_machine.rs`
+/// ([`crate::fmi2_instance_calls!`]); `fmi2Instantiate` and the two inquiries are written here.
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty, log_categories = $categories:expr) => {
+        const _: () = assert!(
+            $crate::declares_log_categories($categories),
+            "LogCategories in modelDescription.xml must be the FMI layer's: logStatusError, logStatusWarning, logCalls"
+        );
+        #[allow(unused_imports)]
+        use $crate::exports::fmi2::*;
+        $crate::fmi2_instance_calls!(export_shims $model);
+        $crate::export_shims!([$model]
+            Instantiate(instanceName: fmi2String, fmuType: fmi2Type, fmuGUID: fmi2String, fmuResourceLocation: fmi2String, functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, loggingOn: fmi2Boolean) -> fmi2Component => instantiate, (/* no instance yet: no state table */);
+        );
+        /// `fmi2GetTypesPlatform`: the standard's default types.
+        #[unsafe(no_mangle)]
+        pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::ffi::c_char {
+            $crate::exports::TYPES_PLATFORM.as_ptr()
+        }
+        const _: fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
+        /// `fmi2GetVersion`: "2.0".
+        #[unsafe(no_mangle)]
+        pub extern "C" fn fmi2GetVersion() -> *const ::std::ffi::c_char {
+            $crate::exports::VERSION.as_ptr()
+        }
+        const _: fmi2GetVersionTYPE = Some(fmi2GetVersion);
+    };
+}
+
+/// The `extern "C"` shims of the listed calls for `$model`, each named `fmi2` + the call and checked
+/// against the header's `fmi2…TYPE` (the list's last column, the legal phases, is the state
+/// table's).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! export_shims {
+    ([$model:ty] $($call:ident($($arg:ident: $type:ty),*) -> $ret:ty => $body:ident, $allowed:expr;)*) => {
+        $crate::paste::paste! {
+            $(
+                #[doc = concat!("`fmi2", stringify!($call), "`: see [`", stringify!($crate), "::exports::", stringify!($body), "`].")]
+                ///
+                /// # Safety
+                /// The FMI 2.0 standard's contract for this function.
+                #[unsafe(no_mangle)]
+                #[allow(non_snake_case)]
+                pub unsafe extern "C" fn [<fmi2 $call>]($($arg: $type),*) -> $ret {
+                    // SAFETY: the caller keeps the standard's contract, which is the body's.
+                    unsafe { $crate::exports::$body::<$model>($($arg),*) }
+                }
+                const _: [<fmi2 $call TYPE>] = Some([<fmi2 $call>]);
+            )*
+        }
+    };
+}

@@ -1,0 +1,120 @@
+//! What an FMU implements to be driven by the layer ([`Model`]), and the checks its variable
+//! mapping shares.
+
+use crate::error::{CallError, CallResult};
+use crate::fail;
+use crate::state_machine::Phase;
+
+/// An FMU's model as the FMI layer drives it: its variables by value reference, a step, and its
+/// part of a serialized FMU state. The layer owns the phase, the experiment and the time, checks
+/// every call's legality and arguments before the model sees it, and turns an `Err` into a logged
+/// `fmi2Error`.
+///
+/// The optional capabilities default to an error naming the missing capability: an FMU that
+/// declares one in its modelDescription.xml implements the method.
+pub trait Model: Clone + Sized + 'static {
+    /// The modelIdentifier: the library's name and the prefix of its messages.
+    const MODEL_IDENTIFIER: &'static str;
+    /// The GUID of the packaged modelDescription.xml; `fmi2Instantiate` refuses any other.
+    const GUID: &'static str;
+    /// The eight bytes a serialized state of this FMU starts with.
+    const STATE_MAGIC: [u8; 8];
+    /// The length of [`Model::encode`]'s output, the same for every state of the FMU.
+    const STATE_LENGTH: usize;
+
+    /// The model as instantiated, with the start values of modelDescription.xml.
+    fn instantiate() -> CallResult<Self>;
+
+    /// `fmi2GetReal` at `time`.
+    fn get_real(&self, time: f64, references: &[u32], values: &mut [f64]) -> CallResult;
+
+    /// `fmi2SetReal` in `phase` (Instantiated, InitializationMode or StepComplete): all values or,
+    /// if any is refused, none.
+    fn set_real(&mut self, phase: Phase, references: &[u32], values: &[f64]) -> CallResult;
+
+    /// `fmi2GetInteger`.
+    fn get_integer(&self, references: &[u32], _values: &mut [i32]) -> CallResult {
+        no_variables_of_type("Integer", references)
+    }
+
+    /// `fmi2SetInteger`, all or none, as [`Model::set_real`].
+    fn set_integer(&mut self, _phase: Phase, references: &[u32], _values: &[i32]) -> CallResult {
+        no_variables_of_type("Integer", references)
+    }
+
+    /// `fmi2SetRealInputDerivatives` (canInterpolateInputs).
+    fn set_input_derivatives(&mut self, _references: &[u32], _orders: &[i32], _values: &[f64]) -> CallResult {
+        fail!("this FMU does not interpolate inputs (canInterpolateInputs is false)")
+    }
+
+    /// `fmi2GetRealOutputDerivatives` at `time` (maxOutputDerivativeOrder).
+    fn get_output_derivatives(
+        &self,
+        _time: f64,
+        _references: &[u32],
+        _orders: &[i32],
+        _values: &mut [f64],
+    ) -> CallResult {
+        fail!("this FMU provides no output derivatives (maxOutputDerivativeOrder is 0)")
+    }
+
+    /// `fmi2GetDirectionalDerivative` at `time` (providesDirectionalDerivative).
+    fn get_directional_derivative(
+        &self,
+        _time: f64,
+        _unknowns: &[u32],
+        _knowns: &[u32],
+        _seed: &[f64],
+        _result: &mut [f64],
+    ) -> CallResult {
+        fail!("this FMU provides no directional derivatives (providesDirectionalDerivative is false)")
+    }
+
+    /// Advances the model from `time` by `step_size`, both already checked: finite, the step > 0,
+    /// the time the instance's own, the end within the experiment's stop time.
+    fn step(&mut self, time: f64, step_size: f64) -> CallResult;
+
+    /// Appends exactly [`Model::STATE_LENGTH`] bytes that [`Model::decode`] reads back bit for bit.
+    fn encode(&self, bytes: &mut Vec<u8>);
+
+    /// Reads what [`Model::encode`] wrote (`bytes` has [`Model::STATE_LENGTH`] bytes whose checksum
+    /// is good), refusing with a reason what would not make a valid model.
+    fn decode(bytes: &[u8]) -> Result<Self, String>;
+}
+
+/// Any value reference given to the getters and setters of a type the FMU has no variables of.
+pub fn no_variables_of_type(type_name: &str, references: &[u32]) -> CallResult {
+    match references.first() {
+        None => Ok(()),
+        Some(vr) => fail!("value reference {vr} is not a variable of type {type_name}: this FMU has none"),
+    }
+}
+
+/// The variable a value reference names, through the FMU's generated `lookup`, or the error an
+/// unknown value reference gets.
+pub fn resolve<V>(vr: u32, lookup: fn(u32) -> Option<V>) -> CallResult<V> {
+    lookup(vr).ok_or_else(|| CallError(format!("unknown value reference {vr}")))
+}
+
+/// `fmi2Set*` of a parameter in `phase`: tunable parameters can be set at any time, fixed ones only
+/// before `fmi2ExitInitializationMode`.
+pub fn check_settable(name: &str, tunable: bool, phase: Phase) -> CallResult {
+    if phase == Phase::StepComplete && !tunable {
+        fail!("{name} is a fixed parameter: it can be set only before fmi2ExitInitializationMode");
+    }
+    Ok(())
+}
+
+/// `fmi2Set*` of an output: always refused.
+pub fn output_not_settable(name: &str) -> CallError {
+    CallError(format!("{name} is an output: it cannot be set"))
+}
+
+/// `fmi2GetRealOutputDerivatives` of an FMU with maxOutputDerivativeOrder 1: refuses any other order
+/// for the output `name`.
+pub fn first_output_derivative(order: i32, name: &str) -> CallResult {
+    if order != 1 {
+        fail!("order {order} for {name}: this FMU provides first derivatives (maxOutputDerivativeOrder 1)");
+    }
+    Ok(())
+}
