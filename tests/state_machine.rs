@@ -4,7 +4,7 @@
 //! and explain every illegal call through the logger.
 //!
 //! The expectations are written here from the standard's table, independently of
-//! src/fmi2/state_machine.rs; `the_fmus_own_table_is_the_standards` compares the two tables, and the
+//! crates/fmi2-layer/src/state_machine.rs; `the_fmus_own_table_is_the_standards` compares the two tables, and the
 //! matrix checks what the exported functions actually do. The matrix runs in a child process (this
 //! test binary again), so that a crash fails a test instead of killing the test runner.
 
@@ -524,7 +524,7 @@ fn every_function_in_every_state_follows_the_standard() {
     assert!(stdout.contains(&format!("{} cells checked", SETUPS.len() * (FUNCTIONS.len() + 1))), "{stdout}");
 }
 
-/// The FMU's own table (src/fmi2/state_machine.rs) says the same as the standard's above.
+/// The FMU's own table (crates/fmi2-layer/src/state_machine.rs) says the same as the standard's above.
 #[test]
 fn the_fmus_own_table_is_the_standards() {
     let mut differences = Vec::new();

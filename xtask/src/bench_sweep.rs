@@ -10,7 +10,7 @@ use serde_json::Value;
 
 use crate::workspace::{cargo, execute, read_json, workspace_root, Result};
 
-/// The target: five-second runs (1 ms steps) per second on this 2-core machine.
+/// The target: five-second runs (1 ms steps) per second on this 2-core machine.
 const TARGET: f64 = 1000.0;
 /// The native sweep is repeated and its median taken: a run of the grid takes a fraction of a
 /// second on a machine shared with other work.
