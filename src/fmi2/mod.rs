@@ -4,6 +4,7 @@
 
 pub mod exports;
 pub mod fmu;
+mod mapping;
 
 pub use fmi2_layer::{state_codec, state_machine};
 

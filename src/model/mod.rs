@@ -9,7 +9,7 @@ use std::fmt;
 
 pub use discretize::{Discretization, DiscretizationCache};
 pub use params::{InvalidParameter, Parameters, Requirement};
-pub use state_space::{Input, InputVector, Signal, State, StateSpace, StateVector, INPUTS, SIGNALS, STATES};
+pub use state_space::{InputChannel, InputVector, Signal, State, StateSpace, StateVector, INPUTS, SIGNALS, STATES};
 
 /// The largest rate (entry of A, in 1/s or 1/s²) a parameter set may give. The Defender's fastest
 /// is ~2500 s⁻²; far beyond that the parameters are off by orders of magnitude (a unit slip), and

@@ -35,7 +35,7 @@ pub enum State {
 
 /// Index of each input in [`InputVector`]: u = (z_0l, z_0r, ż_0l, ż_0r, F_a,l, F_a,r).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Input {
+pub enum InputChannel {
     RoadLeft,
     RoadRight,
     RoadRateLeft,
@@ -132,14 +132,14 @@ impl StateSpace {
         let damping = springs * p.c + tyres * p.c_t;
         let inverse_mass =
             Matrix4::from_diagonal(&nalgebra::Vector4::new(1.0 / p.m_v, 1.0 / p.i_vx, 1.0 / p.m_a, 1.0 / p.i_ax));
-        // Generalised force per unit input, columns in `Input` order.
+        // Generalised force per unit input, columns in `InputChannel` order.
         let mut input_force = SMatrix::<f64, 4, INPUTS>::zeros();
-        input_force.set_column(Input::RoadLeft as usize, &(tyre_left.transpose() * p.k_t));
-        input_force.set_column(Input::RoadRight as usize, &(tyre_right.transpose() * p.k_t));
-        input_force.set_column(Input::RoadRateLeft as usize, &(tyre_left.transpose() * p.c_t));
-        input_force.set_column(Input::RoadRateRight as usize, &(tyre_right.transpose() * p.c_t));
-        input_force.set_column(Input::ActuatorLeft as usize, &spring_left.transpose());
-        input_force.set_column(Input::ActuatorRight as usize, &spring_right.transpose());
+        input_force.set_column(InputChannel::RoadLeft as usize, &(tyre_left.transpose() * p.k_t));
+        input_force.set_column(InputChannel::RoadRight as usize, &(tyre_right.transpose() * p.k_t));
+        input_force.set_column(InputChannel::RoadRateLeft as usize, &(tyre_left.transpose() * p.c_t));
+        input_force.set_column(InputChannel::RoadRateRight as usize, &(tyre_right.transpose() * p.c_t));
+        input_force.set_column(InputChannel::ActuatorLeft as usize, &spring_left.transpose());
+        input_force.set_column(InputChannel::ActuatorRight as usize, &spring_right.transpose());
 
         let mut a = SMatrix::<f64, STATES, STATES>::zeros();
         a.fixed_view_mut::<4, 4>(0, 4).fill_with_identity();
@@ -154,34 +154,40 @@ impl StateSpace {
         c.fixed_view_mut::<4, STATES>(Signal::ZvDdot as usize, 0).copy_from(&a.fixed_view::<4, STATES>(4, 0));
         d.fixed_view_mut::<4, INPUTS>(Signal::ZvDdot as usize, 0).copy_from(&b.fixed_view::<4, INPUTS>(4, 0));
 
-        let mut row = |signal: Signal, position: RowVector4<f64>, rate: RowVector4<f64>, inputs: &[(Input, f64)]| {
-            c.fixed_view_mut::<1, 4>(signal as usize, 0).copy_from(&position);
-            c.fixed_view_mut::<1, 4>(signal as usize, 4).copy_from(&rate);
-            for &(input, gain) in inputs {
-                d[(signal as usize, input as usize)] = gain;
-            }
-        };
+        let mut row =
+            |signal: Signal, position: RowVector4<f64>, rate: RowVector4<f64>, inputs: &[(InputChannel, f64)]| {
+                c.fixed_view_mut::<1, 4>(signal as usize, 0).copy_from(&position);
+                c.fixed_view_mut::<1, 4>(signal as usize, 4).copy_from(&rate);
+                for &(input, gain) in inputs {
+                    d[(signal as usize, input as usize)] = gain;
+                }
+            };
         let zero = RowVector4::zeros();
         let axle_heave = RowVector4::new(0.0, 0.0, 1.0, 0.0);
         let body_over_axle = RowVector4::new(1.0, 0.0, -1.0, 0.0);
-        row(Signal::AxleOverRoadLeft, axle_heave, zero, &[(Input::RoadLeft, -1.0)]);
-        row(Signal::AxleOverRoadRight, axle_heave, zero, &[(Input::RoadRight, -1.0)]);
+        row(Signal::AxleOverRoadLeft, axle_heave, zero, &[(InputChannel::RoadLeft, -1.0)]);
+        row(Signal::AxleOverRoadRight, axle_heave, zero, &[(InputChannel::RoadRight, -1.0)]);
         row(Signal::BodyOverAxle, body_over_axle, zero, &[]);
         row(Signal::SpringDeflectionLeft, spring_left, zero, &[]);
         row(Signal::SpringDeflectionRight, spring_right, zero, &[]);
-        row(Signal::SuspensionForceLeft, -spring_left * p.k, -spring_left * p.c, &[(Input::ActuatorLeft, 1.0)]);
-        row(Signal::SuspensionForceRight, -spring_right * p.k, -spring_right * p.c, &[(Input::ActuatorRight, 1.0)]);
+        row(Signal::SuspensionForceLeft, -spring_left * p.k, -spring_left * p.c, &[(InputChannel::ActuatorLeft, 1.0)]);
+        row(
+            Signal::SuspensionForceRight,
+            -spring_right * p.k,
+            -spring_right * p.c,
+            &[(InputChannel::ActuatorRight, 1.0)],
+        );
         row(
             Signal::TyreForceLeft,
             -tyre_left * p.k_t,
             -tyre_left * p.c_t,
-            &[(Input::RoadLeft, p.k_t), (Input::RoadRateLeft, p.c_t)],
+            &[(InputChannel::RoadLeft, p.k_t), (InputChannel::RoadRateLeft, p.c_t)],
         );
         row(
             Signal::TyreForceRight,
             -tyre_right * p.k_t,
             -tyre_right * p.c_t,
-            &[(Input::RoadRight, p.k_t), (Input::RoadRateRight, p.c_t)],
+            &[(InputChannel::RoadRight, p.k_t), (InputChannel::RoadRateRight, p.c_t)],
         );
         Self {
             a_accelerations: a.fixed_view::<4, STATES>(4, 0).into_owned(),

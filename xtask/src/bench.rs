@@ -9,13 +9,13 @@ use std::process::Command;
 use serde_json::Value;
 
 use crate::workspace::{cargo, execute, read_json, workspace_root, Result};
-use crate::{bench_sweep, fmu, test};
+use crate::{bench_sweep, fmus, packaging, test};
 
 const STEP_SIZES: [&str; 4] = ["0.0001", "0.001", "0.01", "0.1"];
 
 pub fn run() -> Result {
-    let fmus = fmu::build_all()?;
-    let fmu::Packaged { path: fmu, library, .. } = fmus.of(&fmu::VEHICLE);
+    let fmus = packaging::build_all()?;
+    let packaging::Packaged { path: fmu, library, .. } = fmus.of(&fmus::VEHICLE);
     let root = workspace_root();
     let criterion = root.join("target/criterion");
     // Stale estimates from an earlier run must not end up in this report.

@@ -10,7 +10,8 @@
 
 mod bench;
 mod bench_sweep;
-mod fmu;
+mod fmus;
+mod packaging;
 mod prerequisites;
 mod ssp;
 mod test;
@@ -22,7 +23,7 @@ use std::process::ExitCode;
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
-        Some("fmu") if args.len() == 1 => fmu::build_all().map(|fmus| {
+        Some("fmu") if args.len() == 1 => packaging::build_all().map(|fmus| {
             for packaged in fmus.iter() {
                 println!("{}", packaged.path.display());
             }

@@ -25,8 +25,8 @@ use quick_xml::events::Event;
 use quick_xml::{Reader, XmlVersion};
 use zip::{CompressionMethod, ZipArchive};
 
-use crate::fmu;
 use crate::workspace::{read, workspace_root, write_zip, Result};
+use crate::{fmus, packaging};
 
 /// The system's name, also the package's file stem.
 const SYSTEM: &str = "HalfVehicleOnRoad";
@@ -57,13 +57,13 @@ const NAMESPACES: [(&str, &str); 3] = [
 
 /// `cargo xtask ssp`: packages both FMUs, then the system; returns the package's path.
 pub fn build() -> Result<PathBuf> {
-    write_default(&fmu::build_all()?)
+    write_default(&packaging::build_all()?)
 }
 
 /// Writes `target/ssp/HalfVehicleOnRoad.ssp` from the packaged FMUs; returns its path.
-pub fn write_default(fmus: &fmu::AllPackaged) -> Result<PathBuf> {
+pub fn write_default(fmus: &packaging::AllPackaged) -> Result<PathBuf> {
     let ssp = workspace_root().join("target/ssp").join(format!("{SYSTEM}.ssp"));
-    write(&fmus.of(&fmu::VEHICLE).path, &fmus.of(&fmu::ROAD).path, &ssp)?;
+    write(&fmus.of(&fmus::VEHICLE).path, &fmus.of(&fmus::ROAD).path, &ssp)?;
     Ok(ssp)
 }
 

@@ -4,15 +4,15 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use crate::workspace::{cargo, execute, workspace_root, Result};
-use crate::{fmu, prerequisites, ssp};
+use crate::{packaging, prerequisites, ssp};
 
-/// The variable that tells the tests where the packaged SSP is (each FMU's is in `fmu::FMUS`).
+/// The variable that tells the tests where the packaged SSP is (each FMU's is in `fmus::FMUS`).
 const SSP_VARIABLE: &str = "HALFVEHICLEROLL_SSP";
 
 pub fn run() -> Result {
     // The leak tests' valgrind first: a machine without it stops before the builds, not after them.
     prerequisites::ensure_valgrind()?;
-    let fmus = fmu::build_all()?;
+    let fmus = packaging::build_all()?;
     let system = ssp::write_default(&fmus)?;
     let with_fmus = |command: &mut Command| {
         for packaged in fmus.iter() {

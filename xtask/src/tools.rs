@@ -5,7 +5,7 @@
 //! The tools load the FMU with the `fmi` crate, whose `fmi-sys` needs libclang to build; xtask
 //! itself stays free of both and only builds and starts them.
 
-use crate::fmu;
+use crate::packaging;
 use crate::workspace::{cargo, execute, workspace_root, Result};
 
 /// A tool: its package, its binary, and the output folder under target/ it writes by default
@@ -22,7 +22,7 @@ pub const OPTIMIZE: Tool = Tool { package: "sweep", binary: "optimize", out: Non
 
 /// Packages the FMU, then runs the tool's release build on it with `args`.
 pub fn run(tool: &Tool, args: &[String]) -> Result {
-    let fmu = fmu::build()?;
+    let fmu = packaging::build()?;
     let here = std::env::current_dir().map_err(|e| format!("cannot read the current folder: {e}"))?;
     let mut command = cargo();
     // From the caller's folder, so that the paths it gives mean what it means by them.

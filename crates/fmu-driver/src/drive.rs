@@ -5,7 +5,7 @@
 use fmi::fmi2::schema::Causality;
 use roads::{Road, RoadSample};
 
-use crate::fmu::{Fmu, Instance};
+use crate::import::{Fmu, Instance};
 
 /// An input's value at an instant of the road.
 type InputValue = fn(&RoadSample) -> f64;

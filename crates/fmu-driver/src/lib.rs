@@ -1,17 +1,17 @@
 //! What the tools around the packaged HalfVehicleRoll FMU share: loading it through its C
-//! interface as any importer does ([`fmu`]), driving a road through an instance ([`drive`]),
+//! interface as any importer does ([`import`]), driving a road through an instance ([`drive`]),
 //! resolving `--set NAME=VALUE` ([`settings`]) and writing results all or nothing ([`output`]).
 
 pub mod cli;
 pub mod drive;
-pub mod fmu;
+pub mod import;
 pub mod output;
 pub mod settings;
 pub mod testing;
 
 use std::path::PathBuf;
 
-pub use fmu::{Fmu, Instance, Variable};
+pub use import::{Fmu, Instance, Variable};
 
 /// The variable that points the tests, Rust and Python, at the packaged FMU.
 pub const FMU_VARIABLE: &str = "HALFVEHICLEROLL_FMU";

@@ -4,7 +4,7 @@
 use fmi::fmi2::schema::Causality;
 use roads::{Road, RoadName};
 
-use crate::fmu::{Fmu, Variable};
+use crate::import::{Fmu, Variable};
 
 /// Where `fmu.NAME` points, should an FMU parameter and a road setting ever share a name.
 pub const FMU_QUALIFIER: &str = "fmu";

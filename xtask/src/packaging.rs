@@ -1,5 +1,5 @@
-//! The workspace's FMUs, written down once ([`FMUS`]): their release libraries built and each
-//! packaged with its modelDescription.xml as `target/fmu/<modelIdentifier>.fmu`.
+//! The release libraries of every FMU of [`FMUS`] built, and each packaged with its
+//! modelDescription.xml as `target/fmu/<modelIdentifier>.fmu`.
 
 use std::collections::BTreeMap;
 use std::io::{BufRead, BufReader};
@@ -8,23 +8,9 @@ use std::process::Stdio;
 
 use zip::CompressionMethod;
 
+use crate::fmus::{Fmu, FMUS, VEHICLE};
 use crate::prerequisites;
 use crate::workspace::{cargo, read, workspace_root, write_zip, Result};
-
-/// An FMU of the workspace: its package, its modelIdentifier, and the environment variable that
-/// tells the tests where its packaged `.fmu` is.
-pub struct Fmu {
-    pub package: &'static str,
-    pub model_identifier: &'static str,
-    pub test_variable: &'static str,
-}
-
-pub const VEHICLE: Fmu =
-    Fmu { package: "halfvehicleroll", model_identifier: "HalfVehicleRoll", test_variable: "HALFVEHICLEROLL_FMU" };
-pub const ROAD: Fmu = Fmu { package: "roadprofile", model_identifier: "RoadProfile", test_variable: "ROADPROFILE_FMU" };
-
-/// Every FMU of the workspace, in the order they are packaged: a new FMU is one more entry here.
-pub const FMUS: [&Fmu; 2] = [&VEHICLE, &ROAD];
 
 /// One packaged FMU: the `.fmu` and its release library (which the benchmarks load directly).
 pub struct Packaged {
