@@ -16,7 +16,7 @@ use std::ptr::null;
 use criterion::{criterion_group, BenchmarkId, Criterion};
 use fmi_sys::fmi2::*;
 use halfvehicleroll::fmi2::Instance;
-use halfvehicleroll::model::{Discretization, InputVector, Parameters, StateSpace, StateVector};
+use halfvehicleroll::model::{InputVector, Parameters, StateSpace, StateVector};
 use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
 
 /// The communication steps of the report.
@@ -142,7 +142,7 @@ fn communication_steps(c: &mut Criterion) {
 }
 
 fn bare_update(c: &mut Criterion) {
-    let exact = Discretization::new(&StateSpace::new(&Parameters::default()), 1e-3);
+    let exact = StateSpace::new(&Parameters::default()).discretize(1e-3);
     let inputs: Vec<InputVector> = (0..1000).map(|i| road_inputs(i as f64 * 1e-3)).collect();
     let (mut x, mut i) = (StateVector::zeros(), 0);
     c.bench_function("bare_update", |b| {

@@ -1,112 +1,28 @@
-//! Exact discretisation of ẋ = A x + B u over a step of length h, for inputs that are constant
-//! (zero-order hold) or a ramp (first-order hold) over the step.
-//!
-//! One matrix exponential of the augmented system (Van Loan) gives all three matrices:
-//!
-//! ```text
-//!       ⎡A B 0⎤       ⎡Φ Γ₀ Γ₁⎤
-//!   exp(⎢0 0 I⎥ h)  = ⎢0 I  hI⎥ ,   x(h) = Φ x(0) + Γ₀ u(0) + Γ₁ u̇
-//!       ⎣0 0 0⎦       ⎣0 0  I ⎦
-//! ```
-//!
-//! for u(t) = u(0) + u̇ t. The exponential costs microseconds, so it is computed once per step size
-//! and parameter set and kept in a small cache; a step is then a few matrix-vector products whatever h.
+//! The vehicle's exact steps: the shared exact discretisation (`crates/exact-lti`) at the vehicle's
+//! numbers of states and inputs.
 
-use nalgebra::SMatrix;
+use super::state_space::{StateSpace, INPUTS, STATES};
 
-use super::state_space::{InputVector, StateSpace, StateVector, INPUTS, STATES};
-
+/// The size of the augmented matrix that is exponentiated: states, held inputs, input slopes.
 const AUGMENTED: usize = STATES + 2 * INPUTS;
 
-/// The exact step matrices for one step size.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Discretization {
-    /// State transition Φ = e^{Ah}.
-    pub phi: SMatrix<f64, STATES, STATES>,
-    /// Response to an input held over the step, Γ₀ = ∫₀ʰ e^{A(h−s)} ds B.
-    pub gamma_hold: SMatrix<f64, STATES, INPUTS>,
-    /// Response to a unit input slope over the step, Γ₁ = ∫₀ʰ e^{A(h−s)} s ds B.
-    pub gamma_ramp: SMatrix<f64, STATES, INPUTS>,
-}
+/// The exact step matrices of the vehicle for one step size.
+pub type Discretization = exact_lti::Discretization<STATES, INPUTS>;
 
-impl Discretization {
-    /// `h` must be finite, > 0 and within [`super::MAX_STIFFNESS_TIMES_STEP`] of the system (the
-    /// caller checks), so that the exponential's powers stay finite.
-    pub fn new(system: &StateSpace, h: f64) -> Self {
-        let mut m = SMatrix::<f64, AUGMENTED, AUGMENTED>::zeros();
-        m.fixed_view_mut::<STATES, STATES>(0, 0).copy_from(&(system.a * h));
-        m.fixed_view_mut::<STATES, INPUTS>(0, STATES).copy_from(&(system.b * h));
-        m.fixed_view_mut::<INPUTS, INPUTS>(STATES, STATES + INPUTS).fill_diagonal(h);
-        let e = m.exp();
-        Self {
-            phi: e.fixed_view::<STATES, STATES>(0, 0).into_owned(),
-            gamma_hold: e.fixed_view::<STATES, INPUTS>(0, STATES).into_owned(),
-            gamma_ramp: e.fixed_view::<STATES, INPUTS>(0, STATES + INPUTS).into_owned(),
-        }
-    }
+/// The vehicle's discretisations by step size, for one parameter set.
+pub type DiscretizationCache = exact_lti::DiscretizationCache<STATES, INPUTS, AUGMENTED>;
 
-    /// The state after one step from `x` with inputs `u` held over the step: x ← Φx + Γ₀u.
-    pub fn step_held(&self, x: &StateVector, u: &InputVector) -> StateVector {
-        self.phi * x + self.gamma_hold * u
-    }
-
-    /// The state after one step from `x` with inputs `u + u_slope·t` over the step.
-    pub fn step(&self, x: &StateVector, u: &InputVector, u_slope: &InputVector) -> StateVector {
-        self.phi * x + self.gamma_hold * u + self.gamma_ramp * u_slope
-    }
-}
-
-/// How many step sizes are kept: masters alternate between a few (a regular step and a last,
-/// shorter one), rarely more.
-const CACHED_STEP_SIZES: usize = 4;
-
-/// Discretisations by exact step size, for one parameter set; replaced by a new one when the parameters change.
-/// A fixed array, so that stepping never allocates.
-#[derive(Clone, Debug, Default)]
-pub struct DiscretizationCache {
-    entries: [Option<(u64, Discretization)>; CACHED_STEP_SIZES],
-    oldest: usize,
-    /// Where the last hit was: masters mostly repeat one step size, so look there first.
-    last: usize,
-}
-
-impl DiscretizationCache {
-    /// The discretisation for step size `h`, computed on a miss (replacing the oldest entry).
-    #[inline]
-    pub fn get(&mut self, system: &StateSpace, h: f64) -> &Discretization {
-        let key = h.to_bits();
-        // Masters mostly repeat one step size: one comparison with the last hit, the rest out of line.
-        if !self.holds(self.last, key) {
-            self.last = self.find_or_fill(system, h);
-        }
-        match &self.entries[self.last] {
-            Some((_, discretization)) => discretization,
-            None => unreachable!("entry {} holds step size {h}", self.last),
-        }
-    }
-
-    fn holds(&self, slot: usize, key: u64) -> bool {
-        self.entries[slot].as_ref().is_some_and(|(k, _)| *k == key)
-    }
-
-    /// The entry that holds `h`, filled on a miss.
-    #[inline(never)]
-    fn find_or_fill(&mut self, system: &StateSpace, h: f64) -> usize {
-        let key = h.to_bits();
-        if let Some(slot) = (0..CACHED_STEP_SIZES).find(|&slot| self.holds(slot, key)) {
-            return slot;
-        }
-        let slot = self.oldest;
-        self.entries[slot] = Some((key, Discretization::new(system, h)));
-        self.oldest = (slot + 1) % CACHED_STEP_SIZES;
-        slot
+impl StateSpace {
+    /// The exact step matrices for step `h` (finite, > 0, within the model's step limit).
+    pub fn discretize(&self, h: f64) -> Discretization {
+        Discretization::new::<AUGMENTED>(&self.a, &self.b, h)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::Parameters;
+    use crate::model::{InputVector, Parameters, StateVector};
 
     fn system() -> StateSpace {
         StateSpace::new(&Parameters { c_t: 200.0, ..Parameters::default() })
@@ -140,7 +56,7 @@ mod tests {
         let u = InputVector::from_column_slice(&[0.02, -0.01, 0.5, -0.7, 300.0, -120.0]);
         let slope = InputVector::from_column_slice(&[0.3, 0.1, -2.0, 1.0, 1000.0, 50.0]);
         for h in [1e-3, 0.05, 0.4] {
-            let exact = Discretization::new(&system, h);
+            let exact = system.discretize(h);
             let zero = InputVector::zeros();
             let held = exact.step(&x0, &u, &zero);
             assert!(relative_error(&held, &rk4(&system, &x0, &u, &zero, h)) < 1e-11, "hold, h = {h}");
@@ -158,24 +74,10 @@ mod tests {
         let u = InputVector::from_column_slice(&[0.02, -0.01, 0.0, 0.0, 300.0, -120.0]);
         let zero = InputVector::zeros();
         for h in [1e-6, 1e-4, 1e-2, 1.0, 10.0] {
-            let long = Discretization::new(&system, h).step(&x0, &u, &zero);
-            let short = Discretization::new(&system, h / 10.0);
+            let long = system.discretize(h).step(&x0, &u, &zero);
+            let short = system.discretize(h / 10.0);
             let many = (0..10).fold(x0, |x, _| short.step(&x, &u, &zero));
             assert!(relative_error(&long, &many) < 1e-12, "h = {h}: {}", relative_error(&long, &many));
         }
-    }
-
-    #[test]
-    fn cache_returns_the_same_matrices_and_a_new_cache_recomputes() {
-        let system = system();
-        let mut cache = DiscretizationCache::default();
-        let first = cache.get(&system, 1e-3).clone();
-        for h in [2e-3, 3e-3, 4e-3, 5e-3, 1e-3] {
-            cache.get(&system, h);
-        }
-        assert_eq!(cache.get(&system, 1e-3), &first);
-        cache = DiscretizationCache::default();
-        let other = StateSpace::new(&Parameters { k: 40_000.0, ..Parameters::default() });
-        assert_ne!(cache.get(&other, 1e-3), &first);
     }
 }

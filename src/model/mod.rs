@@ -148,7 +148,7 @@ impl HalfVehicle {
         if h > self.longest_step {
             return Err(StepError::TooLong { h, longest: self.longest_step });
         }
-        let exact = self.cache.get(&self.system, h);
+        let exact = self.cache.get(&self.system.a, &self.system.b, h);
         let next = match slope {
             // Held inputs skip the ramp term: that is a third of the arithmetic of a step.
             None => exact.step_held(&self.state, u),

@@ -1,0 +1,116 @@
+//! Exact discretisation of ẋ = A x + B u over a step of length h, for inputs that are constant
+//! (zero-order hold) or a ramp (first-order hold) over the step.
+//!
+//! One matrix exponential of the augmented system (Van Loan) gives all three matrices:
+//!
+//! ```text
+//!       ⎡A B 0⎤       ⎡Φ Γ₀ Γ₁⎤
+//!   exp(⎢0 0 I⎥ h)  = ⎢0 I  hI⎥ ,   x(h) = Φ x(0) + Γ₀ u(0) + Γ₁ u̇
+//!       ⎣0 0 0⎦       ⎣0 0  I ⎦
+//! ```
+//!
+//! for u(t) = u(0) + u̇ t. The exponential costs microseconds, so it is computed once per step size
+//! and parameter set and kept in a small cache; a step is then a few matrix-vector products whatever h.
+//!
+//! Generic over the numbers of states `N` and inputs `M`, with fixed-size matrices so that a step
+//! never allocates; the augmented size `AUGMENTED` = N + 2M is a parameter of its own (stable Rust
+//! cannot compute it in a type), checked at compile time.
+
+use nalgebra::{Const, DimMin, SMatrix, SVector};
+
+/// The exact step matrices of one system for one step size.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Discretization<const N: usize, const M: usize> {
+    /// State transition Φ = e^{Ah}.
+    pub phi: SMatrix<f64, N, N>,
+    /// Response to an input held over the step, Γ₀ = ∫₀ʰ e^{A(h−s)} ds B.
+    pub gamma_hold: SMatrix<f64, N, M>,
+    /// Response to a unit input slope over the step, Γ₁ = ∫₀ʰ e^{A(h−s)} s ds B.
+    pub gamma_ramp: SMatrix<f64, N, M>,
+}
+
+impl<const N: usize, const M: usize> Discretization<N, M> {
+    /// The step matrices of ẋ = A x + B u for step `h`. `h` must be finite, > 0 and small enough
+    /// for the system (the caller bounds h·max|A_ij|) that the exponential's powers stay finite.
+    pub fn new<const AUGMENTED: usize>(a: &SMatrix<f64, N, N>, b: &SMatrix<f64, N, M>, h: f64) -> Self
+    where
+        Const<AUGMENTED>: DimMin<Const<AUGMENTED>, Output = Const<AUGMENTED>>,
+    {
+        const { assert!(AUGMENTED == N + 2 * M, "AUGMENTED must be N + 2M") };
+        let mut m = SMatrix::<f64, AUGMENTED, AUGMENTED>::zeros();
+        m.fixed_view_mut::<N, N>(0, 0).copy_from(&(a * h));
+        m.fixed_view_mut::<N, M>(0, N).copy_from(&(b * h));
+        m.fixed_view_mut::<M, M>(N, N + M).fill_diagonal(h);
+        let e = m.exp();
+        Self {
+            phi: e.fixed_view::<N, N>(0, 0).into_owned(),
+            gamma_hold: e.fixed_view::<N, M>(0, N).into_owned(),
+            gamma_ramp: e.fixed_view::<N, M>(0, N + M).into_owned(),
+        }
+    }
+
+    /// The state after one step from `x` with inputs `u` held over the step: x ← Φx + Γ₀u.
+    pub fn step_held(&self, x: &SVector<f64, N>, u: &SVector<f64, M>) -> SVector<f64, N> {
+        self.phi * x + self.gamma_hold * u
+    }
+
+    /// The state after one step from `x` with inputs `u + u_slope·t` over the step.
+    pub fn step(&self, x: &SVector<f64, N>, u: &SVector<f64, M>, u_slope: &SVector<f64, M>) -> SVector<f64, N> {
+        self.phi * x + self.gamma_hold * u + self.gamma_ramp * u_slope
+    }
+}
+
+/// How many step sizes are kept: masters alternate between a few (a regular step and a last,
+/// shorter one), rarely more.
+const CACHED_STEP_SIZES: usize = 4;
+
+/// Discretisations by exact step size, for one parameter set; replaced by a new one when the parameters change.
+/// A fixed array, so that stepping never allocates.
+#[derive(Clone, Debug, Default)]
+pub struct DiscretizationCache<const N: usize, const M: usize, const AUGMENTED: usize> {
+    entries: [Option<(u64, Discretization<N, M>)>; CACHED_STEP_SIZES],
+    oldest: usize,
+    /// Where the last hit was: masters mostly repeat one step size, so look there first.
+    last: usize,
+}
+
+impl<const N: usize, const M: usize, const AUGMENTED: usize> DiscretizationCache<N, M, AUGMENTED>
+where
+    Const<AUGMENTED>: DimMin<Const<AUGMENTED>, Output = Const<AUGMENTED>>,
+{
+    /// The discretisation of ẋ = A x + B u for step size `h`, computed on a miss (replacing the
+    /// oldest entry). A and B must be those the cache has served so far: a new system needs a new
+    /// cache.
+    #[inline]
+    pub fn get(&mut self, a: &SMatrix<f64, N, N>, b: &SMatrix<f64, N, M>, h: f64) -> &Discretization<N, M> {
+        let key = h.to_bits();
+        // Masters mostly repeat one step size: one comparison with the last hit, the rest out of line.
+        if !self.holds(self.last, key) {
+            self.last = self.find_or_fill(a, b, h);
+        }
+        match &self.entries[self.last] {
+            Some((_, discretization)) => discretization,
+            None => unreachable!("entry {} holds step size {h}", self.last),
+        }
+    }
+
+    fn holds(&self, slot: usize, key: u64) -> bool {
+        self.entries[slot].as_ref().is_some_and(|(k, _)| *k == key)
+    }
+
+    /// The entry that holds `h`, filled on a miss.
+    #[inline(never)]
+    fn find_or_fill(&mut self, a: &SMatrix<f64, N, N>, b: &SMatrix<f64, N, M>, h: f64) -> usize {
+        let key = h.to_bits();
+        if let Some(slot) = (0..CACHED_STEP_SIZES).find(|&slot| self.holds(slot, key)) {
+            return slot;
+        }
+        let slot = self.oldest;
+        self.entries[slot] = Some((key, Discretization::new::<AUGMENTED>(a, b, h)));
+        self.oldest = (slot + 1) % CACHED_STEP_SIZES;
+        slot
+    }
+}
+
+#[cfg(test)]
+mod tests;
