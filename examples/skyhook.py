@@ -62,8 +62,12 @@ def sinusoidal_road(t, h=0.102, frequency=1.0):
     return {"z0l": h / 2 * (c - 1), "z0r": h * (c - 1), "dz0l": -h / 2 * w * s, "dz0r": -h * w * s}
 
 
-def simulate(fmu_path, c_sky=C_SKY, stop_time=STOP_TIME, h=H, road=sinusoidal_road, start_values=None):
-    """Run the closed loop; returns name -> array over t_n = n h, n = 0..N, for `time` and RECORDED."""
+def simulate(fmu_path, c_sky=C_SKY, stop_time=STOP_TIME, h=H, road=sinusoidal_road, start_values=None, delay=0):
+    """Run the closed loop; returns name -> array over t_n = n h, n = 0..N, for `time` and RECORDED.
+
+    `delay` (steps) makes the forces applied over the step from t_n those of the rates read at
+    t_n-delay (zero before the first), as a master that passes values through another FMU does:
+    tests/python/test_ssp_skyhook.py compares the SSP system with this loop at delay 1."""
     md = read_model_description(fmu_path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     unzipdir = extract(fmu_path)
@@ -84,10 +88,11 @@ def simulate(fmu_path, c_sky=C_SKY, stop_time=STOP_TIME, h=H, road=sinusoidal_ro
         road_values = np.column_stack(list(u.values()))
         rate_vrs, force_vrs = [vr["zv_dot"], vr["theta_v_dot"]], [vr["Fa_l"], vr["Fa_r"]]
         recorded_vrs = [vr[n] for n in RECORDED]
-        rows = []
+        rows, rates = [], []
         for n, t_n in enumerate(t):
             fmu.setReal(road_vrs, list(road_values[n]))
-            zv_dot, theta_v_dot = fmu.getReal(rate_vrs)
+            rates.append(fmu.getReal(rate_vrs))
+            zv_dot, theta_v_dot = rates[n - delay] if n >= delay else (0.0, 0.0)
             fa_l = -c_sky * (zv_dot + d * theta_v_dot)
             fa_r = -c_sky * (zv_dot - d * theta_v_dot)
             fmu.setReal(force_vrs, [fa_l, fa_r])

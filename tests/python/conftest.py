@@ -10,6 +10,11 @@ from fmu_driver import Slave, instances
 
 ENV_VAR = "HALFVEHICLEROLL_FMU"
 ROAD_ENV_VAR = "ROADPROFILE_FMU"
+SKYHOOK_ENV_VAR = "SKYHOOK_FMU"
+# Every FMU of the workspace (xtask's fmus::FMUS), separated as PATH is: the checks every FMU must
+# pass run on each, so a new FMU is covered without a line here.
+ALL_ENV_VAR = "HALFVEHICLEROLL_ALL_FMUS"
+ALL_FMUS = [path for path in os.environ.get(ALL_ENV_VAR, "").split(os.pathsep) if path]
 
 
 def packaged(env_var):
@@ -19,7 +24,7 @@ def packaged(env_var):
     if not path:
         pytest.fail(
             f"{env_var} is not set. Run the Python tests through `cargo xtask test`, which builds and "
-            f"packages the FMUs and sets {ENV_VAR} and {ROAD_ENV_VAR}.",
+            f"packages the FMUs and sets {ENV_VAR}, {ROAD_ENV_VAR}, {SKYHOOK_ENV_VAR} and {ALL_ENV_VAR}.",
             pytrace=False,
         )
     if not os.path.isfile(path):
@@ -27,57 +32,50 @@ def packaged(env_var):
     return path
 
 
-@pytest.fixture(scope="session")
-def fmu_path():
-    """The vehicle FMU, HalfVehicleRoll."""
-    return packaged(ENV_VAR)
+def declare_fixtures(prefix, env_var, what):
+    """The fixtures of one FMU: `{prefix}fmu_path`, `{prefix}model_description` (read once, not
+    validated here: test_model_description does that and should be the one test that fails on an
+    invalid file), `{prefix}unzipdir` (extracted once per session) and `make_{prefix}slave` (a
+    factory of Slave instances, freed after the test)."""
+
+    def path():
+        return packaged(env_var)
+
+    def model_description(request):
+        return read_model_description(request.getfixturevalue(f"{prefix}fmu_path"), validate=False)
+
+    def unzipdir(request, tmp_path_factory):
+        fmu = request.getfixturevalue(f"{prefix}fmu_path")
+        return str(extract(fmu, tmp_path_factory.mktemp(prefix or "vehicle")))
+
+    def make_slave(request):
+        unzipped = request.getfixturevalue(f"{prefix}unzipdir")
+        yield from instances(Slave, unzipped, request.getfixturevalue(f"{prefix}model_description"))
+
+    for name, function, scope in [
+        (f"{prefix}fmu_path", path, "session"),
+        (f"{prefix}model_description", model_description, "session"),
+        (f"{prefix}unzipdir", unzipdir, "session"),
+        (f"make_{prefix}slave", make_slave, "function"),
+    ]:
+        function.__doc__ = f"{what}: {name}"
+        globals()[name] = pytest.fixture(scope=scope, name=name)(function)
 
 
-@pytest.fixture(scope="session")
-def road_fmu_path():
-    """The road FMU, RoadProfile."""
-    return packaged(ROAD_ENV_VAR)
+declare_fixtures("", ENV_VAR, "The vehicle FMU, HalfVehicleRoll")
+declare_fixtures("road_", ROAD_ENV_VAR, "The road FMU, RoadProfile")
+declare_fixtures("skyhook_", SKYHOOK_ENV_VAR, "The controller FMU, Skyhook")
 
 
-@pytest.fixture(scope="session", params=[ENV_VAR, ROAD_ENV_VAR], ids=["HalfVehicleRoll", "RoadProfile"])
+@pytest.fixture(scope="session", params=ALL_FMUS or [None],
+                ids=[os.path.splitext(os.path.basename(p))[0] for p in ALL_FMUS] or ["unset"])
 def each_fmu_path(request):
     """Each FMU of the project in turn, for the checks every FMU must pass."""
-    return packaged(request.param)
-
-
-@pytest.fixture(scope="session")
-def model_description(fmu_path):
-    """The packaged modelDescription.xml, read once. Not validated here: test_model_description
-    does that and should be the one test that fails on an invalid file."""
-    return read_model_description(fmu_path, validate=False)
-
-
-@pytest.fixture(scope="session")
-def unzipdir(fmu_path, tmp_path_factory):
-    """The FMU extracted once per session, for FMU2Slave instances."""
-    return str(extract(fmu_path, tmp_path_factory.mktemp("fmu")))
-
-
-@pytest.fixture(scope="session")
-def road_model_description(road_fmu_path):
-    return read_model_description(road_fmu_path, validate=False)
-
-
-@pytest.fixture(scope="session")
-def road_unzipdir(road_fmu_path, tmp_path_factory):
-    return str(extract(road_fmu_path, tmp_path_factory.mktemp("road")))
-
-
-@pytest.fixture
-def make_slave(unzipdir, model_description):
-    """Factory for vehicle Slave instances, freed after the test."""
-    yield from instances(Slave, unzipdir, model_description)
-
-
-@pytest.fixture
-def make_road_slave(road_unzipdir, road_model_description):
-    """Factory for road Slave instances, freed after the test."""
-    yield from instances(Slave, road_unzipdir, road_model_description)
+    if request.param is None:
+        packaged(ALL_ENV_VAR)  # fails with what to do
+    if not os.path.isfile(request.param):
+        pytest.fail(f"{request.param} (in {ALL_ENV_VAR}) does not exist. Run `cargo xtask test`.", pytrace=False)
+    return request.param
 
 
 @pytest.fixture

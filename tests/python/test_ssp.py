@@ -131,7 +131,7 @@ def worst_error(got, expected):
 
 def test_the_package_holds_both_fmus_and_connects_the_road_to_the_vehicle(ssp_path, ssd, fmu_path, road_fmu_path):
     with zipfile.ZipFile(ssp_path) as z:
-        assert z.namelist() == ["SystemStructure.ssd", "resources/HalfVehicleRoll.fmu", "resources/RoadProfile.fmu"]
+        assert z.namelist() == ["SystemStructure.ssd", "resources/RoadProfile.fmu", "resources/HalfVehicleRoll.fmu"]
         for name, path in [("resources/HalfVehicleRoll.fmu", fmu_path), ("resources/RoadProfile.fmu", road_fmu_path)]:
             with open(path, "rb") as f:
                 assert z.read(name) == f.read(), f"{name} is not {path}"

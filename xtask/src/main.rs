@@ -1,9 +1,9 @@
 //! `cargo xtask COMMAND`: the project's commands around the packaged FMU.
 //!
-//! - `fmu`: build the release libraries and package `target/fmu/HalfVehicleRoll.fmu` and
-//!   `target/fmu/RoadProfile.fmu`.
-//! - `ssp`: package both FMUs, then the SSP 1.0 system `target/ssp/HalfVehicleOnRoad.ssp`.
-//! - `test`: package the FMU, run the Rust tests, then the Python (FMPy) tests on that FMU.
+//! - `fmu`: build the release libraries and package every FMU of `fmus::FMUS` as
+//!   `target/fmu/<modelIdentifier>.fmu` (HalfVehicleRoll, RoadProfile, Skyhook).
+//! - `ssp`: package the FMUs, then every SSP 1.0 system of `ssp::SYSTEMS` in `target/ssp/`.
+//! - `test`: package the FMUs and systems, run the Rust tests, then the Python (FMPy) tests on them.
 //! - `bench`: the native and Python benchmarks, in one report (target/bench/report.md).
 //! - `scenarios`: package the FMU, then run the study's roads through it (tools/scenarios).
 //! - `sweep`, `optimize`: package the FMU, then explore suspension designs with it (tools/sweep).
@@ -28,7 +28,11 @@ fn main() -> ExitCode {
                 println!("{}", packaged.path.display());
             }
         }),
-        Some("ssp") if args.len() == 1 => ssp::build().map(|path| println!("{}", path.display())),
+        Some("ssp") if args.len() == 1 => ssp::build().map(|paths| {
+            for path in paths {
+                println!("{}", path.display());
+            }
+        }),
         Some("test") if args.len() == 1 => test::run(),
         Some("bench") if args.len() == 1 => bench::run(),
         Some("scenarios") => tools::run(&tools::SCENARIOS, &args[1..]),
@@ -47,10 +51,12 @@ fn main() -> ExitCode {
 
 const USAGE: &str =
     "usage: cargo xtask fmu | ssp | test | bench | scenarios [ROAD ...] [OPTIONS] | sweep OPTIONS | optimize OPTIONS
-  fmu        build the release libraries and package target/fmu/HalfVehicleRoll.fmu and RoadProfile.fmu
-  ssp        package both FMUs, then target/ssp/HalfVehicleOnRoad.ssp: an SSP 1.0 system in which
-             RoadProfile.fmu drives HalfVehicleRoll.fmu
-  test       package the FMUs and the SSP, then run every test: Rust, then Python (FMPy) on that FMU
+  fmu        build the release libraries and package target/fmu/HalfVehicleRoll.fmu, RoadProfile.fmu
+             and Skyhook.fmu
+  ssp        package the FMUs, then the SSP 1.0 systems target/ssp/HalfVehicleOnRoad.ssp (RoadProfile.fmu
+             drives HalfVehicleRoll.fmu) and HalfVehicleOnRoadSkyhook.ssp (the same, with Skyhook.fmu
+             in a closed loop on the body's rates and the actuator forces)
+  test       package the FMUs and the systems, then run every test: Rust, then Python (FMPy) on them
   bench      the native and Python benchmarks, in one report (target/bench/report.md)
   scenarios  package the FMU, then run the study's roads through it: ROAD.csv, ROAD.png and
              report.md in target/scenarios or --out DIR; `cargo xtask scenarios --help` for more

@@ -73,12 +73,8 @@ fn build_libraries(fmus: &[&Fmu]) -> Result<BTreeMap<&'static str, Built>> {
     for line in BufReader::new(stdout).lines() {
         let line = line.map_err(|e| format!("reading cargo's messages: {e}"))?;
         let Ok(message) = serde_json::from_str::<serde_json::Value>(&line) else { continue };
-        let id = message["package_id"].as_str().unwrap_or("");
-        // Package ids are "path+file:///…#name@version" (or "name version (…)" from older cargo).
-        let Some(fmu) = fmus
-            .iter()
-            .find(|fmu| id.contains(&format!("#{}@", fmu.package)) || id.starts_with(&format!("{} ", fmu.package)))
-        else {
+        let name = package_name(message["package_id"].as_str().unwrap_or(""));
+        let Some(fmu) = fmus.iter().find(|fmu| name == Some(fmu.package)) else {
             continue;
         };
         match message["reason"].as_str() {
@@ -115,6 +111,17 @@ fn build_libraries(fmus: &[&Fmu]) -> Result<BTreeMap<&'static str, Built>> {
     Ok(built)
 }
 
+/// The package a cargo package id names: "path+file:///…/dir#name@version", or
+/// "path+file:///…/name#version" when the folder has the package's name (or "name version (…)"
+/// from older cargo).
+fn package_name(id: &str) -> Option<&str> {
+    match id.split_once('#') {
+        Some((_, fragment)) if fragment.contains('@') => fragment.split('@').next(),
+        Some((url, _)) => url.rsplit('/').next(),
+        None => id.split(' ').next(),
+    }
+}
+
 /// Writes the `.fmu` (a zip) reproducibly: fixed order, timestamps and permissions.
 fn package(which: &Fmu, built: &Built, fmu: &Path) -> Result {
     let model_description = read(&built.model_description)?;
@@ -125,4 +132,17 @@ fn package(which: &Fmu, built: &Built, fmu: &Path) -> Result {
         (library_name.as_str(), &library[..], CompressionMethod::Deflated),
     ];
     write_zip(fmu, &entries, "FMU")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::package_name;
+
+    #[test]
+    fn package_ids_name_their_package_in_every_form_cargo_writes() {
+        assert_eq!(package_name("path+file:///work/main/road-profile#roadprofile@0.1.0"), Some("roadprofile"));
+        assert_eq!(package_name("path+file:///work/main/skyhook#0.1.0"), Some("skyhook"));
+        assert_eq!(package_name("path+file:///work/main#halfvehicleroll@0.1.0"), Some("halfvehicleroll"));
+        assert_eq!(package_name("roadprofile 0.1.0 (path+file:///work/main/road-profile)"), Some("roadprofile"));
+    }
 }

@@ -6,24 +6,28 @@ use std::process::Command;
 use crate::workspace::{cargo, execute, workspace_root, Result};
 use crate::{packaging, prerequisites, ssp};
 
-/// The variable that tells the tests where the packaged SSP is (each FMU's is in `fmus::FMUS`).
-const SSP_VARIABLE: &str = "HALFVEHICLEROLL_SSP";
+/// The variable that lists every packaged FMU for the tests that run on each of them (separated
+/// as PATH is); each FMU's own variable is in `fmus::FMUS`, each system's in `ssp::SYSTEMS`.
+const ALL_FMUS_VARIABLE: &str = "HALFVEHICLEROLL_ALL_FMUS";
 
 pub fn run() -> Result {
     // The leak tests' valgrind first: a machine without it stops before the builds, not after them.
     prerequisites::ensure_valgrind()?;
     let fmus = packaging::build_all()?;
-    let system = ssp::write_default(&fmus)?;
+    let systems = ssp::write_all(&fmus)?;
+    let all = std::env::join_paths(fmus.iter().map(|p| &p.path)).map_err(|e| format!("an FMU's path: {e}"))?;
     let with_fmus = |command: &mut Command| {
         for packaged in fmus.iter() {
             command.env(packaged.fmu.test_variable, &packaged.path);
         }
-        command.env(SSP_VARIABLE, &system);
+        for (system, path) in &systems {
+            command.env(system.test_variable, path);
+        }
+        command.env(ALL_FMUS_VARIABLE, &all);
     };
-    for packaged in fmus.iter() {
-        eprintln!("xtask: packaged {}", packaged.path.display());
+    for path in fmus.iter().map(|p| &p.path).chain(systems.iter().map(|(_, path)| path)) {
+        eprintln!("xtask: packaged {}", path.display());
     }
-    eprintln!("xtask: packaged {}", system.display());
     let mut rust = cargo();
     with_fmus(rust.args(["test", "--workspace"]));
     execute(&mut rust, "the Rust tests")?;
