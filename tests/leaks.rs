@@ -1,4 +1,4 @@
-//! The packaged FMU's shared library leaks nothing over many instance lives, each with FMU states
+//! Every packaged FMU's shared library leaks nothing over many instance lives, each with FMU states
 //! got, serialized, deserialized, set and freed, failing calls, debug logging and termination:
 //!
 //! - 200 lives under valgrind memcheck (`--leak-check=full`, definite and indirect leaks and every
@@ -6,36 +6,35 @@
 //! - 10,000 lives in a fresh process, whose heap in use and resident size must come back to what
 //!   they were after a warm-up.
 //!
-//! Each runs the ignored `child_instance_lives` test of this binary in a child process, on the
-//! library extracted from the packaged FMU.
+//! Each runs the ignored `child_instance_lives` test of this binary in a child process per FMU, on
+//! the library extracted from the packaged FMU (tests/common/every_fmu.rs).
 
 mod common;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use std::ptr::{null, null_mut};
+use std::ptr::null_mut;
 
 use fmi_sys::fmi2::*;
-use halfvehicleroll::variables::{Input, Parameter, GUID};
 
-use common::extracted_library;
+use common::every_fmu::{self, FmuUnderTest};
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
-const LIBRARY: &str = "HVR_LEAKS_LIBRARY";
+const PACKAGED: &str = "HVR_LEAKS_FMU";
 const LIVES: &str = "HVR_LEAKS_LIVES";
 const MODE: &str = "HVR_LEAKS_MODE";
 
-/// One life of an instance, as a careful master lives it, with every kind of allocation the FMU
-/// makes: instance, step-matrix cache (several step sizes), FMU states (new and updated in place),
-/// serialized and deserialized states, log messages of failed calls and of debug logging.
+/// One life of an instance, as a careful master lives it, with every kind of allocation an FMU
+/// makes: instance, its caches (several step sizes), FMU states (new and updated in place),
+/// serialized and deserialized states, log messages of failed calls and of debug logging; each
+/// capability where the FMU declares it.
 ///
 /// # Safety
-/// `fmu` is the FMU's library.
-unsafe fn life(fmu: &Fmi2Binding, n: usize, free_states: bool) {
-    let name = format!("life-{n}\0");
-    let guid = format!("{GUID}\0");
+/// `under` is a packaged FMU's library.
+unsafe fn life(under: &FmuUnderTest, n: usize, free_states: bool) {
+    let lib = &under.library;
     let callbacks = fmi2CallbackFunctions {
         logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
         allocateMemory: None,
@@ -43,40 +42,39 @@ unsafe fn life(fmu: &Fmi2Binding, n: usize, free_states: bool) {
         stepFinished: None,
         componentEnvironment: null_mut(),
     };
-    let outputs = common::output_vrs();
+    let (outputs, inputs) = (under.output_vrs(), under.input_vrs());
     let mut y = vec![0.0; outputs.len()];
-    let road = [Input::z0l, Input::z0r].map(Input::value_reference);
-    let k = Parameter::k.value_reference();
+    // A value every FMU refuses: not finite, on its first Real input or parameter.
+    let refused = under.inputs.iter().chain(&under.parameters).map(|v| v.vr).next().expect("a Real variable");
     unsafe {
-        let c = fmu.fmi2Instantiate(
-            name.as_ptr().cast(),
-            fmi2Type_fmi2CoSimulation,
-            guid.as_ptr().cast(),
-            null(),
-            &callbacks,
-            0,
-            fmi2Boolean::from(n % 7 == 0),
-        );
+        let c = under.instantiate(&format!("life-{n}"), &callbacks, n % 7 == 0);
         assert!(!c.is_null());
         if n % 5 == 0 {
             let categories = [c"logCalls".as_ptr()];
-            assert_eq!(fmu.fmi2SetDebugLogging(c, 1, 1, categories.as_ptr()), OK);
+            assert_eq!(lib.fmi2SetDebugLogging(c, 1, 1, categories.as_ptr()), OK);
         }
-        assert_eq!(fmu.fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, 10.0), OK);
-        assert_eq!(fmu.fmi2SetReal(c, &k, 1, &(50_000.0 + n as f64)), OK);
-        assert_eq!(fmu.fmi2EnterInitializationMode(c), OK);
-        assert_eq!(fmu.fmi2ExitInitializationMode(c), OK);
+        assert_eq!(lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, 10.0), OK);
+        if let Some((vr, value)) = under.changed_parameter() {
+            assert_eq!(lib.fmi2SetReal(c, &vr, 1, &(value * (1.0 + n as f64 * 1e-6))), OK);
+        }
+        assert_eq!(lib.fmi2EnterInitializationMode(c), OK);
+        assert_eq!(lib.fmi2ExitInitializationMode(c), OK);
         let mut t = 0.0;
         for (i, h) in [1e-3, 1e-3, 2e-3, 5e-3, 1e-3, 0.01].into_iter().enumerate() {
-            let [z0l, z0r, ..] = common::sinusoidal_road(t);
-            assert_eq!(fmu.fmi2SetReal(c, road.as_ptr(), 2, [z0l, z0r].as_ptr()), OK);
-            assert_eq!(fmu.fmi2SetRealInputDerivatives(c, road.as_ptr(), 2, [1, 1].as_ptr(), [0.1, -0.1].as_ptr()), OK);
-            assert_eq!(fmu.fmi2DoStep(c, t, h, 1), OK);
+            let values = under.input_values(t);
+            assert_eq!(lib.fmi2SetReal(c, inputs.as_ptr(), inputs.len(), values.as_ptr()), OK);
+            if under.interpolates_inputs {
+                let (orders, slopes) = (vec![1; inputs.len()], vec![0.1; inputs.len()]);
+                let status =
+                    lib.fmi2SetRealInputDerivatives(c, inputs.as_ptr(), inputs.len(), orders.as_ptr(), slopes.as_ptr());
+                assert_eq!(status, OK);
+            }
+            assert_eq!(lib.fmi2DoStep(c, t, h, 1), OK);
             t += h;
-            assert_eq!(fmu.fmi2GetReal(c, outputs.as_ptr(), outputs.len(), y.as_mut_ptr()), OK);
-            if i == 2 {
+            assert_eq!(lib.fmi2GetReal(c, outputs.as_ptr(), outputs.len(), y.as_mut_ptr()), OK);
+            if i == 2 && under.output_derivatives {
                 let orders = vec![1; outputs.len()];
-                let status = fmu.fmi2GetRealOutputDerivatives(
+                let status = lib.fmi2GetRealOutputDerivatives(
                     c,
                     outputs.as_ptr(),
                     outputs.len(),
@@ -84,12 +82,15 @@ unsafe fn life(fmu: &Fmi2Binding, n: usize, free_states: bool) {
                     y.as_mut_ptr(),
                 );
                 assert_eq!(status, OK);
-                let status = fmu.fmi2GetDirectionalDerivative(
+            }
+            if i == 2 && under.directional_derivatives {
+                let known = &inputs[..inputs.len().min(1)];
+                let status = lib.fmi2GetDirectionalDerivative(
                     c,
                     outputs.as_ptr(),
                     outputs.len(),
-                    road.as_ptr(),
-                    1,
+                    known.as_ptr(),
+                    known.len(),
                     [1.0].as_ptr(),
                     y.as_mut_ptr(),
                 );
@@ -97,34 +98,43 @@ unsafe fn life(fmu: &Fmi2Binding, n: usize, free_states: bool) {
             }
         }
 
-        // FMU states: get, update in place, serialize, deserialize (new and in place), set, free.
-        let mut state = null_mut();
-        assert_eq!(fmu.fmi2GetFMUstate(c, &mut state), OK);
-        assert_eq!(fmu.fmi2DoStep(c, t, 1e-3, 1), OK);
-        assert_eq!(fmu.fmi2GetFMUstate(c, &mut state), OK);
-        let mut size = 0;
-        assert_eq!(fmu.fmi2SerializedFMUstateSize(c, state, &mut size), OK);
-        let mut bytes = vec![0u8; size];
-        assert_eq!(fmu.fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr().cast(), size), OK);
-        let mut copy = null_mut();
-        assert_eq!(fmu.fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), size, &mut copy), OK);
-        assert_eq!(fmu.fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), size, &mut copy), OK);
-        // Damaged bytes are refused (and their error message allocated and freed).
-        assert_eq!(fmu.fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), size - 1, &mut copy), ERROR);
-        // A failed call, then the rollback a master makes after fmi2Error.
-        assert_eq!(fmu.fmi2SetReal(c, &k, 1, &f64::NAN), ERROR);
-        assert_eq!(fmu.fmi2SetFMUstate(c, copy), OK);
-        assert_eq!(fmu.fmi2DoStep(c, t + 1e-3, 1e-3, 1), OK);
-        if free_states {
-            assert_eq!(fmu.fmi2FreeFMUstate(c, &mut state), OK);
-            assert_eq!(fmu.fmi2FreeFMUstate(c, &mut copy), OK);
+        if under.fmu_states && under.serializes {
+            // FMU states: get, update in place, serialize, deserialize (new and in place), set, free.
+            let mut state = null_mut();
+            assert_eq!(lib.fmi2GetFMUstate(c, &mut state), OK);
+            assert_eq!(lib.fmi2DoStep(c, t, 1e-3, 1), OK);
+            assert_eq!(lib.fmi2GetFMUstate(c, &mut state), OK);
+            let mut size = 0;
+            assert_eq!(lib.fmi2SerializedFMUstateSize(c, state, &mut size), OK);
+            let mut bytes = vec![0u8; size];
+            assert_eq!(lib.fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr().cast(), size), OK);
+            let mut copy = null_mut();
+            assert_eq!(lib.fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), size, &mut copy), OK);
+            assert_eq!(lib.fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), size, &mut copy), OK);
+            // Damaged bytes are refused (and their error message allocated and freed).
+            assert_eq!(lib.fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), size - 1, &mut copy), ERROR);
+            // A failed call, then the rollback a master makes after fmi2Error.
+            assert_eq!(lib.fmi2SetReal(c, &refused, 1, &f64::NAN), ERROR);
+            assert_eq!(lib.fmi2SetFMUstate(c, copy), OK);
+            assert_eq!(lib.fmi2DoStep(c, t + 1e-3, 1e-3, 1), OK);
+            if free_states {
+                assert_eq!(lib.fmi2FreeFMUstate(c, &mut state), OK);
+                assert_eq!(lib.fmi2FreeFMUstate(c, &mut copy), OK);
+            }
+        } else {
+            // A failed call, then the way on without FMU states: reset and initialise again.
+            assert_eq!(lib.fmi2SetReal(c, &refused, 1, &f64::NAN), ERROR);
+            assert_eq!(lib.fmi2Reset(c), OK);
+            assert_eq!(lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
+            assert_eq!(lib.fmi2EnterInitializationMode(c), OK);
+            assert_eq!(lib.fmi2ExitInitializationMode(c), OK);
         }
         if n % 3 == 0 {
-            assert_eq!(fmu.fmi2Reset(c), OK);
+            assert_eq!(lib.fmi2Reset(c), OK);
         } else {
-            assert_eq!(fmu.fmi2Terminate(c), OK);
+            assert_eq!(lib.fmi2Terminate(c), OK);
         }
-        fmu.fmi2FreeInstance(c);
+        lib.fmi2FreeInstance(c);
     }
 }
 
@@ -160,11 +170,10 @@ fn memory() -> (usize, usize) {
 #[test]
 #[ignore = "run in a child process by the tests below"]
 fn child_instance_lives() {
-    let library = std::env::var(LIBRARY).expect("set by the parent test");
+    let packaged = std::env::var_os(PACKAGED).expect("set by the parent test");
     let lives: usize = std::env::var(LIVES).unwrap().parse().unwrap();
     let mode = std::env::var(MODE).unwrap();
-    // SAFETY: the FMU's library, extracted from the packaged FMU.
-    let fmu = unsafe { Fmi2Binding::new(&library) }.expect("the library loads");
+    let fmu = every_fmu::load(Path::new(&packaged));
     let free_states = mode != "unfreed-states";
     if mode == "growth" {
         let warm_up = 500;
@@ -193,7 +202,7 @@ fn child_instance_lives() {
 }
 
 /// Runs `child_instance_lives` in a child process, under `wrapper` if given; returns its output.
-fn run_child(library: &Path, lives: usize, mode: &str, wrapper: Option<(&Path, &[&str])>) -> std::process::Output {
+fn run_child(packaged: &Path, lives: usize, mode: &str, wrapper: Option<(&Path, &[&str])>) -> std::process::Output {
     let exe = std::env::current_exe().unwrap();
     let test_args = ["--ignored", "--exact", "child_instance_lives", "--test-threads=1", "--nocapture"];
     let mut command = match wrapper {
@@ -204,7 +213,7 @@ fn run_child(library: &Path, lives: usize, mode: &str, wrapper: Option<(&Path, &
         }
         None => Command::new(&exe),
     };
-    command.args(test_args).env(LIBRARY, library).env(LIVES, lives.to_string()).env(MODE, mode);
+    command.args(test_args).env(PACKAGED, packaged).env(LIVES, lives.to_string()).env(MODE, mode);
     command.output().unwrap()
 }
 
@@ -242,22 +251,25 @@ const MEMCHECK: [&str; 6] = [
 
 #[test]
 fn instance_lives_under_valgrind_leak_nothing() {
-    let (_import, library) = extracted_library();
-    let output = run_child(&library, 200, "full", Some((&valgrind(), &MEMCHECK)));
-    let report = describe(&output);
-    assert!(output.status.code() != Some(99), "valgrind found leaks or memory errors:\n{report}");
-    assert!(output.status.success(), "the child failed:\n{report}");
-    assert!(String::from_utf8_lossy(&output.stdout).contains("200 instance lives done"), "{report}");
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(stderr.contains("ERROR SUMMARY: 0 errors"), "valgrind's summary:\n{report}");
+    for packaged in every_fmu::packaged_paths() {
+        let output = run_child(&packaged, 200, "full", Some((&valgrind(), &MEMCHECK)));
+        let report = format!("{}: {}", packaged.display(), describe(&output));
+        assert!(output.status.code() != Some(99), "valgrind found leaks or memory errors:\n{report}");
+        assert!(output.status.success(), "the child failed:\n{report}");
+        assert!(String::from_utf8_lossy(&output.stdout).contains("200 instance lives done"), "{report}");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(stderr.contains("ERROR SUMMARY: 0 errors"), "valgrind's summary:\n{report}");
+    }
 }
 
 #[test]
 fn ten_thousand_instance_lives_do_not_grow_the_process() {
-    let (_import, library) = extracted_library();
-    let output = run_child(&library, 10_000, "growth", None);
-    assert!(output.status.success(), "{}", describe(&output));
-    assert!(String::from_utf8_lossy(&output.stdout).contains("10000 instance lives done"), "{}", describe(&output));
+    for packaged in every_fmu::packaged_paths() {
+        let output = run_child(&packaged, 10_000, "growth", None);
+        let report = format!("{}: {}", packaged.display(), describe(&output));
+        assert!(output.status.success(), "{report}");
+        assert!(String::from_utf8_lossy(&output.stdout).contains("10000 instance lives done"), "{report}");
+    }
 }
 
 /// fmi2FreeInstance "frees all the allocated memory and other resources that have been allocated
@@ -265,9 +277,10 @@ fn ten_thousand_instance_lives_do_not_grow_the_process() {
 /// free included.
 #[test]
 fn free_instance_frees_the_fmu_states_left_to_it() {
-    let (_import, library) = extracted_library();
-    let output = run_child(&library, 20, "unfreed-states", Some((&valgrind(), &MEMCHECK)));
-    let report = describe(&output);
-    assert!(output.status.code() != Some(99), "valgrind found leaks or memory errors:\n{report}");
-    assert!(output.status.success(), "the child failed:\n{report}");
+    for packaged in every_fmu::packaged_paths() {
+        let output = run_child(&packaged, 20, "unfreed-states", Some((&valgrind(), &MEMCHECK)));
+        let report = format!("{}: {}", packaged.display(), describe(&output));
+        assert!(output.status.code() != Some(99), "valgrind found leaks or memory errors:\n{report}");
+        assert!(output.status.success(), "the child failed:\n{report}");
+    }
 }

@@ -1,7 +1,8 @@
 //! Instances are independent: several instances with different parameters, step sizes and roads,
 //! stepped in parallel threads (and interleaved within threads, and moved between threads between
 //! calls, which FMI 2.0 allows), give bit for bit the results of stepping them one after another.
-//! Checked on the library linked into this test and on the packaged FMU's shared library.
+//! Checked on the vehicle's library linked into this test and on every packaged FMU's shared
+//! library (tests/common/every_fmu.rs).
 
 mod common;
 
@@ -11,7 +12,8 @@ use std::sync::Barrier;
 
 use fmi_sys::fmi2::*;
 use halfvehicleroll::fmi2::exports as direct;
-use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
+
+use common::every_fmu::{self, FmuUnderTest};
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 
@@ -104,26 +106,25 @@ fn loaded(binding: &Fmi2Binding) -> Fns {
 /// One instance's experiment.
 #[derive(Clone, Copy, Debug)]
 struct Scenario {
-    k: f64,
-    c: f64,
-    m_v: f64,
+    /// The factor on the FMU's changed parameter (tests/common/every_fmu.rs).
+    factor: f64,
     h: f64,
-    /// Time shift of the sinusoidal road.
-    shift: f64,
+    /// Where the experiment starts: the inputs and a time-dependent FMU's outputs shift with it.
+    start: f64,
     steps: usize,
     log_calls: bool,
 }
 
 fn scenarios() -> Vec<Scenario> {
-    let base = Scenario { k: 55_000.0, c: 5_700.0, m_v: 2125.0, h: 1e-3, shift: 0.0, steps: 1200, log_calls: false };
+    let base = Scenario { factor: 1.0, h: 1e-3, start: 0.0, steps: 1200, log_calls: false };
     vec![
         base,
-        Scenario { k: 40_000.0, c: 3_000.0, ..base },
-        Scenario { k: 70_000.0, m_v: 1800.0, h: 2e-3, shift: 0.13, ..base },
-        Scenario { c: 9_000.0, m_v: 2600.0, h: 5e-4, shift: 0.4, log_calls: true, ..base },
+        Scenario { factor: 0.8, ..base },
+        Scenario { factor: 1.2, h: 2e-3, start: 0.13, ..base },
+        Scenario { factor: 1.3, h: 5e-4, start: 0.4, log_calls: true, ..base },
         // Same parameters and step as the first: anything shared between instances would show.
-        Scenario { shift: 0.25, ..base },
-        Scenario { k: 90_000.0, c: 1_000.0, m_v: 1500.0, h: 4e-3, shift: 0.7, steps: 600, ..base },
+        Scenario { start: 0.25, ..base },
+        Scenario { factor: 0.7, h: 4e-3, start: 0.7, steps: 600, ..base },
     ]
 }
 
@@ -135,8 +136,9 @@ struct Instance(fmi2Component);
 unsafe impl Send for Instance {}
 
 /// A run in progress: the instance and where its scenario is.
-struct Run {
+struct Run<'a> {
     fns: Fns,
+    under: &'a FmuUnderTest,
     scenario: Scenario,
     instance: Instance,
     index: usize,
@@ -153,25 +155,27 @@ unsafe impl Send for Callbacks {}
 
 // SAFETY (every unsafe block below): a live instance from `fns.instantiate`, FMU states it handed
 // out, arrays of the announced lengths and writable out-pointers, as the standard requires.
-impl Run {
-    fn start(fns: Fns, scenario: Scenario, index: usize) -> Self {
+impl<'a> Run<'a> {
+    fn start(fns: Fns, under: &'a FmuUnderTest, scenario: Scenario, index: usize) -> Self {
         let callbacks = common::recording_callbacks();
-        let (name, guid) = (CString::new(format!("parallel-{index}")).unwrap(), CString::new(GUID).unwrap());
+        let name = CString::new(format!("parallel-{}-{index}", under.model_identifier)).unwrap();
         unsafe {
-            let c =
-                (fns.instantiate)(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), null(), &*callbacks, 0, 0);
+            let guid = under.guid.as_ptr();
+            let c = (fns.instantiate)(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid, null(), &*callbacks, 0, 0);
             assert!(!c.is_null());
             if scenario.log_calls {
                 let categories = [c"logCalls".as_ptr()];
                 assert_eq!((fns.set_debug_logging)(c, 1, 1, categories.as_ptr()), OK);
             }
-            let vrs = [Parameter::k, Parameter::c, Parameter::m_v].map(Parameter::value_reference);
-            assert_eq!((fns.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0), OK);
-            assert_eq!((fns.set_real)(c, vrs.as_ptr(), 3, [scenario.k, scenario.c, scenario.m_v].as_ptr()), OK);
+            assert_eq!((fns.setup_experiment)(c, 0, 0.0, scenario.start, 0, 0.0), OK);
+            if let Some((vr, value)) = under.changed_parameter() {
+                assert_eq!((fns.set_real)(c, &vr, 1, &(value * scenario.factor)), OK);
+            }
             assert_eq!((fns.enter_initialization_mode)(c), OK);
             assert_eq!((fns.exit_initialization_mode)(c), OK);
             Self {
                 fns,
+                under,
                 scenario,
                 instance: Instance(c),
                 index,
@@ -187,34 +191,34 @@ impl Run {
     }
 
     /// The next `count` steps (or fewer at the end), with a rollback, a serialized round trip and a
-    /// parameter change on the way.
+    /// tunable parameter change on the way, where the FMU can.
     fn advance(&mut self, count: usize) {
-        let (fns, c, s) = (self.fns, self.instance.0, self.scenario);
-        let road = [Input::z0l, Input::z0r, Input::dz0l, Input::dz0r].map(Input::value_reference);
-        let outputs = common::output_vrs();
+        let (fns, c, s, under) = (self.fns, self.instance.0, self.scenario, self.under);
+        let (inputs, outputs) = (under.input_vrs(), under.output_vrs());
         let mut y = vec![0.0; outputs.len()];
         for _ in 0..count {
             if self.done() {
                 return;
             }
             let n = self.n;
+            let time = |n: usize| s.start + n as f64 * s.h;
             unsafe {
-                if n == s.steps / 2 {
-                    let vr = Parameter::c.value_reference();
-                    assert_eq!((fns.set_real)(c, &vr, 1, &(s.c * 1.2)), OK);
+                if let (true, Some(tunable)) = (n == s.steps / 2, under.tunable.first()) {
+                    let value = tunable.start.unwrap_or(1.0) * 1.2;
+                    assert_eq!((fns.set_real)(c, &tunable.vr, 1, &value), OK);
                 }
                 // A rollback: 40 steps, then back to where they started, then on as if not taken.
-                if n == s.steps / 4 {
+                if n == s.steps / 4 && under.fmu_states {
                     let mut saved = null_mut();
                     assert_eq!((fns.get_state)(c, &mut saved), OK);
                     for i in 0..40 {
-                        assert_eq!((fns.do_step)(c, (n + i) as f64 * s.h, s.h, 0), OK);
+                        assert_eq!((fns.do_step)(c, time(n + i), s.h, 0), OK);
                     }
                     assert_eq!((fns.set_state)(c, saved), OK);
                     assert_eq!((fns.free_state)(c, &mut saved), OK);
                 }
                 // The state through its bytes and back into the instance.
-                if n == 3 * s.steps / 4 {
+                if n == 3 * s.steps / 4 && under.fmu_states && under.serializes {
                     let mut saved = null_mut();
                     assert_eq!((fns.get_state)(c, &mut saved), OK);
                     let mut size = 0;
@@ -228,12 +232,16 @@ impl Run {
                         assert_eq!((fns.free_state)(c, &mut state), OK);
                     }
                 }
-                let t = n as f64 * s.h;
-                let now = common::sinusoidal_road(t + s.shift);
-                let next = common::sinusoidal_road(t + s.shift + s.h);
-                let slopes: Vec<f64> = now.iter().zip(&next).map(|(a, b)| (b - a) / s.h).collect();
-                assert_eq!((fns.set_real)(c, road.as_ptr(), 4, now.as_ptr()), OK);
-                assert_eq!((fns.set_input_derivatives)(c, road.as_ptr(), 4, [1; 4].as_ptr(), slopes.as_ptr()), OK);
+                let t = time(n);
+                let (now, next) = (under.input_values(t), under.input_values(t + s.h));
+                assert_eq!((fns.set_real)(c, inputs.as_ptr(), inputs.len(), now.as_ptr()), OK);
+                if under.interpolates_inputs {
+                    let slopes: Vec<f64> = now.iter().zip(&next).map(|(a, b)| (b - a) / s.h).collect();
+                    let orders = vec![1; inputs.len()];
+                    let status =
+                        (fns.set_input_derivatives)(c, inputs.as_ptr(), inputs.len(), orders.as_ptr(), slopes.as_ptr());
+                    assert_eq!(status, OK);
+                }
                 assert_eq!((fns.do_step)(c, t, s.h, 1), OK);
                 assert_eq!((fns.get_real)(c, outputs.as_ptr(), outputs.len(), y.as_mut_ptr()), OK);
             }
@@ -251,12 +259,12 @@ impl Run {
     }
 }
 
-fn one_after_another(fns: Fns) -> Vec<Vec<u64>> {
+fn one_after_another(fns: Fns, under: &FmuUnderTest) -> Vec<Vec<u64>> {
     scenarios()
         .into_iter()
         .enumerate()
         .map(|(i, s)| {
-            let mut run = Run::start(fns, s, i);
+            let mut run = Run::start(fns, under, s, i);
             run.advance(usize::MAX);
             run.finish()
         })
@@ -264,7 +272,7 @@ fn one_after_another(fns: Fns) -> Vec<Vec<u64>> {
 }
 
 /// Each instance in a thread of its own, all created first and released together.
-fn in_parallel_threads(fns: Fns) -> Vec<Vec<u64>> {
+fn in_parallel_threads(fns: Fns, under: &FmuUnderTest) -> Vec<Vec<u64>> {
     let scenarios = scenarios();
     let barrier = Barrier::new(scenarios.len());
     std::thread::scope(|scope| {
@@ -274,7 +282,7 @@ fn in_parallel_threads(fns: Fns) -> Vec<Vec<u64>> {
             .map(|(i, &s)| {
                 let barrier = &barrier;
                 scope.spawn(move || {
-                    let mut run = Run::start(fns, s, i);
+                    let mut run = Run::start(fns, under, s, i);
                     barrier.wait();
                     while !run.done() {
                         run.advance(7);
@@ -289,8 +297,8 @@ fn in_parallel_threads(fns: Fns) -> Vec<Vec<u64>> {
 
 /// Two threads, each taking turns over half of the instances; new threads every round, with the
 /// halves regrouped, so every instance is called from many threads and beside different others.
-fn interleaved_and_moved(fns: Fns) -> Vec<Vec<u64>> {
-    let mut runs: Vec<Run> = scenarios().into_iter().enumerate().map(|(i, s)| Run::start(fns, s, i)).collect();
+fn interleaved_and_moved(fns: Fns, under: &FmuUnderTest) -> Vec<Vec<u64>> {
+    let mut runs: Vec<Run> = scenarios().into_iter().enumerate().map(|(i, s)| Run::start(fns, under, s, i)).collect();
     while runs.iter().any(|r| !r.done()) {
         let (first, second) = runs.split_at_mut(3);
         std::thread::scope(|scope| {
@@ -310,14 +318,16 @@ fn interleaved_and_moved(fns: Fns) -> Vec<Vec<u64>> {
     runs.into_iter().map(Run::finish).collect()
 }
 
-fn assert_same(expected: &[Vec<u64>], got: &[Vec<u64>], how: &str) {
+fn assert_same(under: &FmuUnderTest, expected: &[Vec<u64>], got: &[Vec<u64>], how: &str) {
     assert_eq!(expected.len(), got.len());
+    let outputs = &under.outputs;
     for (i, (e, g)) in expected.iter().zip(got).enumerate() {
-        assert_eq!(e.len(), g.len(), "scenario {i} {how}: number of values");
+        let how = format!("{}, scenario {i} {how}", under.model_identifier);
+        assert_eq!(e.len(), g.len(), "{how}: number of values");
         if let Some(at) = e.iter().zip(g).position(|(a, b)| a != b) {
-            let (step, output) = (at / Output::COUNT, Output::ALL[at % Output::COUNT].name());
+            let (step, output) = (at / outputs.len(), &outputs[at % outputs.len()].name);
             panic!(
-                "scenario {i} {how}: {output} after step {step} is {} instead of {}",
+                "{how}: {output} after step {step} is {} instead of {}",
                 f64::from_bits(g[at]),
                 f64::from_bits(e[at])
             );
@@ -325,29 +335,31 @@ fn assert_same(expected: &[Vec<u64>], got: &[Vec<u64>], how: &str) {
     }
 }
 
-fn check(fns: Fns) {
-    let expected = one_after_another(fns);
+fn check(fns: Fns, under: &FmuUnderTest) {
+    let expected = one_after_another(fns, under);
     // The scenarios differ from each other: the comparison could not pass by accident.
     for (i, a) in expected.iter().enumerate() {
         for b in &expected[i + 1..] {
-            assert_ne!(a, b);
+            assert_ne!(a, b, "{}: two scenarios give the same run", under.model_identifier);
         }
     }
     for attempt in 0..2 {
-        assert_same(&expected, &in_parallel_threads(fns), &format!("in parallel threads (attempt {attempt})"));
+        let how = format!("in parallel threads (attempt {attempt})");
+        assert_same(under, &expected, &in_parallel_threads(fns, under), &how);
     }
-    assert_same(&expected, &interleaved_and_moved(fns), "interleaved and moved between threads");
+    assert_same(under, &expected, &interleaved_and_moved(fns, under), "interleaved and moved between threads");
 }
 
+/// The vehicle's library linked into this test, described by its package (the same build).
 #[test]
 fn parallel_instances_give_the_sequential_results_bit_for_bit() {
-    check(linked());
+    let vehicle = every_fmu::load(&common::packaged_fmu());
+    check(linked(), &vehicle);
 }
 
 #[test]
-fn parallel_instances_of_the_packaged_library_give_the_sequential_results_bit_for_bit() {
-    let (_import, library) = common::extracted_library();
-    // SAFETY: the FMU's own shared library.
-    let binding = unsafe { Fmi2Binding::new(&library) }.expect("loads");
-    check(loaded(&binding));
+fn parallel_instances_of_every_packaged_library_give_the_sequential_results_bit_for_bit() {
+    for under in every_fmu::every_fmu() {
+        check(loaded(&under.library), &under);
+    }
 }

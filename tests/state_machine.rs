@@ -1,25 +1,29 @@
-//! The FMI 2.0 Co-Simulation state machine, cell by cell: every exported function, called as a C
-//! master calls it with valid arguments, in every state this FMU can be in, must return the status
-//! that FMI 2.0.4 section 4.2.4 prescribes, leave the instance in the state the standard prescribes,
-//! and explain every illegal call through the logger.
+//! The FMI 2.0 Co-Simulation state machine, cell by cell, for every packaged FMU of the workspace:
+//! every exported function, called as a C master calls it with valid arguments, in every state an
+//! FMU can be in, must return the status that FMI 2.0.4 section 4.2.4 prescribes (an error naming
+//! the capability where the FMU's model description does not declare the one the call needs),
+//! leave the instance in the state the standard prescribes, explain every illegal call through the
+//! logger, and be traced by logCalls.
 //!
 //! The expectations are written here from the standard's table, independently of
-//! crates/fmi2-layer/src/state_machine.rs; `the_fmus_own_table_is_the_standards` compares the two tables, and the
-//! matrix checks what the exported functions actually do. The matrix runs in a child process (this
-//! test binary again), so that a crash fails a test instead of killing the test runner.
+//! crates/fmi2-layer/src/state_machine.rs; `the_fmus_own_table_is_the_standards` compares the two
+//! tables, and the matrix checks what each FMU's exported functions actually do. Each FMU's matrix
+//! runs in a child process (this test binary again), so that a crash fails a test instead of
+//! killing the test runner. The FMUs are loaded from their packages as a master loads them
+//! (tests/common/every_fmu.rs), so a new FMU is checked without a line here.
 
 mod common;
 mod fmi2_standard;
 
 use std::ffi::CStr;
+use std::path::Path;
 use std::ptr::{null, null_mut};
 
 use fmi_sys::fmi2::*;
-use halfvehicleroll::fmi2::exports::*;
 use halfvehicleroll::fmi2::state_machine::{Call, Phase};
-use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
 
-use common::{all_real_vrs, errors_of, messages_of, unique_name};
+use common::every_fmu::{self, FmuUnderTest};
+use common::{errors_of, messages_of, unique_name};
 use fmi2_standard::*;
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
@@ -121,55 +125,74 @@ impl Setup {
 
     /// Brings a fresh instance here by a legal path (plus one failing call for the error state).
     fn reach(self, fmu: &Fmu) {
-        let c = fmu.c;
-        let z0l = [Input::z0l.value_reference()];
+        let (c, lib) = (fmu.c, fmu.lib());
+        let (inputs, values) = (fmu.under.input_vrs(), fmu.under.input_values(START));
         // SAFETY (every unsafe block in this file): a live component from fmi2Instantiate, arrays of
         // the announced lengths and writable out-pointers, as the standard requires of a master.
         unsafe {
             if self == Setup::ErrorFromInstantiated {
-                assert_eq!(fmi2SetReal(c, z0l.as_ptr(), 1, [f64::NAN].as_ptr()), ERROR, "{self:?}");
+                assert_eq!(lib.fmi2DoStep(c, START, H, 1), ERROR, "{self:?}: a step before initialisation");
                 return;
             }
             if self == Setup::Instantiated {
                 return;
             }
-            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, START, 0, 0.0), OK, "{self:?}");
-            assert_eq!(fmi2EnterInitializationMode(c), OK, "{self:?}");
-            assert_eq!(fmi2SetReal(c, z0l.as_ptr(), 1, [0.02].as_ptr()), OK, "{self:?}");
+            assert_eq!(lib.fmi2SetupExperiment(c, 0, 0.0, START, 0, 0.0), OK, "{self:?}");
+            assert_eq!(lib.fmi2EnterInitializationMode(c), OK, "{self:?}");
+            assert_eq!(lib.fmi2SetReal(c, inputs.as_ptr(), inputs.len(), values.as_ptr()), OK, "{self:?}");
             if self == Setup::InitializationMode {
                 return;
             }
-            assert_eq!(fmi2ExitInitializationMode(c), OK, "{self:?}");
-            assert_eq!(fmi2DoStep(c, START, H, 1), OK, "{self:?}");
+            assert_eq!(lib.fmi2ExitInitializationMode(c), OK, "{self:?}");
+            assert_eq!(lib.fmi2DoStep(c, START, H, 1), OK, "{self:?}");
             match self {
-                Setup::Terminated => assert_eq!(fmi2Terminate(c), OK, "{self:?}"),
-                Setup::ErrorFromStepComplete => assert_eq!(fmi2DoStep(c, START + H, f64::NAN, 1), ERROR),
+                Setup::Terminated => assert_eq!(lib.fmi2Terminate(c), OK, "{self:?}"),
+                Setup::ErrorFromStepComplete => assert_eq!(lib.fmi2DoStep(c, START + H, f64::NAN, 1), ERROR),
                 _ => {}
             }
         }
     }
 }
 
-/// An instance with a logger (fmi-sys' C handler, recorded by tests/common) under a unique name.
-struct Fmu {
+/// Whether the FMU declares the capability `function` needs (every other function it must serve).
+fn supported(function: Function, under: &FmuUnderTest) -> bool {
+    match function {
+        SetRealInputDerivatives => under.interpolates_inputs,
+        GetRealOutputDerivatives => under.output_derivatives,
+        GetDirectionalDerivative => under.directional_derivatives,
+        GetFMUstate | SetFMUstate | FreeFMUstate => under.fmu_states,
+        SerializedFMUstateSize | SerializeFMUstate | DeSerializeFMUstate => under.fmu_states && under.serializes,
+        _ => true,
+    }
+}
+
+/// An instance of one FMU with a logger (fmi-sys' C handler, recorded by tests/common) under a
+/// unique name.
+struct Fmu<'a> {
+    under: &'a FmuUnderTest,
     c: fmi2Component,
     name: String,
     _callbacks: Box<fmi2CallbackFunctions>,
     freed: bool,
 }
 
-impl Fmu {
-    fn new(prefix: &str) -> Self {
-        let name = unique_name(prefix, '#');
-        let (c, callbacks) = common::instantiate(&name, GUID, fmi2Type_fmi2CoSimulation);
+impl<'a> Fmu<'a> {
+    fn new(under: &'a FmuUnderTest, prefix: &str) -> Self {
+        let name = unique_name(&format!("{}-{prefix}", under.model_identifier), '#');
+        let callbacks = common::recording_callbacks();
+        let c = under.instantiate(&name, &callbacks, false);
         assert!(!c.is_null(), "fmi2Instantiate {name}");
-        Self { c, name, _callbacks: callbacks, freed: false }
+        Self { under, c, name, _callbacks: callbacks, freed: false }
     }
 
-    fn at(setup: Setup, prefix: &str) -> Self {
-        let fmu = Self::new(prefix);
+    fn at(under: &'a FmuUnderTest, setup: Setup, prefix: &str) -> Self {
+        let fmu = Self::new(under, prefix);
         setup.reach(&fmu);
         fmu
+    }
+
+    fn lib(&self) -> &'a Fmi2Binding {
+        &self.under.library
     }
 
     fn message_count(&self) -> usize {
@@ -182,18 +205,23 @@ impl Fmu {
 
     /// Every Real variable's value, as bits, or the status of a failed fmi2GetReal.
     fn all_values(&self) -> Result<Vec<u64>, fmi2Status> {
-        common::all_real_bits(self.c)
+        let vrs = self.under.real_vrs();
+        let mut values = vec![0.0; vrs.len()];
+        match unsafe { self.lib().fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) } {
+            OK => Ok(values.iter().map(|v| v.to_bits()).collect()),
+            status => Err(status),
+        }
     }
 
     fn free(&mut self) {
         if !self.freed {
             self.freed = true;
-            unsafe { fmi2FreeInstance(self.c) }
+            unsafe { self.lib().fmi2FreeInstance(self.c) }
         }
     }
 }
 
-impl Drop for Fmu {
+impl Drop for Fmu<'_> {
     fn drop(&mut self) {
         self.free();
     }
@@ -213,12 +241,16 @@ impl Prepared {
             function,
             SetFMUstate | FreeFMUstate | SerializedFMUstateSize | SerializeFMUstate | DeSerializeFMUstate
         );
-        if needs_state {
+        if needs_state && supported(function, fmu.under) {
+            let lib = fmu.lib();
             unsafe {
-                assert_eq!(fmi2GetFMUstate(fmu.c, &mut prepared.state), OK, "preparing {function:?}");
+                assert_eq!(lib.fmi2GetFMUstate(fmu.c, &mut prepared.state), OK, "preparing {function:?}");
                 if function == DeSerializeFMUstate {
-                    prepared.bytes = common::serialize_state(fmu.c, prepared.state)
-                        .unwrap_or_else(|(f, status)| panic!("preparing {function:?}: {f} returned {status}"));
+                    let mut size = 0;
+                    assert_eq!(lib.fmi2SerializedFMUstateSize(fmu.c, prepared.state, &mut size), OK);
+                    prepared.bytes = vec![0; size];
+                    let buffer = prepared.bytes.as_mut_ptr().cast();
+                    assert_eq!(lib.fmi2SerializeFMUstate(fmu.c, prepared.state, buffer, size), OK);
                 }
             }
         }
@@ -231,7 +263,7 @@ impl Prepared {
         }
         for state in [&mut self.state, &mut self.deserialized] {
             if !state.is_null() {
-                unsafe { fmi2FreeFMUstate(fmu.c, state) };
+                unsafe { fmu.lib().fmi2FreeFMUstate(fmu.c, state) };
             }
         }
     }
@@ -247,13 +279,17 @@ enum Written {
 
 /// Calls `function` with valid arguments; `None` for fmi2FreeInstance, which returns nothing.
 fn invoke(function: Function, fmu: &mut Fmu, prepared: &mut Prepared, time: f64) -> (Option<fmi2Status>, Written) {
-    let c = fmu.c;
-    let (z0l, zv, zv_ddot, k) = (
-        Input::z0l.value_reference(),
-        Output::zv.value_reference(),
-        Output::zv_ddot.value_reference(),
-        Parameter::k.value_reference(),
-    );
+    let (c, lib, under) = (fmu.c, fmu.lib(), fmu.under);
+    // A legal fmi2SetReal in instantiated, initializationMode and stepComplete alike: an input, a
+    // tunable parameter, or (an FMU with neither) no value at all.
+    let settable: Vec<(u32, f64)> = match (under.inputs.first(), under.tunable.first()) {
+        (Some(input), _) => vec![(input.vr, 0.03)],
+        (None, Some(parameter)) => vec![(parameter.vr, parameter.start.unwrap_or(0.0))],
+        (None, None) => vec![],
+    };
+    let (set_vrs, set_values): (Vec<u32>, Vec<f64>) = settable.into_iter().unzip();
+    let first_input: Vec<u32> = under.inputs.iter().take(1).map(|v| v.vr).collect();
+    let first_output: Vec<u32> = under.outputs.iter().take(1).map(|v| v.vr).collect();
     let no_vr: [u32; 0] = [];
     let no_string: [fmi2String; 0] = [];
     let mut written = Written::Nothing;
@@ -261,41 +297,41 @@ fn invoke(function: Function, fmu: &mut Fmu, prepared: &mut Prepared, time: f64)
         match function {
             SetDebugLogging => {
                 let categories = [c"logCalls".as_ptr(), c"logStatusError".as_ptr()];
-                fmi2SetDebugLogging(c, 1, categories.len(), categories.as_ptr())
+                lib.fmi2SetDebugLogging(c, 1, categories.len(), categories.as_ptr())
             }
             FreeInstance => {
                 fmu.free();
                 return (None, written);
             }
-            SetupExperiment => fmi2SetupExperiment(c, 1, 1e-6, START, 1, 10.0),
-            EnterInitializationMode => fmi2EnterInitializationMode(c),
-            ExitInitializationMode => fmi2ExitInitializationMode(c),
-            Terminate => fmi2Terminate(c),
-            Reset => fmi2Reset(c),
+            SetupExperiment => lib.fmi2SetupExperiment(c, 1, 1e-6, START, 1, 10.0),
+            EnterInitializationMode => lib.fmi2EnterInitializationMode(c),
+            ExitInitializationMode => lib.fmi2ExitInitializationMode(c),
+            Terminate => lib.fmi2Terminate(c),
+            Reset => lib.fmi2Reset(c),
             GetReal => {
-                let vrs = all_real_vrs();
+                let vrs = under.real_vrs();
                 let mut values = vec![0.0; vrs.len()];
-                fmi2GetReal(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
+                lib.fmi2GetReal(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
             }
-            GetInteger => fmi2GetInteger(c, no_vr.as_ptr(), 0, [0; 0].as_mut_ptr()),
-            GetBoolean => fmi2GetBoolean(c, no_vr.as_ptr(), 0, [0; 0].as_mut_ptr()),
-            GetString => fmi2GetString(c, no_vr.as_ptr(), 0, no_string.as_ptr().cast_mut()),
-            SetReal => fmi2SetReal(c, [z0l, k].as_ptr(), 2, [0.03, 50_000.0].as_ptr()),
-            SetInteger => fmi2SetInteger(c, no_vr.as_ptr(), 0, [0; 0].as_ptr()),
-            SetBoolean => fmi2SetBoolean(c, no_vr.as_ptr(), 0, [0; 0].as_ptr()),
-            SetString => fmi2SetString(c, no_vr.as_ptr(), 0, no_string.as_ptr()),
-            GetFMUstate => fmi2GetFMUstate(c, &mut prepared.state),
-            SetFMUstate => fmi2SetFMUstate(c, prepared.state),
-            FreeFMUstate => fmi2FreeFMUstate(c, &mut prepared.state),
+            GetInteger => lib.fmi2GetInteger(c, no_vr.as_ptr(), 0, [0; 0].as_mut_ptr()),
+            GetBoolean => lib.fmi2GetBoolean(c, no_vr.as_ptr(), 0, [0; 0].as_mut_ptr()),
+            GetString => lib.fmi2GetString(c, no_vr.as_ptr(), 0, no_string.as_ptr().cast_mut()),
+            SetReal => lib.fmi2SetReal(c, set_vrs.as_ptr(), set_vrs.len(), set_values.as_ptr()),
+            SetInteger => lib.fmi2SetInteger(c, no_vr.as_ptr(), 0, [0; 0].as_ptr()),
+            SetBoolean => lib.fmi2SetBoolean(c, no_vr.as_ptr(), 0, [0; 0].as_ptr()),
+            SetString => lib.fmi2SetString(c, no_vr.as_ptr(), 0, no_string.as_ptr()),
+            GetFMUstate => lib.fmi2GetFMUstate(c, &mut prepared.state),
+            SetFMUstate => lib.fmi2SetFMUstate(c, prepared.state),
+            FreeFMUstate => lib.fmi2FreeFMUstate(c, &mut prepared.state),
             SerializedFMUstateSize => {
                 let mut size = 0;
-                fmi2SerializedFMUstateSize(c, prepared.state, &mut size)
+                lib.fmi2SerializedFMUstateSize(c, prepared.state, &mut size)
             }
             SerializeFMUstate => {
                 let mut buffer = vec![0u8; 4096];
-                fmi2SerializeFMUstate(c, prepared.state, buffer.as_mut_ptr().cast(), buffer.len())
+                lib.fmi2SerializeFMUstate(c, prepared.state, buffer.as_mut_ptr().cast(), buffer.len())
             }
-            DeSerializeFMUstate => fmi2DeSerializeFMUstate(
+            DeSerializeFMUstate => lib.fmi2DeSerializeFMUstate(
                 c,
                 prepared.bytes.as_ptr().cast(),
                 prepared.bytes.len(),
@@ -303,46 +339,58 @@ fn invoke(function: Function, fmu: &mut Fmu, prepared: &mut Prepared, time: f64)
             ),
             GetDirectionalDerivative => {
                 let mut result = [0.0];
-                fmi2GetDirectionalDerivative(
+                lib.fmi2GetDirectionalDerivative(
                     c,
-                    [zv_ddot].as_ptr(),
-                    1,
-                    [z0l].as_ptr(),
-                    1,
+                    first_output.as_ptr(),
+                    first_output.len(),
+                    first_input.as_ptr(),
+                    first_input.len(),
                     [1.0].as_ptr(),
                     result.as_mut_ptr(),
                 )
             }
-            SetRealInputDerivatives => fmi2SetRealInputDerivatives(c, [z0l].as_ptr(), 1, [1].as_ptr(), [0.5].as_ptr()),
+            SetRealInputDerivatives => lib.fmi2SetRealInputDerivatives(
+                c,
+                first_input.as_ptr(),
+                first_input.len(),
+                [1].as_ptr(),
+                [0.5].as_ptr(),
+            ),
             GetRealOutputDerivatives => {
                 let mut result = [0.0];
-                fmi2GetRealOutputDerivatives(c, [zv].as_ptr(), 1, [1].as_ptr(), result.as_mut_ptr())
+                lib.fmi2GetRealOutputDerivatives(
+                    c,
+                    first_output.as_ptr(),
+                    first_output.len(),
+                    [1].as_ptr(),
+                    result.as_mut_ptr(),
+                )
             }
-            DoStep => fmi2DoStep(c, time, H, 1),
-            CancelStep => fmi2CancelStep(c),
+            DoStep => lib.fmi2DoStep(c, time, H, 1),
+            CancelStep => lib.fmi2CancelStep(c),
             GetStatus => {
                 let mut value = OK;
-                fmi2GetStatus(c, fmi2StatusKind_fmi2DoStepStatus, &mut value)
+                lib.fmi2GetStatus(c, fmi2StatusKind_fmi2DoStepStatus, &mut value)
             }
             GetRealStatus => {
                 let mut value = f64::NAN;
-                let status = fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut value);
+                let status = lib.fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut value);
                 written = Written::Real(value);
                 status
             }
             GetIntegerStatus => {
                 let mut value = 0;
-                fmi2GetIntegerStatus(c, fmi2StatusKind_fmi2DoStepStatus, &mut value)
+                lib.fmi2GetIntegerStatus(c, fmi2StatusKind_fmi2DoStepStatus, &mut value)
             }
             GetBooleanStatus => {
                 let mut value = 42;
-                let status = fmi2GetBooleanStatus(c, fmi2StatusKind_fmi2Terminated, &mut value);
+                let status = lib.fmi2GetBooleanStatus(c, fmi2StatusKind_fmi2Terminated, &mut value);
                 written = Written::Boolean(value);
                 status
             }
             GetStringStatus => {
                 let mut value: fmi2String = null();
-                fmi2GetStringStatus(c, fmi2StatusKind_fmi2PendingStatus, &mut value)
+                lib.fmi2GetStringStatus(c, fmi2StatusKind_fmi2PendingStatus, &mut value)
             }
         }
     };
@@ -358,14 +406,15 @@ enum Action {
 }
 
 /// fmi2GetTypesPlatform, fmi2GetVersion and fmi2Instantiate (of a second instance, freed again).
-fn no_instance_calls() -> Result<(), String> {
-    let platform = unsafe { CStr::from_ptr(fmi2GetTypesPlatform()) };
-    let version = unsafe { CStr::from_ptr(fmi2GetVersion()) };
+fn no_instance_calls(under: &FmuUnderTest) -> Result<(), String> {
+    let lib = &under.library;
+    let platform = unsafe { CStr::from_ptr(lib.fmi2GetTypesPlatform()) };
+    let version = unsafe { CStr::from_ptr(lib.fmi2GetVersion()) };
     if platform.to_bytes_with_nul() != fmi2TypesPlatform || version.to_bytes_with_nul() != fmi2Version {
         return Err(format!("fmi2GetTypesPlatform {platform:?}, fmi2GetVersion {version:?}"));
     }
-    let other = Fmu::new("second-instance");
-    let fine = unsafe { fmi2EnterInitializationMode(other.c) } == OK;
+    let other = Fmu::new(under, "second-instance");
+    let fine = unsafe { lib.fmi2EnterInitializationMode(other.c) } == OK;
     drop(other);
     if !fine {
         return Err("a second instance cannot be initialized".into());
@@ -375,8 +424,8 @@ fn no_instance_calls() -> Result<(), String> {
 
 /// Runs `action` on a fresh instance in `setup`'s state, then `then` if the instance still exists.
 /// Returns the status of `then` (of `action` if there is none).
-fn replay(setup: Setup, action: Action, then: Option<Function>) -> Option<fmi2Status> {
-    let mut fmu = Fmu::at(setup, "probe");
+fn replay(under: &FmuUnderTest, setup: Setup, action: Action, then: Option<Function>) -> Option<fmi2Status> {
+    let mut fmu = Fmu::at(under, setup, "probe");
     let mut status = match action {
         Action::Call(function) => {
             let mut prepared = Prepared::for_call(function, &fmu);
@@ -384,7 +433,7 @@ fn replay(setup: Setup, action: Action, then: Option<Function>) -> Option<fmi2St
             prepared.release(&fmu);
             status
         }
-        Action::NoInstance => no_instance_calls().ok().map(|()| OK),
+        Action::NoInstance => no_instance_calls(under).ok().map(|()| OK),
     };
     if let (Some(probe), false) = (then, fmu.freed) {
         let mut prepared = Prepared::for_call(probe, &fmu);
@@ -396,26 +445,27 @@ fn replay(setup: Setup, action: Action, then: Option<Function>) -> Option<fmi2St
 
 /// The state an instance is in after `action` in `setup`, told apart by calls legal in exactly one
 /// of the five states (or, in turn, after the others are ruled out), each on a fresh replay.
-fn state_after(setup: Setup, action: Action) -> Option<State> {
+fn state_after(under: &FmuUnderTest, setup: Setup, action: Action) -> Option<State> {
     let probes =
         [(SetupExperiment, I), (ExitInitializationMode, N), (Terminate, S), (GetBooleanStatus, T), (GetReal, E)];
     probes
         .into_iter()
-        .find(|(probe, _)| replay(setup, action, Some(*probe)) == Some(probe.legal_status()))
+        .find(|(probe, _)| replay(under, setup, action, Some(*probe)) == Some(probe.legal_status()))
         .map(|(_, s)| s)
 }
 
 /// Checks one cell of the matrix; every deviation is described in `failures`.
-fn check_cell(setup: Setup, function: Function, failures: &mut Vec<String>) {
+fn check_cell(under: &FmuUnderTest, setup: Setup, function: Function, failures: &mut Vec<String>) {
     let from = setup.state();
     let legal = function.legal_in().contains(&from);
-    let cell = format!("{} in {setup:?}", function.name());
-    let mut fmu = Fmu::at(setup, &format!("{function:?}-{setup:?}"));
+    let served = legal && supported(function, under);
+    let cell = format!("{}: {} in {setup:?}", under.model_identifier, function.name());
+    let mut fmu = Fmu::at(under, setup, &format!("{function:?}-{setup:?}"));
     let mut prepared = Prepared::for_call(function, &fmu);
     // Read only where reading is legal: an illegal read would itself move the instance on.
     let before = GetReal.legal_in().contains(&from).then(|| fmu.all_values());
     let log_calls = [c"logCalls".as_ptr()];
-    assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, 1, 1, log_calls.as_ptr()) }, OK, "{cell}: logCalls on");
+    assert_eq!(unsafe { fmu.lib().fmi2SetDebugLogging(fmu.c, 1, 1, log_calls.as_ptr()) }, OK, "{cell}: logCalls on");
     let count = fmu.message_count();
     let (status, written) = invoke(function, &mut fmu, &mut prepared, setup.time());
     let messages = fmu.messages_since(count);
@@ -428,7 +478,7 @@ fn check_cell(setup: Setup, function: Function, failures: &mut Vec<String>) {
 
     let expected_status = if function == FreeInstance {
         None
-    } else if legal {
+    } else if served {
         Some(function.legal_status())
     } else {
         Some(ERROR)
@@ -436,14 +486,14 @@ fn check_cell(setup: Setup, function: Function, failures: &mut Vec<String>) {
     if status != expected_status {
         failures.push(format!("{cell}: status {status:?}, the standard prescribes {expected_status:?}"));
     }
-    if legal && !errors.is_empty() {
+    if served && !errors.is_empty() {
         failures.push(format!("{cell}: a legal call logged errors {errors:?}"));
     }
-    if !legal && !errors.iter().any(|m| m.contains(&function.name())) {
+    if !served && function != FreeInstance && !errors.iter().any(|m| m.contains(&function.name())) {
         failures
-            .push(format!("{cell}: illegal, but no error message naming {} (messages: {messages:?})", function.name()));
+            .push(format!("{cell}: refused, but no error message naming {} (messages: {messages:?})", function.name()));
     }
-    if !legal {
+    if !served {
         // A refused call changes nothing: every value reads as before, now in the error state.
         if let Some(Ok(before)) = before {
             match fmu.all_values() {
@@ -452,7 +502,7 @@ fn check_cell(setup: Setup, function: Function, failures: &mut Vec<String>) {
             }
         }
     }
-    if legal {
+    if served {
         match (function, written) {
             (GetRealStatus, Written::Real(t)) if t != setup.time() => {
                 failures.push(format!("{cell}: fmi2LastSuccessfulTime = {t}, the instance is at {}", setup.time()))
@@ -466,36 +516,41 @@ fn check_cell(setup: Setup, function: Function, failures: &mut Vec<String>) {
     prepared.release(&fmu);
     drop(fmu);
 
-    let expected_state = if legal { function.next(from) } else { Some(E) };
-    let state = if function == FreeInstance { None } else { state_after(setup, Action::Call(function)) };
+    let expected_state = if served { function.next(from) } else { Some(E) };
+    let state = if function == FreeInstance { None } else { state_after(under, setup, Action::Call(function)) };
     if state != expected_state {
         failures.push(format!("{cell}: leaves the instance in {state:?}, the standard prescribes {expected_state:?}"));
     }
 }
 
+/// The variable that tells the matrix's child process which packaged FMU to check.
+const MATRIX_FMU: &str = "HVR_STATE_MACHINE_FMU";
+
 #[test]
-#[ignore = "run in a child process by every_function_in_every_state_follows_the_standard"]
+#[ignore = "run in a child process per FMU by every_function_in_every_state_follows_the_standard"]
 fn child_state_machine_matrix() {
+    let path = std::env::var_os(MATRIX_FMU).expect("the parent names the FMU");
+    let under = every_fmu::load(Path::new(&path));
     let mut failures = Vec::new();
     let mut cells = 0;
     for setup in SETUPS {
         for function in FUNCTIONS {
-            check_cell(setup, function, &mut failures);
+            check_cell(&under, setup, function, &mut failures);
             cells += 1;
         }
         // The three functions without an instance, with an instance in this state beside them: they
         // work and leave that instance where it was.
-        if let Err(problem) = no_instance_calls() {
+        if let Err(problem) = no_instance_calls(&under) {
             failures.push(format!("no-instance functions beside {setup:?}: {problem}"));
         }
-        let state = state_after(setup, Action::NoInstance);
+        let state = state_after(&under, setup, Action::NoInstance);
         if state != Some(setup.state()) {
             failures.push(format!("no-instance functions moved an instance in {setup:?} to {state:?}"));
         }
         cells += 1;
     }
     // fmi2CancelStep has no legal state here, with or without an instance.
-    if unsafe { fmi2CancelStep(null_mut()) } != ERROR {
+    if unsafe { under.library.fmi2CancelStep(null_mut()) } != ERROR {
         failures.push("fmi2CancelStep(NULL) is not fmi2Error".into());
     }
     println!("state machine matrix: {cells} cells checked");
@@ -510,18 +565,23 @@ fn child_state_machine_matrix() {
 #[test]
 fn every_function_in_every_state_follows_the_standard() {
     let child = "child_state_machine_matrix";
-    let output = std::process::Command::new(std::env::current_exe().unwrap())
-        .args(["--ignored", "--exact", child, "--test-threads=1", "--nocapture"])
-        .output()
-        .unwrap();
-    let (stdout, stderr) = (String::from_utf8_lossy(&output.stdout), String::from_utf8_lossy(&output.stderr));
-    assert!(
-        output.status.success(),
-        "the matrix child process did not exit normally ({}):\n--- stdout\n{stdout}\n--- stderr\n{stderr}",
-        output.status
-    );
-    assert!(stdout.contains("1 passed"), "the child ran no test:\n{stdout}");
-    assert!(stdout.contains(&format!("{} cells checked", SETUPS.len() * (FUNCTIONS.len() + 1))), "{stdout}");
+    for path in every_fmu::packaged_paths() {
+        let output = std::process::Command::new(std::env::current_exe().unwrap())
+            .args(["--ignored", "--exact", child, "--test-threads=1", "--nocapture"])
+            .env(MATRIX_FMU, &path)
+            .output()
+            .unwrap();
+        let (stdout, stderr) = (String::from_utf8_lossy(&output.stdout), String::from_utf8_lossy(&output.stderr));
+        assert!(
+            output.status.success(),
+            "{}: the matrix child process did not exit normally ({}):\n--- stdout\n{stdout}\n--- stderr\n{stderr}",
+            path.display(),
+            output.status
+        );
+        assert!(stdout.contains("1 passed"), "the child ran no test:\n{stdout}");
+        let cells = format!("{} cells checked", SETUPS.len() * (FUNCTIONS.len() + 1));
+        assert!(stdout.contains(&cells), "{}: {stdout}", path.display());
+    }
 }
 
 /// The FMU's own table (crates/fmi2-layer/src/state_machine.rs) says the same as the standard's above.
@@ -543,23 +603,26 @@ fn the_fmus_own_table_is_the_standards() {
 // Reset, terminate and free wherever they are legal; the status inquiries
 // ---------------------------------------------------------------------------------------------
 
-/// A complete run from a just-instantiated instance: all outputs after each step, as bits.
-fn reference_run(c: fmi2Component) -> Vec<u64> {
-    let outputs = common::output_vrs();
-    let road = [Input::z0l, Input::z0r].map(Input::value_reference);
+/// A complete run from a just-instantiated instance, with a parameter changed before
+/// initialisation and inputs that vary: all outputs after each step, as bits.
+fn reference_run(fmu: &Fmu) -> Vec<u64> {
+    let (c, lib, under) = (fmu.c, fmu.lib(), fmu.under);
+    let (outputs, inputs) = (under.output_vrs(), under.input_vrs());
     let mut bits = Vec::new();
     unsafe {
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, 1.0), OK);
-        assert_eq!(fmi2SetReal(c, [Parameter::c.value_reference()].as_ptr(), 1, [4000.0].as_ptr()), OK);
-        assert_eq!(fmi2EnterInitializationMode(c), OK);
-        assert_eq!(fmi2ExitInitializationMode(c), OK);
+        assert_eq!(lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, 1.0), OK);
+        if let Some((vr, value)) = under.changed_parameter() {
+            assert_eq!(lib.fmi2SetReal(c, &vr, 1, &value), OK);
+        }
+        assert_eq!(lib.fmi2EnterInitializationMode(c), OK);
+        assert_eq!(lib.fmi2ExitInitializationMode(c), OK);
         for n in 0..20 {
             let t = n as f64 * 0.05;
-            let [z0l, z0r, ..] = common::sinusoidal_road(t);
-            assert_eq!(fmi2SetReal(c, road.as_ptr(), 2, [z0l, z0r].as_ptr()), OK);
-            assert_eq!(fmi2DoStep(c, t, 0.05, 1), OK);
+            let values = under.input_values(t);
+            assert_eq!(lib.fmi2SetReal(c, inputs.as_ptr(), inputs.len(), values.as_ptr()), OK);
+            assert_eq!(lib.fmi2DoStep(c, t, 0.05, 1), OK);
             let mut values = vec![0.0; outputs.len()];
-            assert_eq!(fmi2GetReal(c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr()), OK);
+            assert_eq!(lib.fmi2GetReal(c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr()), OK);
             bits.extend(values.iter().map(|v| v.to_bits()));
         }
     }
@@ -568,154 +631,166 @@ fn reference_run(c: fmi2Component) -> Vec<u64> {
 
 #[test]
 fn reset_in_every_state_gives_an_instance_that_runs_like_a_new_one() {
-    let fresh = reference_run(Fmu::new("reset-reference").c);
-    for setup in SETUPS {
-        let fmu = Fmu::new("reset");
-        // Values a reset must undo, set where the state machine allows.
-        unsafe {
-            let vrs = [Parameter::zv_start, Parameter::k].map(Parameter::value_reference);
-            assert_eq!(fmi2SetReal(fmu.c, vrs.as_ptr(), 2, [0.05, 40_000.0].as_ptr()), OK);
-            let orders = [1];
-            let slope = fmi2SetRealInputDerivatives(
-                fmu.c,
-                [Input::z0r.value_reference()].as_ptr(),
-                1,
-                orders.as_ptr(),
-                [3.0].as_ptr(),
-            );
-            assert_eq!(slope, OK);
+    for under in every_fmu::every_fmu() {
+        let fresh = reference_run(&Fmu::new(&under, "reset-reference"));
+        let lib = &under.library;
+        for setup in SETUPS {
+            let fmu = Fmu::new(&under, "reset");
+            // Values a reset must undo, set where the state machine allows.
+            unsafe {
+                if let Some((vr, value)) = under.changed_parameter() {
+                    assert_eq!(lib.fmi2SetReal(fmu.c, &vr, 1, &(value * 1.1)), OK);
+                }
+                if let (true, Some(input)) = (under.interpolates_inputs, under.inputs.first()) {
+                    assert_eq!(lib.fmi2SetRealInputDerivatives(fmu.c, &input.vr, 1, &1, &3e-3), OK);
+                }
+            }
+            setup.reach(&fmu);
+            let at = format!("{} in {setup:?}", under.model_identifier);
+            assert_eq!(unsafe { lib.fmi2Reset(fmu.c) }, OK, "fmi2Reset, {at}");
+            assert_eq!(fmu.all_values(), Err(ERROR), "after fmi2Reset, {at}, the instance is Instantiated again");
+            let fmu = Fmu::new(&under, "reset");
+            setup.reach(&fmu);
+            assert_eq!(unsafe { lib.fmi2Reset(fmu.c) }, OK);
+            assert_eq!(reference_run(&fmu), fresh, "a run after fmi2Reset, {at}");
         }
-        setup.reach(&fmu);
-        assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK, "fmi2Reset in {setup:?}");
-        assert_eq!(fmu.all_values(), Err(ERROR), "after fmi2Reset in {setup:?} the instance is Instantiated again");
-        let fmu = Fmu::new("reset");
-        setup.reach(&fmu);
-        assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK);
-        assert_eq!(reference_run(fmu.c), fresh, "a run after fmi2Reset in {setup:?}");
     }
 }
 
 #[test]
 fn terminate_keeps_the_final_values_and_time() {
-    // stepComplete reached right after initialisation and after steps; also after a rollback.
-    for steps in [0, 1, 7] {
-        let fmu = Fmu::new("terminate");
-        unsafe {
-            assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, START, 0, 0.0), OK);
-            assert_eq!(fmi2EnterInitializationMode(fmu.c), OK);
-            assert_eq!(fmi2SetReal(fmu.c, [Input::Fa_l.value_reference()].as_ptr(), 1, [800.0].as_ptr()), OK);
-            assert_eq!(fmi2ExitInitializationMode(fmu.c), OK);
-            let mut saved = null_mut();
-            for n in 0..steps {
-                if n == 3 {
-                    assert_eq!(fmi2GetFMUstate(fmu.c, &mut saved), OK);
+    for under in every_fmu::every_fmu() {
+        let (lib, inputs) = (&under.library, under.input_vrs());
+        // stepComplete reached right after initialisation and after steps; also after a rollback.
+        for steps in [0, 1, 7] {
+            let fmu = Fmu::new(&under, "terminate");
+            let at = format!("{} after {steps} steps", under.model_identifier);
+            unsafe {
+                assert_eq!(lib.fmi2SetupExperiment(fmu.c, 0, 0.0, START, 0, 0.0), OK);
+                assert_eq!(lib.fmi2EnterInitializationMode(fmu.c), OK);
+                let values = under.input_values(0.3);
+                assert_eq!(lib.fmi2SetReal(fmu.c, inputs.as_ptr(), inputs.len(), values.as_ptr()), OK);
+                assert_eq!(lib.fmi2ExitInitializationMode(fmu.c), OK);
+                let mut saved = null_mut();
+                for n in 0..steps {
+                    if n == 3 && under.fmu_states {
+                        assert_eq!(lib.fmi2GetFMUstate(fmu.c, &mut saved), OK);
+                    }
+                    assert_eq!(lib.fmi2DoStep(fmu.c, START + n as f64 * H, H, 1), OK);
                 }
-                assert_eq!(fmi2DoStep(fmu.c, START + n as f64 * H, H, 1), OK);
+                let mut t_end = START + steps as f64 * H;
+                if !saved.is_null() {
+                    assert_eq!(lib.fmi2SetFMUstate(fmu.c, saved), OK);
+                    assert_eq!(lib.fmi2FreeFMUstate(fmu.c, &mut saved), OK);
+                    t_end = START + 3.0 * H;
+                }
+                let final_values = fmu.all_values().unwrap();
+                assert_eq!(lib.fmi2Terminate(fmu.c), OK, "fmi2Terminate, {at}");
+                assert_eq!(fmu.all_values().unwrap(), final_values, "final values readable after fmi2Terminate, {at}");
+                let mut t = f64::NAN;
+                assert_eq!(lib.fmi2GetRealStatus(fmu.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t), OK);
+                assert!((t - t_end).abs() < 1e-12, "{at}: fmi2LastSuccessfulTime {t}, expected {t_end}");
+                assert_eq!(lib.fmi2Terminate(fmu.c), ERROR, "a second fmi2Terminate, {at}");
             }
-            let mut t_end = START + steps as f64 * H;
-            if !saved.is_null() {
-                assert_eq!(fmi2SetFMUstate(fmu.c, saved), OK);
-                assert_eq!(fmi2FreeFMUstate(fmu.c, &mut saved), OK);
-                t_end = START + 3.0 * H;
-            }
-            let final_values = fmu.all_values().unwrap();
-            assert_eq!(fmi2Terminate(fmu.c), OK, "fmi2Terminate after {steps} steps");
-            assert_eq!(fmu.all_values().unwrap(), final_values, "final values readable after fmi2Terminate");
-            let mut t = f64::NAN;
-            assert_eq!(fmi2GetRealStatus(fmu.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t), OK);
-            assert!((t - t_end).abs() < 1e-12, "fmi2LastSuccessfulTime {t}, expected {t_end}");
-            assert_eq!(fmi2Terminate(fmu.c), ERROR, "a second fmi2Terminate");
         }
     }
 }
 
 #[test]
 fn free_instance_in_every_state_even_with_live_fmu_states() {
-    for setup in SETUPS {
-        for keep_states in [false, true] {
-            let mut fmu = Fmu::at(setup, "free");
-            if keep_states {
-                // FMU states the master never frees: fmi2FreeInstance owns the cleanup (the leak
-                // check of tests/leaks.rs looks at the memory).
-                let (mut a, mut b) = (null_mut(), null_mut());
-                unsafe {
-                    assert_eq!(fmi2GetFMUstate(fmu.c, &mut a), OK);
-                    assert_eq!(fmi2GetFMUstate(fmu.c, &mut b), OK);
+    for under in every_fmu::every_fmu() {
+        for setup in SETUPS {
+            for keep_states in [false, true] {
+                let mut fmu = Fmu::at(&under, setup, "free");
+                if keep_states && under.fmu_states {
+                    // FMU states the master never frees: fmi2FreeInstance owns the cleanup (the
+                    // leak check of tests/leaks.rs looks at the memory).
+                    let (mut a, mut b) = (null_mut(), null_mut());
+                    unsafe {
+                        assert_eq!(fmu.lib().fmi2GetFMUstate(fmu.c, &mut a), OK);
+                        assert_eq!(fmu.lib().fmi2GetFMUstate(fmu.c, &mut b), OK);
+                    }
                 }
+                fmu.free();
             }
-            fmu.free();
         }
+        // A null instance is ignored.
+        unsafe { under.library.fmi2FreeInstance(null_mut()) };
     }
-    // A null instance is ignored.
-    unsafe { fmi2FreeInstance(null_mut()) };
 }
 
 #[test]
 fn status_inquiries_answer_what_they_can_and_discard_the_rest() {
-    let fmu = Fmu::at(Setup::StepComplete, "status");
-    let c = fmu.c;
-    unsafe {
-        for n in 1..=3 {
-            assert_eq!(fmi2DoStep(c, START + n as f64 * H, H, 1), OK);
-        }
-        let at = START + 4.0 * H;
-        let mut time = f64::NAN;
-        assert_eq!(fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut time), OK);
-        assert!((time - at).abs() < 1e-12, "{time}");
-        let mut terminated = 7;
-        assert_eq!(fmi2GetBooleanStatus(c, fmi2StatusKind_fmi2Terminated, &mut terminated), OK);
-        assert_eq!(terminated, 0, "fmi2Terminated is fmi2False: the FMU never asks to stop");
-
-        // Every other kind has no value without fmi2Pending: fmi2Discard, and no error state.
-        let kinds = [
-            fmi2StatusKind_fmi2DoStepStatus,
-            fmi2StatusKind_fmi2PendingStatus,
-            fmi2StatusKind_fmi2LastSuccessfulTime,
-            fmi2StatusKind_fmi2Terminated,
-        ];
-        for kind in kinds {
-            let mut status = OK;
-            assert_eq!(fmi2GetStatus(c, kind, &mut status), DISCARD, "fmi2GetStatus({kind})");
-            let mut integer = 0;
-            assert_eq!(fmi2GetIntegerStatus(c, kind, &mut integer), DISCARD, "fmi2GetIntegerStatus({kind})");
-            let mut string: fmi2String = null();
-            assert_eq!(fmi2GetStringStatus(c, kind, &mut string), DISCARD, "fmi2GetStringStatus({kind})");
-            if kind != fmi2StatusKind_fmi2LastSuccessfulTime {
-                let mut real = 0.0;
-                assert_eq!(fmi2GetRealStatus(c, kind, &mut real), DISCARD, "fmi2GetRealStatus({kind})");
+    for under in every_fmu::every_fmu() {
+        let fmu = Fmu::at(&under, Setup::StepComplete, "status");
+        let (c, lib) = (fmu.c, fmu.lib());
+        unsafe {
+            for n in 1..=3 {
+                assert_eq!(lib.fmi2DoStep(c, START + n as f64 * H, H, 1), OK);
             }
-            if kind != fmi2StatusKind_fmi2Terminated {
-                let mut boolean = 0;
-                assert_eq!(fmi2GetBooleanStatus(c, kind, &mut boolean), DISCARD, "fmi2GetBooleanStatus({kind})");
-            }
-        }
-        assert_eq!(fmi2DoStep(c, at, H, 1), OK, "fmi2Discard from an inquiry is no error state");
+            let at = START + 4.0 * H;
+            let mut time = f64::NAN;
+            assert_eq!(lib.fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut time), OK);
+            assert!((time - at).abs() < 1e-12, "{time}");
+            let mut terminated = 7;
+            assert_eq!(lib.fmi2GetBooleanStatus(c, fmi2StatusKind_fmi2Terminated, &mut terminated), OK);
+            assert_eq!(terminated, 0, "fmi2Terminated is fmi2False: the FMU never asks to stop");
 
-        // In terminated, the time of the last step.
-        assert_eq!(fmi2Terminate(c), OK);
-        let mut time = f64::NAN;
-        assert_eq!(fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut time), OK);
-        assert!((time - (at + H)).abs() < 1e-12, "{time}");
-        // A null out-pointer for an answered kind is an argument error.
-        assert_eq!(fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, null_mut()), ERROR);
+            // Every other kind has no value without fmi2Pending: fmi2Discard, and no error state.
+            let kinds = [
+                fmi2StatusKind_fmi2DoStepStatus,
+                fmi2StatusKind_fmi2PendingStatus,
+                fmi2StatusKind_fmi2LastSuccessfulTime,
+                fmi2StatusKind_fmi2Terminated,
+            ];
+            for kind in kinds {
+                let mut status = OK;
+                assert_eq!(lib.fmi2GetStatus(c, kind, &mut status), DISCARD, "fmi2GetStatus({kind})");
+                let mut integer = 0;
+                assert_eq!(lib.fmi2GetIntegerStatus(c, kind, &mut integer), DISCARD, "fmi2GetIntegerStatus({kind})");
+                let mut string: fmi2String = null();
+                assert_eq!(lib.fmi2GetStringStatus(c, kind, &mut string), DISCARD, "fmi2GetStringStatus({kind})");
+                if kind != fmi2StatusKind_fmi2LastSuccessfulTime {
+                    let mut real = 0.0;
+                    assert_eq!(lib.fmi2GetRealStatus(c, kind, &mut real), DISCARD, "fmi2GetRealStatus({kind})");
+                }
+                if kind != fmi2StatusKind_fmi2Terminated {
+                    let mut boolean = 0;
+                    let status = lib.fmi2GetBooleanStatus(c, kind, &mut boolean);
+                    assert_eq!(status, DISCARD, "fmi2GetBooleanStatus({kind})");
+                }
+            }
+            assert_eq!(lib.fmi2DoStep(c, at, H, 1), OK, "fmi2Discard from an inquiry is no error state");
+
+            // In terminated, the time of the last step.
+            assert_eq!(lib.fmi2Terminate(c), OK);
+            let mut time = f64::NAN;
+            assert_eq!(lib.fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut time), OK);
+            assert!((time - (at + H)).abs() < 1e-12, "{time}");
+            // A null out-pointer for an answered kind is an argument error.
+            assert_eq!(lib.fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, null_mut()), ERROR);
+        }
+        let errors = errors_of(&fmu.name);
+        assert!(errors.len() == 1 && errors[0].contains("fmi2GetRealStatus"), "{}: {errors:?}", under.model_identifier);
     }
-    let errors = errors_of(&fmu.name);
-    assert!(errors.len() == 1 && errors[0].contains("fmi2GetRealStatus"), "{errors:?}");
 }
 
 #[test]
 fn cancel_step_is_an_error_in_every_state() {
-    for setup in SETUPS {
-        let fmu = Fmu::at(setup, "cancel");
-        let count = fmu.message_count();
-        assert_eq!(unsafe { fmi2CancelStep(fmu.c) }, ERROR, "fmi2CancelStep in {setup:?}");
-        let messages = fmu.messages_since(count);
-        assert!(
-            messages.iter().any(|(l, m)| *l == log::Level::Error && m.contains("fmi2CancelStep")),
-            "{setup:?}: {messages:?}"
-        );
-        // ... and the instance is in the error state: reset and free still work.
-        assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK);
+    for under in every_fmu::every_fmu() {
+        for setup in SETUPS {
+            let fmu = Fmu::at(&under, setup, "cancel");
+            let count = fmu.message_count();
+            assert_eq!(unsafe { fmu.lib().fmi2CancelStep(fmu.c) }, ERROR, "fmi2CancelStep in {setup:?}");
+            let messages = fmu.messages_since(count);
+            assert!(
+                messages.iter().any(|(l, m)| *l == log::Level::Error && m.contains("fmi2CancelStep")),
+                "{}, {setup:?}: {messages:?}",
+                under.model_identifier
+            );
+            // ... and the instance is in the error state: reset and free still work.
+            assert_eq!(unsafe { fmu.lib().fmi2Reset(fmu.c) }, OK);
+        }
+        assert_eq!(unsafe { under.library.fmi2CancelStep(null_mut()) }, ERROR);
     }
-    assert_eq!(unsafe { fmi2CancelStep(null_mut()) }, ERROR);
 }

@@ -4,6 +4,8 @@
 
 #![allow(dead_code)] // each test binary uses its own part of this module
 
+pub mod every_fmu;
+
 use std::collections::HashMap;
 use std::ffi::CString;
 use std::path::PathBuf;

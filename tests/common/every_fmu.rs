@@ -1,0 +1,158 @@
+//! Every packaged FMU of the workspace, loaded as a C master loads it (the shared library from the
+//! `.fmu`, its functions looked up by name), with what its model description says: the suites that
+//! every FMU must pass (state machine, leaks, threads) run on each, so a new FMU needs no line here.
+
+use std::ffi::CString;
+use std::path::PathBuf;
+use std::ptr::null;
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::schema::{Causality, ScalarVariableElement, Variability};
+use fmi::traits::FmiImport;
+use fmi_sys::fmi2::{fmi2CallbackFunctions, fmi2Component, fmi2Type_fmi2CoSimulation, Fmi2Binding};
+
+/// The variable `cargo xtask test` lists every packaged FMU in (separated as PATH is).
+const ALL_FMUS: &str = "HALFVEHICLEROLL_ALL_FMUS";
+
+/// A Real variable, as far as the suites need it.
+#[derive(Clone, Debug)]
+pub struct Real {
+    pub name: String,
+    pub vr: u32,
+    pub start: Option<f64>,
+}
+
+/// One packaged FMU: its library, its GUID, its Real variables by causality, its capabilities.
+pub struct FmuUnderTest {
+    pub model_identifier: String,
+    pub guid: CString,
+    pub library_path: PathBuf,
+    pub library: Fmi2Binding,
+    pub inputs: Vec<Real>,
+    pub outputs: Vec<Real>,
+    pub parameters: Vec<Real>,
+    /// Real parameters of variability tunable: settable after initialisation.
+    pub tunable: Vec<Real>,
+    pub interpolates_inputs: bool,
+    pub output_derivatives: bool,
+    pub directional_derivatives: bool,
+    pub fmu_states: bool,
+    pub serializes: bool,
+    /// Owns the extracted folder the library lives in.
+    _import: Fmi2Import,
+}
+
+/// The packaged FMUs: those `cargo xtask test` lists, or every `.fmu` in target/fmu.
+pub fn packaged_paths() -> Vec<PathBuf> {
+    let paths: Vec<PathBuf> = match std::env::var_os(ALL_FMUS) {
+        Some(list) => std::env::split_paths(&list).filter(|p| !p.as_os_str().is_empty()).collect(),
+        None => {
+            let folder = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu");
+            let mut found: Vec<PathBuf> = std::fs::read_dir(&folder)
+                .map(|entries| {
+                    entries.flatten().map(|e| e.path()).filter(|p| p.extension() == Some("fmu".as_ref())).collect()
+                })
+                .unwrap_or_default();
+            found.sort();
+            found
+        }
+    };
+    assert!(!paths.is_empty(), "no packaged FMU: run `cargo xtask test` (or `cargo xtask fmu` first)");
+    paths
+}
+
+/// Every packaged FMU, loaded.
+pub fn every_fmu() -> Vec<FmuUnderTest> {
+    packaged_paths().iter().map(|path| load(path)).collect()
+}
+
+/// The packaged FMU at `path`, extracted and loaded.
+pub fn load(path: &std::path::Path) -> FmuUnderTest {
+    let import: Fmi2Import = fmi::import::from_path(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let md = import.model_description();
+    let cs = md.co_simulation.as_ref().expect("a Co-Simulation FMU");
+    let model_identifier = cs.model_identifier.clone();
+    let library_path =
+        import.archive_path().join(import.shared_lib_path(&model_identifier).expect("a supported platform"));
+    // SAFETY: the FMU's own library, whose initialisers are Rust's (no global constructors with
+    // side effects).
+    let library =
+        unsafe { Fmi2Binding::new(&library_path) }.unwrap_or_else(|e| panic!("{}: {e}", library_path.display()));
+    let (mut inputs, mut outputs, mut parameters, mut tunable) = (vec![], vec![], vec![], vec![]);
+    for v in md.get_model_variables() {
+        let ScalarVariableElement::Real(real) = &v.elem else { continue };
+        let variable = Real { name: v.name.clone(), vr: v.value_reference, start: real.start };
+        match v.causality {
+            Causality::Input => inputs.push(variable),
+            Causality::Output => outputs.push(variable),
+            Causality::Parameter => {
+                if v.variability == Some(Variability::Tunable) {
+                    tunable.push(variable.clone());
+                }
+                parameters.push(variable);
+            }
+            _ => {}
+        }
+    }
+    FmuUnderTest {
+        guid: CString::new(md.guid.clone()).unwrap(),
+        interpolates_inputs: cs.can_interpolate_inputs == Some(true),
+        output_derivatives: cs.max_output_derivative_order.unwrap_or(0) >= 1,
+        directional_derivatives: cs.provides_directional_derivative == Some(true),
+        fmu_states: cs.can_get_and_set_fmu_state == Some(true),
+        serializes: cs.can_serialize_fmu_state == Some(true),
+        model_identifier,
+        library_path,
+        library,
+        inputs,
+        outputs,
+        parameters,
+        tunable,
+        _import: import,
+    }
+}
+
+impl FmuUnderTest {
+    /// A Co-Simulation instance called `name` with `callbacks` (which must outlive it).
+    pub fn instantiate(&self, name: &str, callbacks: &fmi2CallbackFunctions, logging_on: bool) -> fmi2Component {
+        let name = CString::new(name).unwrap();
+        // SAFETY: valid strings and callbacks that outlive the instance (the caller keeps them).
+        unsafe {
+            self.library.fmi2Instantiate(
+                name.as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                self.guid.as_ptr(),
+                null(),
+                callbacks,
+                0,
+                i32::from(logging_on),
+            )
+        }
+    }
+
+    /// Every Real variable's value reference: inputs, outputs, then parameters.
+    pub fn real_vrs(&self) -> Vec<u32> {
+        self.inputs.iter().chain(&self.outputs).chain(&self.parameters).map(|v| v.vr).collect()
+    }
+
+    pub fn output_vrs(&self) -> Vec<u32> {
+        self.outputs.iter().map(|v| v.vr).collect()
+    }
+
+    pub fn input_vrs(&self) -> Vec<u32> {
+        self.inputs.iter().map(|v| v.vr).collect()
+    }
+
+    /// Inputs that vary smoothly in time, different for each input, small enough for any FMU here
+    /// (road heights and rates in m, forces in N, body rates in m/s and rad/s).
+    pub fn input_values(&self, t: f64) -> Vec<f64> {
+        (0..self.inputs.len()).map(|i| 0.01 * (2.0 * std::f64::consts::PI * t + i as f64).sin()).collect()
+    }
+
+    /// A parameter value change every FMU accepts: a tunable (or else any Real) parameter at 1.1
+    /// times its start value, as (vr, value).
+    pub fn changed_parameter(&self) -> Option<(u32, f64)> {
+        let candidates = if self.tunable.is_empty() { &self.parameters } else { &self.tunable };
+        candidates.iter().find_map(|p| p.start.filter(|s| *s != 0.0).map(|s| (p.vr, 1.1 * s)))
+    }
+}
