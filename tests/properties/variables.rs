@@ -1,0 +1,82 @@
+//! The vehicle FMU's variables as its model description declares them, and the README's rules
+//! for its parameters: what the oracle knows of the FMU beyond the standard.
+
+use halfvehicleroll::model::{HalfVehicle, Parameters, MAX_STIFFNESS_TIMES_STEP};
+use halfvehicleroll::variables::{Input, Output, Parameter};
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Kind {
+    Input,
+    Output,
+    Parameter(usize),
+    Unknown,
+}
+
+pub fn kind(vr: u32) -> Kind {
+    if Input::ALL.iter().any(|v| v.value_reference() == vr) {
+        Kind::Input
+    } else if Output::ALL.iter().any(|v| v.value_reference() == vr) {
+        Kind::Output
+    } else if let Some(i) = Parameter::ALL.iter().position(|p| p.value_reference() == vr) {
+        Kind::Parameter(i)
+    } else {
+        Kind::Unknown
+    }
+}
+
+/// The outputs that are states: allowed as knowns of fmi2GetDirectionalDerivative.
+pub fn is_state_output(vr: u32) -> bool {
+    use Output::*;
+    [zv, zv_dot, theta_v, theta_v_dot, za, za_dot, theta_a, theta_a_dot].iter().any(|o| o.value_reference() == vr)
+}
+
+/// README: masses, inertias, stiffnesses, d and b must be > 0, dampings >= 0; the initial state
+/// may be any finite value.
+pub fn parameters_valid(values: &[f64; Parameter::COUNT]) -> bool {
+    let each_valid = Parameter::ALL.iter().zip(values).all(|(p, &v)| match p.name() {
+        "c" | "c_t" => v >= 0.0,
+        name if name.ends_with("_start") => true,
+        _ => v > 0.0,
+    });
+    // Valid one by one, a set is still refused when it makes the system's rates absurd (beyond
+    // model::MAX_RATE); the model's own check is the oracle for that rule.
+    each_valid && HalfVehicle::new(model_parameters(values)).is_ok()
+}
+
+/// The model's parameters among the FMU's (which also hold the initial state).
+pub fn model_parameters(values: &[f64; Parameter::COUNT]) -> Parameters {
+    let value = |name: &str| Parameter::ALL.iter().position(|p| p.name() == name).map_or(f64::NAN, |i| values[i]);
+    Parameters {
+        m_v: value("m_v"),
+        i_vx: value("I_vx"),
+        m_a: value("m_a"),
+        i_ax: value("I_ax"),
+        k: value("k"),
+        c: value("c"),
+        k_t: value("k_t"),
+        c_t: value("c_t"),
+        d: value("d"),
+        b: value("b"),
+    }
+}
+
+/// The longest step the FMU takes with these parameters (model::MAX_STIFFNESS_TIMES_STEP over the
+/// fastest rate), from the model as the oracle.
+pub fn longest_step(values: &[f64; Parameter::COUNT]) -> f64 {
+    HalfVehicle::new(model_parameters(values))
+        .map_or(f64::INFINITY, |model| MAX_STIFFNESS_TIMES_STEP / model.system().largest_rate())
+}
+
+/// Values this FMU accepts but that drive its state out of the finite numbers (see the ignored
+/// tests at the end): kept apart so that the main property checks everything else.
+pub fn extreme_parameter(p: Parameter, v: f64) -> bool {
+    if p.name().ends_with("_start") {
+        v.abs() > 1e6
+    } else {
+        v != 0.0 && !(1e-3..=1e9).contains(&v.abs())
+    }
+}
+
+pub fn extreme_input(v: f64) -> bool {
+    v.abs() > 1e6
+}
