@@ -19,6 +19,7 @@ mod common;
 mod fmi2_standard;
 
 mod call_sequences;
+mod every_fmu;
 mod extreme_values;
 mod oracle;
 mod serialized_states;

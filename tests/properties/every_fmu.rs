@@ -1,0 +1,334 @@
+//! Random call sequences on every packaged FMU of the workspace (tests/common/every_fmu.rs), judged
+//! by what holds for any FMU: an illegal call in the FMI 2.0.4 state machine is fmi2Error, every
+//! status is a valid one, every status other than fmi2OK comes with a logger message (an error
+//! naming the function), no panic is ever caught, every value handed back with fmi2OK is finite,
+//! and no call hangs. The vehicle's own oracle (oracle.rs) also knows which arguments it must
+//! accept; this one only knows the standard, so a legal call may succeed or be refused.
+
+use std::ptr::null_mut;
+
+use fmi_sys::fmi2::*;
+use proptest::prelude::*;
+use proptest::sample::Index;
+use proptest::test_runner::{TestCaseError, TestRunner};
+
+use crate::common::every_fmu::{self, FmuUnderTest};
+use crate::common::{self, take_messages_of, unique_name};
+use crate::fmi2_standard::{Function, State};
+use crate::*;
+
+/// A call, with arguments drawn without knowing the FMU: value references are picked from its
+/// Real variables by index (or are unknown), values from [`real`] limited to moderate magnitudes.
+#[derive(Clone, Debug)]
+enum AnyOp {
+    SetupExperiment { start: f64, stop: Option<f64> },
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    SetReal { entries: Vec<(Pick, f64)> },
+    GetReal { picks: Vec<Pick> },
+    DoStep { h: f64, off: f64 },
+    SetInputDerivatives { picks: Vec<Pick>, order: i32, value: f64 },
+    GetOutputDerivatives { picks: Vec<Pick>, order: i32 },
+    DirectionalDerivative { unknowns: Vec<Pick>, knowns: Vec<Pick>, seed: f64 },
+    GetState,
+    SetState(Index),
+    RoundTrip(Index),
+    SetDebugLogging(bool),
+}
+
+/// A value reference: one of the FMU's Real variables, or one it does not have.
+#[derive(Clone, Copy, Debug)]
+enum Pick {
+    Variable(Index),
+    Unknown(u32),
+}
+
+fn pick() -> BoxedStrategy<Pick> {
+    prop_oneof![9 => any::<Index>().prop_map(Pick::Variable), 1 => any::<u32>().prop_map(Pick::Unknown)].boxed()
+}
+
+/// What a master passes: moderate values mostly, non-finite ones sometimes.
+fn value() -> BoxedStrategy<f64> {
+    prop_oneof![8 => moderate(), 1 => non_finite()].boxed()
+}
+
+fn any_op() -> BoxedStrategy<AnyOp> {
+    let picks = || prop::collection::vec(pick(), 0..4);
+    prop_oneof![
+        2 => (value(), prop::option::of(value())).prop_map(|(start, stop)| AnyOp::SetupExperiment { start, stop }),
+        2 => Just(AnyOp::EnterInitializationMode),
+        2 => Just(AnyOp::ExitInitializationMode),
+        1 => Just(AnyOp::Terminate),
+        1 => Just(AnyOp::Reset),
+        6 => prop::collection::vec((pick(), value()), 0..4).prop_map(|entries| AnyOp::SetReal { entries }),
+        3 => picks().prop_map(|picks| AnyOp::GetReal { picks }),
+        8 => (prop_oneof![4 => 1e-4..0.1f64, 1 => value()], prop_oneof![8 => Just(0.0), 1 => value()])
+            .prop_map(|(h, off)| AnyOp::DoStep { h, off }),
+        2 => (picks(), order(), value()).prop_map(|(picks, order, value)| AnyOp::SetInputDerivatives { picks, order, value }),
+        2 => (picks(), order()).prop_map(|(picks, order)| AnyOp::GetOutputDerivatives { picks, order }),
+        2 => (picks(), picks(), value())
+            .prop_map(|(unknowns, knowns, seed)| AnyOp::DirectionalDerivative { unknowns, knowns, seed }),
+        2 => Just(AnyOp::GetState),
+        2 => any::<Index>().prop_map(AnyOp::SetState),
+        1 => any::<Index>().prop_map(AnyOp::RoundTrip),
+        1 => any::<bool>().prop_map(AnyOp::SetDebugLogging),
+    ]
+    .boxed()
+}
+
+/// One instance of one FMU and what the standard lets the test know of it.
+struct AnyRun<'a> {
+    under: &'a FmuUnderTest,
+    c: fmi2Component,
+    name: String,
+    _callbacks: Box<fmi2CallbackFunctions>,
+    state: State,
+    time: f64,
+    /// The FMU states handed out, with the state-machine state each holds.
+    saved: Vec<(fmi2FMUstate, State, f64)>,
+    log: Vec<String>,
+}
+
+impl<'a> AnyRun<'a> {
+    fn new(under: &'a FmuUnderTest) -> Self {
+        let name = unique_name(&format!("any-{}", under.model_identifier), '%');
+        let callbacks = common::recording_callbacks();
+        let c = under.instantiate(&name, &callbacks, false);
+        assert!(!c.is_null(), "fmi2Instantiate {name}");
+        Self {
+            under,
+            c,
+            name,
+            _callbacks: callbacks,
+            state: State::Instantiated,
+            time: 0.0,
+            saved: vec![],
+            log: vec![],
+        }
+    }
+
+    fn vr(&self, pick: Pick) -> u32 {
+        let vrs = self.under.real_vrs();
+        match pick {
+            Pick::Variable(index) => vrs[index.index(vrs.len())],
+            Pick::Unknown(vr) => vr,
+        }
+    }
+
+    fn vrs(&self, picks: &[Pick]) -> Vec<u32> {
+        picks.iter().map(|&p| self.vr(p)).collect()
+    }
+
+    /// Makes the call; (the function, its status, the values it handed back).
+    fn call(&mut self, op: &AnyOp) -> (Function, fmi2Status, Vec<f64>) {
+        let (c, lib) = (self.c, &self.under.library);
+        let mut out = Vec::new();
+        // SAFETY (the whole match): a live instance, arrays of the announced lengths, writable
+        // out-pointers, FMU states this instance handed out and has not freed.
+        let (function, status) = unsafe {
+            match op {
+                AnyOp::SetupExperiment { start, stop } => {
+                    let status =
+                        lib.fmi2SetupExperiment(c, 0, 0.0, *start, i32::from(stop.is_some()), stop.unwrap_or(0.0));
+                    if status == fmi2Status_fmi2OK {
+                        self.time = *start;
+                    }
+                    (Function::SetupExperiment, status)
+                }
+                AnyOp::EnterInitializationMode => {
+                    (Function::EnterInitializationMode, lib.fmi2EnterInitializationMode(c))
+                }
+                AnyOp::ExitInitializationMode => (Function::ExitInitializationMode, lib.fmi2ExitInitializationMode(c)),
+                AnyOp::Terminate => (Function::Terminate, lib.fmi2Terminate(c)),
+                AnyOp::Reset => {
+                    self.time = 0.0;
+                    (Function::Reset, lib.fmi2Reset(c))
+                }
+                AnyOp::SetReal { entries } => {
+                    let vrs: Vec<u32> = entries.iter().map(|&(p, _)| self.vr(p)).collect();
+                    let values: Vec<f64> = entries.iter().map(|&(_, v)| v).collect();
+                    (Function::SetReal, lib.fmi2SetReal(c, vrs.as_ptr(), vrs.len(), values.as_ptr()))
+                }
+                AnyOp::GetReal { picks } => {
+                    let vrs = self.vrs(picks);
+                    out = vec![0.0; vrs.len()];
+                    (Function::GetReal, lib.fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()))
+                }
+                AnyOp::DoStep { h, off } => {
+                    let status = lib.fmi2DoStep(c, self.time + off, *h, 1);
+                    if status == fmi2Status_fmi2OK {
+                        let mut t = 0.0;
+                        let answered = lib.fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t);
+                        assert_eq!(answered, fmi2Status_fmi2OK, "fmi2LastSuccessfulTime after a step");
+                        self.time = t;
+                    }
+                    (Function::DoStep, status)
+                }
+                AnyOp::SetInputDerivatives { picks, order, value } => {
+                    let vrs = self.vrs(picks);
+                    let (orders, values) = (vec![*order; vrs.len()], vec![*value; vrs.len()]);
+                    let status =
+                        lib.fmi2SetRealInputDerivatives(c, vrs.as_ptr(), vrs.len(), orders.as_ptr(), values.as_ptr());
+                    (Function::SetRealInputDerivatives, status)
+                }
+                AnyOp::GetOutputDerivatives { picks, order } => {
+                    let vrs = self.vrs(picks);
+                    let orders = vec![*order; vrs.len()];
+                    out = vec![0.0; vrs.len()];
+                    let status =
+                        lib.fmi2GetRealOutputDerivatives(c, vrs.as_ptr(), vrs.len(), orders.as_ptr(), out.as_mut_ptr());
+                    (Function::GetRealOutputDerivatives, status)
+                }
+                AnyOp::DirectionalDerivative { unknowns, knowns, seed } => {
+                    let (unknowns, knowns) = (self.vrs(unknowns), self.vrs(knowns));
+                    let seeds = vec![*seed; knowns.len()];
+                    out = vec![0.0; unknowns.len()];
+                    let status = lib.fmi2GetDirectionalDerivative(
+                        c,
+                        unknowns.as_ptr(),
+                        unknowns.len(),
+                        knowns.as_ptr(),
+                        knowns.len(),
+                        seeds.as_ptr(),
+                        out.as_mut_ptr(),
+                    );
+                    (Function::GetDirectionalDerivative, status)
+                }
+                AnyOp::GetState => {
+                    let mut state = null_mut();
+                    let status = lib.fmi2GetFMUstate(c, &mut state);
+                    if status == fmi2Status_fmi2OK {
+                        self.saved.push((state, self.state, self.time));
+                    }
+                    (Function::GetFMUstate, status)
+                }
+                AnyOp::SetState(index) if !self.saved.is_empty() => {
+                    let (state, phase, time) = self.saved[index.index(self.saved.len())];
+                    let status = lib.fmi2SetFMUstate(c, state);
+                    if status == fmi2Status_fmi2OK {
+                        // The state machine's state comes back with the FMU state (checked below).
+                        self.state = phase;
+                        self.time = time;
+                    }
+                    (Function::SetFMUstate, status)
+                }
+                AnyOp::RoundTrip(index) if !self.saved.is_empty() => {
+                    let (state, phase, time) = self.saved[index.index(self.saved.len())];
+                    let mut size = 0;
+                    let status = lib.fmi2SerializedFMUstateSize(c, state, &mut size);
+                    let mut bytes = vec![0u8; size];
+                    let serialized = status == fmi2Status_fmi2OK
+                        && lib.fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr().cast(), size) == fmi2Status_fmi2OK;
+                    let mut back = null_mut();
+                    let status = lib.fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), size, &mut back);
+                    if serialized && status == fmi2Status_fmi2OK {
+                        self.saved.push((back, phase, time));
+                    }
+                    (Function::DeSerializeFMUstate, status)
+                }
+                AnyOp::SetState(_) | AnyOp::RoundTrip(_) => (Function::GetFMUstate, {
+                    let mut state = null_mut();
+                    let status = lib.fmi2GetFMUstate(c, &mut state);
+                    if status == fmi2Status_fmi2OK {
+                        self.saved.push((state, self.state, self.time));
+                    }
+                    status
+                }),
+                AnyOp::SetDebugLogging(on) => {
+                    let categories = [c"logCalls".as_ptr()];
+                    (Function::SetDebugLogging, lib.fmi2SetDebugLogging(c, i32::from(*on), 1, categories.as_ptr()))
+                }
+            }
+        };
+        (function, status, out)
+    }
+
+    fn apply(&mut self, op: &AnyOp) -> Result<(), TestCaseError> {
+        take_messages_of(&self.name);
+        let legal = op_function(op).legal_in().contains(&self.state);
+        let (function, status, values) = self.call(op);
+        let messages = take_messages_of(&self.name);
+        self.log.push(format!("{op:?} in {:?} -> {status}", self.state));
+        let context =
+            || format!("{}, after\n  {}\nlog: {messages:?}", self.under.model_identifier, self.log.join("\n  "));
+        prop_assert!((fmi2Status_fmi2OK..=fmi2Status_fmi2Error).contains(&status), "status {status}; {}", context());
+        prop_assert!(!messages.iter().any(|(_, m)| m.contains("panic")), "a panic was caught; {}", context());
+        if !legal {
+            prop_assert_eq!(
+                status,
+                fmi2Status_fmi2Error,
+                "{} is illegal in {:?}; {}",
+                function.name(),
+                self.state,
+                context()
+            );
+        }
+        if status != fmi2Status_fmi2OK {
+            prop_assert!(!messages.is_empty(), "status {status} without a logger message; {}", context());
+        }
+        if status == fmi2Status_fmi2Error {
+            prop_assert!(
+                messages.iter().any(|(level, m)| *level == log::Level::Error && m.contains(&function.name())),
+                "fmi2Error without an error message naming {}; {}",
+                function.name(),
+                context()
+            );
+            self.state = State::Error;
+        } else {
+            prop_assert!(
+                values.iter().all(|v| v.is_finite()),
+                "{} handed back {values:?}; {}",
+                function.name(),
+                context()
+            );
+            if !matches!(function, Function::SetFMUstate) {
+                self.state = function.next(self.state).expect("the instance lives on");
+            }
+        }
+        Ok(())
+    }
+
+    /// Frees what is left; fmi2FreeInstance frees the FMU states too.
+    fn finish(self) {
+        unsafe { self.under.library.fmi2FreeInstance(self.c) };
+    }
+}
+
+/// The function `op` calls when it can (the state calls without a state to use get one instead).
+fn op_function(op: &AnyOp) -> Function {
+    match op {
+        AnyOp::SetupExperiment { .. } => Function::SetupExperiment,
+        AnyOp::EnterInitializationMode => Function::EnterInitializationMode,
+        AnyOp::ExitInitializationMode => Function::ExitInitializationMode,
+        AnyOp::Terminate => Function::Terminate,
+        AnyOp::Reset => Function::Reset,
+        AnyOp::SetReal { .. } => Function::SetReal,
+        AnyOp::GetReal { .. } => Function::GetReal,
+        AnyOp::DoStep { .. } => Function::DoStep,
+        AnyOp::SetInputDerivatives { .. } => Function::SetRealInputDerivatives,
+        AnyOp::GetOutputDerivatives { .. } => Function::GetRealOutputDerivatives,
+        AnyOp::DirectionalDerivative { .. } => Function::GetDirectionalDerivative,
+        AnyOp::GetState | AnyOp::SetState(_) | AnyOp::RoundTrip(_) => Function::GetFMUstate,
+        AnyOp::SetDebugLogging(_) => Function::SetDebugLogging,
+    }
+}
+
+#[test]
+fn random_call_sequences_on_every_fmu_follow_the_standard_and_explain_every_refusal() {
+    let test = "random_call_sequences_on_every_fmu_follow_the_standard_and_explain_every_refusal";
+    let _watchdog = watchdog(test, LIMIT);
+    for under in every_fmu::every_fmu() {
+        let mut runner = TestRunner::new(config(128));
+        let sequences = prop::collection::vec(any_op(), 1..40);
+        runner
+            .run(&sequences, |ops| {
+                let mut run = AnyRun::new(&under);
+                let result = ops.iter().try_for_each(|op| run.apply(op));
+                run.finish();
+                result
+            })
+            .unwrap_or_else(|e| panic!("{}: {e}", under.model_identifier));
+    }
+}
