@@ -1,69 +1,20 @@
 //! RoadProfile as the FMI layer drives it: its parameters select and shape the road, its outputs
-//! are the road at the instance's time. Safe Rust over the generated variable table.
+//! are the road at the instance's time, through the mapping of its variables (`mapping.rs`). Safe
+//! Rust over the generated variable table.
 
 use fmi2_layer::state_codec::Reader as StateReader;
 use fmi2_layer::{fail, CallError, CallResult, Model, Phase};
-use roads::{Profile, RoadSample};
+use roads::RoadSample;
 
+use super::mapping::{output_profile, output_value, setting, slot, Setting, Slot};
 use crate::model::road::{RoadSettings, SelectedRoad};
-use crate::variables::{Output, Parameter, Variable, GUID, MODEL_IDENTIFIER};
+use crate::variables::{Parameter, Variable, GUID, MODEL_IDENTIFIER};
 
 /// The road behind one instance, and the settings it was built from.
 #[derive(Clone, Debug)]
 pub struct RoadProfileFmu {
     settings: RoadSettings,
     road: SelectedRoad,
-}
-
-/// Where a parameter lives in the settings.
-enum Slot<'a> {
-    Real(&'a mut f64),
-    Integer(&'a mut i32),
-}
-
-fn slot(parameter: Parameter, s: &mut RoadSettings) -> Slot<'_> {
-    use Slot::{Integer, Real};
-    match parameter {
-        Parameter::road => Integer(&mut s.road),
-        Parameter::V => Real(&mut s.speed),
-        Parameter::sinusoid_h => Real(&mut s.sinusoid_h),
-        Parameter::sinusoid_lambda => Real(&mut s.sinusoid_lambda),
-        Parameter::obstacle_h => Real(&mut s.obstacle_h),
-        Parameter::obstacle_L => Real(&mut s.obstacle_l),
-        Parameter::obstacle_t1 => Real(&mut s.obstacle_t1),
-        Parameter::bumps_h => Real(&mut s.bumps_h),
-        Parameter::bumps_L => Real(&mut s.bumps_l),
-        Parameter::bumps_t1 => Real(&mut s.bumps_t1),
-        Parameter::iso_class => Integer(&mut s.iso_class),
-        Parameter::iso_seed => Integer(&mut s.iso_seed),
-        Parameter::iso_rho => Real(&mut s.iso_rho),
-        Parameter::iso_fade_in => Real(&mut s.iso_fade_in),
-    }
-}
-
-/// A parameter's value as a number: Integers are exact in an f64.
-fn value_of(parameter: Parameter, settings: &RoadSettings) -> f64 {
-    let mut copy = *settings;
-    match slot(parameter, &mut copy) {
-        Slot::Real(value) => *value,
-        Slot::Integer(value) => f64::from(*value),
-    }
-}
-
-/// Which profile and which of its quantities an output is.
-fn output_profile(output: Output, sample: &RoadSample) -> Profile {
-    match output {
-        Output::z0l | Output::dz0l => sample.left,
-        Output::z0r | Output::dz0r => sample.right,
-    }
-}
-
-/// An output's value, and its time derivative, from the road's profile under its wheel.
-fn output_value(output: Output, profile: &Profile) -> (f64, f64) {
-    match output {
-        Output::z0l | Output::z0r => (profile.height, profile.rate),
-        Output::dz0l | Output::dz0r => (profile.rate, profile.acceleration),
-    }
 }
 
 fn resolve(vr: u32) -> CallResult<Variable> {
@@ -131,7 +82,7 @@ impl Model for RoadProfileFmu {
                     output_value(output, &output_profile(output, sample.get_or_insert_with(|| self.sample(time)))).0
                 }
                 Variable::Parameter(parameter) if parameter.integer_range().is_none() => {
-                    value_of(parameter, &self.settings)
+                    setting(parameter, &self.settings).as_f64()
                 }
                 Variable::Parameter(parameter) => {
                     fail!("{} is an Integer: get it with fmi2GetInteger", parameter.name())
@@ -154,12 +105,11 @@ impl Model for RoadProfileFmu {
     }
 
     fn get_integer(&self, references: &[u32], values: &mut [i32]) -> CallResult {
-        let mut settings = self.settings;
         for (&vr, value) in references.iter().zip(values.iter_mut()) {
             *value = match resolve(vr)? {
-                Variable::Parameter(parameter) => match slot(parameter, &mut settings) {
-                    Slot::Integer(integer) => *integer,
-                    Slot::Real(_) => fail!("{} is a Real: get it with fmi2GetReal", parameter.name()),
+                Variable::Parameter(parameter) => match setting(parameter, &self.settings) {
+                    Setting::Integer(integer) => integer,
+                    Setting::Real(_) => fail!("{} is a Real: get it with fmi2GetReal", parameter.name()),
                 },
                 other => fail!("{} is a Real: get it with fmi2GetReal", other.name()),
             };
@@ -202,7 +152,7 @@ impl Model for RoadProfileFmu {
 
     fn encode(&self, bytes: &mut Vec<u8>) {
         for parameter in Parameter::ALL {
-            bytes.extend_from_slice(&value_of(parameter, &self.settings).to_le_bytes());
+            bytes.extend_from_slice(&setting(parameter, &self.settings).as_f64().to_le_bytes());
         }
     }
 
@@ -232,90 +182,5 @@ impl Model for RoadProfileFmu {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use fmi2_layer::{state_codec, Simulation};
-
-    fn vr(parameter: Parameter) -> u32 {
-        parameter.value_reference()
-    }
-
-    fn outputs(fmu: &RoadProfileFmu, time: f64) -> [f64; 4] {
-        let mut values = [0.0; 4];
-        fmu.get_real(time, &Output::ALL.map(Output::value_reference), &mut values).unwrap();
-        values
-    }
-
-    #[test]
-    fn the_default_road_is_the_studys_sinusoidal_road() {
-        let fmu = RoadProfileFmu::instantiate().unwrap();
-        let (h, omega) = (0.102, 2.0 * std::f64::consts::PI);
-        for t in [0.0, 0.1, 0.37, 2.0] {
-            let expected = [
-                h / 2.0 * ((omega * t).cos() - 1.0),
-                h * ((omega * t).cos() - 1.0),
-                -h / 2.0 * omega * (omega * t).sin(),
-                -h * omega * (omega * t).sin(),
-            ];
-            let got = outputs(&fmu, t);
-            for (g, e) in got.iter().zip(expected) {
-                assert!((g - e).abs() <= 1e-12, "t = {t}: {got:?} vs {expected:?}");
-            }
-        }
-    }
-
-    #[test]
-    fn types_ranges_and_phases_are_checked_and_a_refused_set_changes_nothing() {
-        let mut fmu = RoadProfileFmu::instantiate().unwrap();
-        let before = outputs(&fmu, 0.3);
-        let err = |r: CallResult| r.unwrap_err().0;
-        assert!(err(fmu.set_integer(Phase::Instantiated, &[vr(Parameter::road)], &[7])).contains("[1, 4]"));
-        assert!(err(fmu.set_real(Phase::Instantiated, &[vr(Parameter::road)], &[2.0])).contains("fmi2SetInteger"));
-        assert!(err(fmu.set_integer(Phase::Instantiated, &[vr(Parameter::V)], &[2])).contains("fmi2SetReal"));
-        assert!(err(fmu.set_real(Phase::Instantiated, &[vr(Parameter::V), 1], &[8.0, 0.0])).contains("output"));
-        assert!(err(fmu.set_real(Phase::Instantiated, &[vr(Parameter::V)], &[-1.0])).contains("V = -1"));
-        assert!(err(fmu.set_real(Phase::StepComplete, &[vr(Parameter::V)], &[10.0])).contains("fixed"));
-        assert!(err(fmu.set_real(Phase::Instantiated, &[vr(Parameter::V)], &[f64::INFINITY])).contains("finite"));
-        assert!(err(fmu.set_real(Phase::Instantiated, &[999], &[1.0])).contains("999"));
-        let mut integers = [0; 1];
-        assert!(err(fmu.get_integer(&[vr(Parameter::V)], &mut integers)).contains("Real"));
-        assert_eq!(outputs(&fmu, 0.3), before);
-        fmu.set_integer(Phase::InitializationMode, &[vr(Parameter::road)], &[2]).unwrap();
-        fmu.get_integer(&[vr(Parameter::road)], &mut integers).unwrap();
-        assert_eq!(integers, [2]);
-    }
-
-    #[test]
-    fn output_derivatives_are_the_rates_and_accelerations() {
-        let mut fmu = RoadProfileFmu::instantiate().unwrap();
-        fmu.set_integer(Phase::Instantiated, &[vr(Parameter::road)], &[4]).unwrap();
-        let references = Output::ALL.map(Output::value_reference);
-        let (t, dt) = (1.3, 1e-6);
-        let mut derivatives = [0.0; 4];
-        fmu.get_output_derivatives(t, &references, &[1; 4], &mut derivatives).unwrap();
-        let (before, after) = (outputs(&fmu, t - dt), outputs(&fmu, t + dt));
-        for i in 0..4 {
-            let difference = (after[i] - before[i]) / (2.0 * dt);
-            assert!((difference - derivatives[i]).abs() <= 1e-5 * derivatives[i].abs().max(1e-2), "{i}");
-        }
-        assert!(fmu.get_output_derivatives(t, &references[..1], &[2], &mut derivatives[..1]).is_err());
-    }
-
-    #[test]
-    fn a_serialized_state_rebuilds_the_same_road() {
-        let mut sim = Simulation::<RoadProfileFmu>::new().unwrap();
-        let fmu = &mut sim.model;
-        fmu.set_integer(Phase::Instantiated, &[vr(Parameter::road), vr(Parameter::iso_seed)], &[4, 77]).unwrap();
-        fmu.set_real(Phase::Instantiated, &[vr(Parameter::iso_rho)], &[0.4]).unwrap();
-        sim.time = 2.5;
-        let bytes = state_codec::encode(&sim);
-        let back = state_codec::decode::<RoadProfileFmu>(&bytes).unwrap();
-        assert_eq!(outputs(&back.model, back.time), outputs(&sim.model, 2.5));
-        assert_eq!(state_codec::encode(&back), bytes);
-        let mut bad_class = bytes.clone();
-        let at = bytes.len() - 8 - 8 * (Parameter::COUNT - Parameter::iso_class as usize);
-        bad_class[at..at + 8].copy_from_slice(&3.5f64.to_le_bytes());
-        state_codec::reseal(&mut bad_class);
-        assert!(state_codec::decode::<RoadProfileFmu>(&bad_class).unwrap_err().contains("iso_class"));
-    }
-}
+#[path = "fmu_tests.rs"]
+mod tests;
