@@ -1,6 +1,8 @@
 """Fixtures shared by the Python suite: where the FMUs are, their model descriptions, instances."""
 
+import importlib.util
 import os
+from pathlib import Path
 
 import pytest
 from fmpy import extract, read_model_description
@@ -65,6 +67,16 @@ def declare_fixtures(prefix, env_var, what):
 declare_fixtures("", ENV_VAR, "The vehicle FMU, HalfVehicleRoll")
 declare_fixtures("road_", ROAD_ENV_VAR, "The road FMU, RoadProfile")
 declare_fixtures("skyhook_", SKYHOOK_ENV_VAR, "The controller FMU, Skyhook")
+
+
+@pytest.fixture(scope="session")
+def skyhook_example():
+    """examples/skyhook.py as a module: the master-side closed loop the tests compare with."""
+    path = Path(__file__).resolve().parents[2] / "examples" / "skyhook.py"
+    spec = importlib.util.spec_from_file_location("skyhook_example", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 @pytest.fixture(scope="session", params=ALL_FMUS or [None],

@@ -9,7 +9,6 @@ reads the body's heave velocity and roll rate and writes the actuator forces Fa_
 - The forces must be the skyhook law of the recorded velocities, with the sign that opposes them.
 """
 
-import importlib.util
 import subprocess
 import sys
 from pathlib import Path
@@ -25,11 +24,8 @@ EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "skyhook.py"
 
 
 @pytest.fixture(scope="module")
-def skyhook():
-    spec = importlib.util.spec_from_file_location("skyhook", EXAMPLE)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+def skyhook(skyhook_example):
+    return skyhook_example
 
 
 @pytest.fixture(scope="module")

@@ -22,7 +22,6 @@ by far more, so the accounting is real. The forces stay below the controller's F
 road, so its limit does not act and the example's unlimited law is the same.
 """
 
-import importlib.util
 import xml.etree.ElementTree as ElementTree
 import zipfile
 from pathlib import Path
@@ -38,7 +37,6 @@ from libcosim_workarounds import log_warnings_only, real_samples
 
 SSP_VAR = "HALFVEHICLEROLL_SKYHOOK_SSP"
 PASSIVE_SSP_VAR = "HALFVEHICLEROLL_SSP"
-EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "skyhook.py"
 H, STOP_TIME = 1e-3, 5.0
 N = int(round(STOP_TIME / H))
 STATES = ("zv", "zv_dot", "theta_v", "theta_v_dot", "za", "theta_a")
@@ -56,11 +54,8 @@ def ssp_path():
 
 
 @pytest.fixture(scope="module")
-def example():
-    spec = importlib.util.spec_from_file_location("skyhook_example", EXAMPLE)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+def example(skyhook_example):
+    return skyhook_example
 
 
 @pytest.fixture(scope="module")
