@@ -38,7 +38,7 @@
   <LogCategories>
     <Category name="logStatusError" description="Calls that fail: bad arguments, wrong call order, invalid parameters"/>
     <Category name="logStatusWarning" description="Calls that succeed with a warning"/>
-    <Category name="logCalls" description="Every FMI call with its arguments (a call illegal in the current state is reported under logStatusError instead)"/>
+    <Category name="logCalls" description="Every FMI call with its arguments (a call illegal in the current state, or refused for a NULL or impossible array before its arguments are read, is reported under logStatusError instead)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="5" stepSize="0.001"/>
   <ModelVariables>

@@ -226,18 +226,16 @@ fn describe(output: &std::process::Output) -> String {
     )
 }
 
-/// valgrind, which `cargo xtask test` installs (prerequisites::ensure_valgrind): a leak test must
-/// not skip silently.
+/// valgrind, which `cargo xtask test` installs (prerequisites::ensure_valgrind), as the child's
+/// wrapper: the first on PATH, as the command finds it. A leak test must not skip silently.
 fn valgrind() -> PathBuf {
-    std::env::var_os("PATH")
-        .into_iter()
-        .flat_map(|paths| std::env::split_paths(&paths).collect::<Vec<_>>())
-        .map(|dir| dir.join("valgrind"))
-        .find(|path| path.is_file())
-        .expect(
-            "valgrind is needed for the leak test and is not on PATH: run the tests through `cargo xtask test`, \
-             which installs it, or install it with `sudo apt-get install -y valgrind`",
-        )
+    let works = Command::new("valgrind").arg("--version").output().is_ok_and(|o| o.status.success());
+    assert!(
+        works,
+        "valgrind is needed for the leak test and does not run from PATH: run the tests through `cargo xtask test`, \
+         which installs it, or install it with `sudo apt-get install -y valgrind`"
+    );
+    PathBuf::from("valgrind")
 }
 
 const MEMCHECK: [&str; 6] = [

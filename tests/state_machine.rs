@@ -648,10 +648,8 @@ fn reset_in_every_state_gives_an_instance_that_runs_like_a_new_one() {
             setup.reach(&fmu);
             let at = format!("{} in {setup:?}", under.model_identifier);
             assert_eq!(unsafe { lib.fmi2Reset(fmu.c) }, OK, "fmi2Reset, {at}");
-            assert_eq!(fmu.all_values(), Err(ERROR), "after fmi2Reset, {at}, the instance is Instantiated again");
-            let fmu = Fmu::new(&under, "reset");
-            setup.reach(&fmu);
-            assert_eq!(unsafe { lib.fmi2Reset(fmu.c) }, OK);
+            // The same instance, set up anew, runs as a new one: nothing it was given survived.
+            // (reference_run starts with fmi2SetupExperiment, legal only when Instantiated.)
             assert_eq!(reference_run(&fmu), fresh, "a run after fmi2Reset, {at}");
         }
     }

@@ -64,20 +64,4 @@ mod tests {
             assert!(relative_error(&ramp, &rk4(&system, &x0, &u, &slope, h)) < 1e-11, "ramp, h = {h}");
         }
     }
-
-    /// Ten steps of h/10 equal one step of h, from 1 µs to 10 s: the exponential is exact at every
-    /// scale, not only where an integrator would be accurate.
-    #[test]
-    fn one_long_step_equals_many_short_ones() {
-        let system = system();
-        let x0 = StateVector::from_column_slice(&[0.01, -0.02, 0.003, 0.004, 0.1, -0.2, 0.3, -0.4]);
-        let u = InputVector::from_column_slice(&[0.02, -0.01, 0.0, 0.0, 300.0, -120.0]);
-        let zero = InputVector::zeros();
-        for h in [1e-6, 1e-4, 1e-2, 1.0, 10.0] {
-            let long = system.discretize(h).step(&x0, &u, &zero);
-            let short = system.discretize(h / 10.0);
-            let many = (0..10).fold(x0, |x, _| short.step(&x, &u, &zero));
-            assert!(relative_error(&long, &many) < 1e-12, "h = {h}: {}", relative_error(&long, &many));
-        }
-    }
 }

@@ -42,22 +42,17 @@ pub struct FmuUnderTest {
     _import: Fmi2Import,
 }
 
-/// The packaged FMUs: those `cargo xtask test` lists, or every `.fmu` in target/fmu.
+/// The packaged FMUs `cargo xtask test` lists. There is no default: a folder scan could test stale
+/// FMUs and skip a missing one without a word.
 pub fn packaged_paths() -> Vec<PathBuf> {
-    let paths: Vec<PathBuf> = match std::env::var_os(ALL_FMUS) {
-        Some(list) => std::env::split_paths(&list).filter(|p| !p.as_os_str().is_empty()).collect(),
-        None => {
-            let folder = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu");
-            let mut found: Vec<PathBuf> = std::fs::read_dir(&folder)
-                .map(|entries| {
-                    entries.flatten().map(|e| e.path()).filter(|p| p.extension() == Some("fmu".as_ref())).collect()
-                })
-                .unwrap_or_default();
-            found.sort();
-            found
-        }
-    };
-    assert!(!paths.is_empty(), "no packaged FMU: run `cargo xtask test` (or `cargo xtask fmu` first)");
+    let list = std::env::var_os(ALL_FMUS).unwrap_or_else(|| {
+        panic!("{ALL_FMUS} is not set: run the tests through `cargo xtask test`, which packages every FMU and lists them there")
+    });
+    let paths: Vec<PathBuf> = std::env::split_paths(&list).filter(|p| !p.as_os_str().is_empty()).collect();
+    assert!(!paths.is_empty(), "{ALL_FMUS} lists no FMU");
+    for path in &paths {
+        assert!(path.exists(), "{} (in {ALL_FMUS}) is missing: run `cargo xtask test`", path.display());
+    }
     paths
 }
 

@@ -1,5 +1,5 @@
 //! The FMI 2.0.4 Co-Simulation calling-sequence table (section 4.2.4), written down from the
-//! standard for the tests that check the FMU against it (tests/state_machine.rs, tests/properties.rs).
+//! standard for the tests that check the FMU against it (tests/state_machine.rs, tests/properties/).
 
 #![allow(dead_code)] // each test binary uses its own part of this module
 

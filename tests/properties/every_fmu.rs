@@ -208,9 +208,16 @@ impl<'a> AnyRun<'a> {
                     let (state, phase, time) = self.saved[index.index(self.saved.len())];
                     let status = lib.fmi2SetFMUstate(c, state);
                     if status == fmi2Status_fmi2OK {
-                        // The state machine's state comes back with the FMU state (checked below).
+                        // The state machine's state comes back with the FMU state: the next calls
+                        // are judged in it. The time does too, where it can be asked.
                         self.state = phase;
                         self.time = time;
+                        if matches!(phase, State::StepComplete | State::Terminated) {
+                            let mut restored = f64::NAN;
+                            let answered =
+                                lib.fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut restored);
+                            assert_eq!((answered, restored), (fmi2Status_fmi2OK, time), "the time comes back");
+                        }
                     }
                     (Function::SetFMUstate, status)
                 }

@@ -54,18 +54,13 @@ def ssp_path():
 
 
 @pytest.fixture(scope="module")
-def example(skyhook_example):
-    return skyhook_example
-
-
-@pytest.fixture(scope="module")
-def loop(example, fmu_path):
+def loop(skyhook_example, fmu_path):
     """loop(delay): the example's closed loop at its gain, samples 0..N of the states and forces."""
     runs = {}
 
     def run(delay):
         if delay not in runs:
-            result = example.simulate(fmu_path, c_sky=example.C_SKY, delay=delay)
+            result = skyhook_example.simulate(fmu_path, c_sky=skyhook_example.C_SKY, delay=delay)
             runs[delay] = {name: result[name] for name in STATES + FORCES}
         return runs[delay]
 
@@ -177,7 +172,7 @@ def test_libcosim_runs_the_closed_loop_as_the_example_with_the_delay(libcosim_cl
     assert worst_error(libcosim_closed_loop, loop(0)) > MISSED_BY
 
 
-def test_the_controller_in_the_ssp_improves_comfort(libcosim_closed_loop, example):
+def test_the_controller_in_the_ssp_improves_comfort(libcosim_closed_loop, skyhook_example):
     """The comfort gain of the SSP run against the passive system (HalfVehicleOnRoad.ssp), as the
     README reports it: the example's figures with the masters' one-step delay in the loop."""
     passive = libcosim_run(packaged(PASSIVE_SSP_VAR), {"vehicle": ("zv_ddot", "theta_v", "f3")})
@@ -194,8 +189,13 @@ def test_the_controller_in_the_ssp_improves_comfort(libcosim_closed_loop, exampl
 
     p = figures(passive, 0.0)
     s = figures(active, max(np.max(np.abs(active[name])) for name in FORCES))
-    print("\n" + example.table(p, s, example.C_SKY))
-    assert p["max |zv_ddot| (m/s2)"] == pytest.approx(7.203, abs=5e-4)
-    assert s["RMS zv_ddot (m/s2)"] < 0.7 * p["RMS zv_ddot (m/s2)"]
-    assert s["max |zv_ddot| (m/s2)"] < 0.7 * p["max |zv_ddot| (m/s2)"]
-    assert s["max |theta_v| (rad)"] < 0.85 * p["max |theta_v| (rad)"]
+    print("\n" + skyhook_example.table(p, s, skyhook_example.C_SKY))
+    # The README's table, to its digits.
+    expected_passive = {"max |zv_ddot| (m/s2)": 7.203, "RMS zv_ddot (m/s2)": 4.611, "max |theta_v| (rad)": 0.1006,
+                        "max f3 = |zv - za| (m)": 0.1166}
+    expected_active = {"max |zv_ddot| (m/s2)": 4.322, "RMS zv_ddot (m/s2)": 2.887, "max |theta_v| (rad)": 0.0784,
+                       "max f3 = |zv - za| (m)": 0.07634, "max |Fa| (N)": 2415}
+    for key, value in expected_passive.items():
+        assert p[key] == pytest.approx(value, rel=5e-4), key
+    for key, value in expected_active.items():
+        assert s[key] == pytest.approx(value, rel=5e-4), key

@@ -62,13 +62,17 @@ fn one_long_step_equals_many_short_ones_for_any_size_of_system() {
 #[test]
 fn the_cache_serves_the_same_matrices_and_keeps_four_step_sizes() {
     let (a, b) = oscillator(3.0, 0.1);
+    let (other_a, other_b) = oscillator(4.0, 0.1);
     let mut cache = DiscretizationCache::<2, 1, 4>::default();
     let first = cache.get(&a, &b, 1e-3).clone();
     assert_eq!(first, Discretization::new::<4>(&a, &b, 1e-3));
-    for h in [2e-3, 3e-3, 4e-3, 1e-3] {
+    for h in [2e-3, 3e-3, 4e-3] {
         cache.get(&a, &b, h);
     }
-    assert_eq!(cache.get(&a, &b, 1e-3), &first, "still cached after three other sizes");
-    let (other_a, other_b) = oscillator(4.0, 0.1);
-    assert_ne!(DiscretizationCache::<2, 1, 4>::default().get(&other_a, &other_b, 1e-3), &first);
+    // Keyed by the step size alone: a hit returns what was computed, even for another system.
+    assert_eq!(cache.get(&other_a, &other_b, 1e-3), &first, "still cached after three other sizes");
+    cache.get(&a, &b, 5e-3); // a fifth size replaces the oldest, 1e-3
+    let recomputed = cache.get(&other_a, &other_b, 1e-3);
+    assert_eq!(recomputed, &Discretization::new::<4>(&other_a, &other_b, 1e-3));
+    assert_ne!(recomputed, &first);
 }

@@ -83,6 +83,15 @@ fn guard<R>(fallback: R, f: impl FnOnce() -> R) -> R {
     catch_unwind(AssertUnwindSafe(f)).unwrap_or(fallback)
 }
 
+/// Refuses a count no array of `T` could have (more than `isize::MAX` bytes), before any pointer
+/// arithmetic or slice is made from it.
+fn check_count<T>(n: usize, what: &str) -> CallResult {
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(too_many(what, n));
+    }
+    Ok(())
+}
+
 /// The `n` elements at `ptr`.
 ///
 /// # Safety
@@ -94,7 +103,9 @@ unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> CallResult<&'a [T
     if ptr.is_null() {
         return Err(null_array(what, n));
     }
-    // SAFETY: non-null, and valid for n elements per this function's contract.
+    check_count::<T>(n, what)?;
+    // SAFETY: non-null, a possible array length, and valid for n elements per this function's
+    // contract.
     Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
 }
 
@@ -109,8 +120,17 @@ unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> CallResult<&'a 
     if ptr.is_null() {
         return Err(null_array(what, n));
     }
-    // SAFETY: non-null, and valid and exclusive for n elements per this function's contract.
+    check_count::<T>(n, what)?;
+    // SAFETY: non-null, a possible array length, and valid and exclusive for n elements per this
+    // function's contract.
     Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
+}
+
+/// The error of a count larger than any array: out of line, like [`null_array`].
+#[cold]
+#[inline(never)]
+fn too_many(what: &str, n: usize) -> CallError {
+    CallError(format!("{what}: {n} elements were announced, more than any array can hold"))
 }
 
 /// The error of a NULL array with `n` > 0 elements announced: out of line, so that the hot paths do
@@ -153,8 +173,9 @@ pub unsafe fn set_debug_logging<M: Model>(
             names.push(unsafe { read_c_string(p) }.ok_or_else(|| CallError("a category is NULL".into()))?);
         }
         let names: Vec<&str> = names.iter().map(|n| n.as_ref()).collect();
-        instance.trace(|| format!("fmi2SetDebugLogging(loggingOn={loggingOn}, categories={names:?})"));
         instance.set_debug_logging(loggingOn != 0, &names);
+        // After the setting, so that the call that turns logCalls on is traced too.
+        instance.trace(|| format!("fmi2SetDebugLogging(loggingOn={loggingOn}, categories={names:?})"));
         Ok(())
     })
 }
@@ -185,8 +206,12 @@ pub unsafe fn instantiate<M: Model>(
             logger.log(Status::Error, Category::StatusError, &format!("fmi2Instantiate: {message}"));
             std::ptr::null_mut()
         };
-        if name.is_none() {
-            return refuse("instanceName is NULL".into());
+        match name.as_deref() {
+            None => return refuse("instanceName is NULL".into()),
+            Some(name) if name.trim().is_empty() => {
+                return refuse(format!("instanceName {name:?} is empty: FMI 2.0 requires a non-empty name"))
+            }
+            Some(_) => {}
         }
         if fmuType != fmi2Type_fmi2CoSimulation {
             return refuse(format!("{} is a Co-Simulation FMU only; fmuType {fmuType} refused", M::MODEL_IDENTIFIER));
@@ -284,11 +309,12 @@ pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
 ///
 /// # Safety
 /// The standard's contract: `vr` and `value` hold `nvr` elements each.
+#[inline]
 unsafe fn get_values<M: Model, T: std::fmt::Debug>(
     c: fmi2Component,
     call: Call,
     (vr, nvr, value): (*const fmi2ValueReference, usize, *mut T),
-    get: fn(&Instance<M>, &[u32], &mut [T]) -> CallResult,
+    get: impl FnOnce(&Instance<M>, &[u32], &mut [T]) -> CallResult,
 ) -> fmi2Status {
     with_instance::<M>(c, call, |instance| {
         // SAFETY: per this function's contract.
@@ -302,11 +328,12 @@ unsafe fn get_values<M: Model, T: std::fmt::Debug>(
 ///
 /// # Safety
 /// The standard's contract: `vr` and `value` hold `nvr` elements each.
+#[inline]
 unsafe fn set_values<M: Model, T: std::fmt::Debug>(
     c: fmi2Component,
     call: Call,
     (vr, nvr, value): (*const fmi2ValueReference, usize, *const T),
-    set: fn(&mut Instance<M>, &[u32], &[T]) -> CallResult,
+    set: impl FnOnce(&mut Instance<M>, &[u32], &[T]) -> CallResult,
 ) -> fmi2Status {
     with_instance::<M>(c, call, |instance| {
         // SAFETY: per this function's contract.
@@ -450,9 +477,9 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, FMUstate: fmi2FMUstate) 
 
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
     with_instance::<M>(c, Call::FreeFMUstate, |instance| {
+        instance.trace(|| format!("fmi2FreeFMUstate(FMUstate={FMUstate:?})"));
         // SAFETY: the standard's contract: FMUstate points to one fmi2FMUstate.
         let Some(slot) = (unsafe { FMUstate.as_mut() }) else { return Ok(()) };
-        instance.trace(|| format!("fmi2FreeFMUstate(*FMUstate={:?})", *slot));
         if !slot.is_null() {
             instance.free_state(*slot)?;
             *slot = std::ptr::null_mut();
@@ -489,9 +516,12 @@ pub unsafe fn serialize_fmu_state<M: Model>(
                 bytes.len()
             )));
         }
-        // SAFETY: the standard's contract: serializedState holds `size` writable bytes.
-        let buffer = unsafe { slice_mut(serializedState.cast::<u8>(), bytes.len(), "serializedState") }?;
-        buffer.copy_from_slice(&bytes);
+        if serializedState.is_null() {
+            return Err(null_array("serializedState", size));
+        }
+        // SAFETY: the standard's contract: serializedState holds `size` >= bytes.len() writable
+        // bytes, which do not overlap the state's own buffer.
+        unsafe { std::ptr::copy_nonoverlapping(bytes.as_ptr(), serializedState.cast::<u8>(), bytes.len()) };
         Ok(())
     })
 }
@@ -590,10 +620,7 @@ pub unsafe fn do_step<M: Model>(
 
 pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
     // The state table makes this an illegal call in every state: no step is ever pending.
-    with_instance::<M>(c, Call::CancelStep, |instance| {
-        instance.trace(|| "fmi2CancelStep()".into());
-        Ok(())
-    })
+    with_instance::<M>(c, Call::CancelStep, |_| Ok(()))
 }
 
 /// A status kind this FMU has no value for: steps never pend, so only fmi2LastSuccessfulTime (Real)

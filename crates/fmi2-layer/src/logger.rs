@@ -20,7 +20,8 @@ pub enum Category {
     StatusError,
     /// Calls that succeed with `fmi2Warning` or return `fmi2Discard`.
     StatusWarning,
-    /// Every FMI call with its arguments, for tracing a master's call sequence.
+    /// Every FMI call with its arguments, for tracing a master's call sequence (a call refused by
+    /// the state table, or for an array it cannot read, is reported as an error instead).
     Calls,
 }
 

@@ -30,7 +30,7 @@ impl Model for SkyhookFmu {
     const STATE_LENGTH: usize = 8 * STATE_VALUES;
 
     fn instantiate() -> CallResult<Self> {
-        let mut fmu = Self { law: Skyhook { c_sky: 0.0, d: 0.0, f_max: 0.0 }, body: BodyRates::default() };
+        let mut fmu = Self { law: Skyhook::default(), body: BodyRates::default() };
         for input in Input::ALL {
             *input_slot(input, &mut fmu.body) = input.start();
         }
@@ -122,7 +122,7 @@ impl Model for SkyhookFmu {
 
     fn decode(bytes: &[u8]) -> Result<Self, String> {
         let mut reader = StateReader::new(bytes);
-        let mut fmu = Self { law: Skyhook { c_sky: 0.0, d: 0.0, f_max: 0.0 }, body: BodyRates::default() };
+        let mut fmu = Self { law: Skyhook::default(), body: BodyRates::default() };
         for input in Input::ALL {
             *input_slot(input, &mut fmu.body) = reader.finite(input.name())?;
         }

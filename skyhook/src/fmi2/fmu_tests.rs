@@ -76,5 +76,5 @@ fn a_serialized_state_keeps_inputs_and_parameters_bit_for_bit() {
     bad[at..at + 8].copy_from_slice(&(-0.5f64).to_le_bytes());
     state_codec::reseal(&mut bad);
     let refused = state_codec::decode::<SkyhookFmu>(&bad).unwrap_err();
-    assert!(refused.contains("stored") && refused.contains('d'), "{refused}");
+    assert!(refused.contains("stored parameter d = -0.5"), "{refused}");
 }

@@ -6,8 +6,9 @@
 
 use std::fmt;
 
-/// The controller's parameters.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// The controller's parameters (`Default`: all zero, which [`Skyhook::validate`] refuses until they
+/// are set).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Skyhook {
     /// Damping to the sky per side, N·s/m.
     pub c_sky: f64,

@@ -107,6 +107,9 @@ pub fn write_all(fmus: &AllPackaged) -> Result<Vec<(&'static System, PathBuf)>> 
 
 /// Writes the SSP package `ssp` of `system`, whose components' FMUs are `fmus`, in their order.
 pub fn write(system: &System, fmus: &[&Path], ssp: &Path) -> Result {
+    if fmus.len() != system.components.len() {
+        return Err(format!("{}: {} FMUs for {} components", system.name, fmus.len(), system.components.len()));
+    }
     let mut archives = Vec::new();
     for (component, path) in system.components.iter().zip(fmus) {
         let bytes = read(path)?;

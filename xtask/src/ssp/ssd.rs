@@ -120,6 +120,7 @@ pub fn system_structure(system: &System, components: &[(&Component, &[Variable])
 
     let mut ssd = String::new();
     let _ = writeln!(ssd, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    // XML comments cannot hold "--": the names here are identifiers.
     let _ = writeln!(ssd, "<!-- Written by `cargo xtask ssp`: the system {}.", system.name);
     for (component, variables) in components {
         let unconnected: Vec<&str> = variables
@@ -141,15 +142,16 @@ pub fn system_structure(system: &System, components: &[(&Component, &[Variable])
     for (prefix, uri) in NAMESPACES {
         let _ = write!(ssd, r#" xmlns:{prefix}="{uri}""#);
     }
-    let _ = writeln!(ssd, r#" version="1.0" name="{}">"#, system.name);
-    let _ = writeln!(ssd, r#"  <ssd:System name="{}">"#, system.name);
+    let name = escape(system.name);
+    let _ = writeln!(ssd, r#" version="1.0" name="{name}">"#);
+    let _ = writeln!(ssd, r#"  <ssd:System name="{name}">"#);
     let _ = writeln!(ssd, "    <ssd:Elements>");
     for (component, variables) in components {
         let _ = writeln!(
             ssd,
             r#"      <ssd:Component name="{}" type="application/x-fmu-sharedlibrary" source="{}">"#,
-            component.name,
-            super::source(component)
+            escape(component.name),
+            escape(&super::source(component))
         );
         let _ = writeln!(ssd, "        <ssd:Connectors>");
         let inputs = variables.iter().filter(|v| v.is("input", "Real") && connected(component.name, &v.name));
@@ -171,7 +173,10 @@ pub fn system_structure(system: &System, components: &[(&Component, &[Variable])
         let _ = writeln!(
             ssd,
             r#"      <ssd:Connection startElement="{}" startConnector="{}" endElement="{}" endConnector="{}"/>"#,
-            c.from.0, c.from.1, c.to.0, c.to.1
+            escape(c.from.0),
+            escape(c.from.1),
+            escape(c.to.0),
+            escape(c.to.1)
         );
     }
     let _ = writeln!(ssd, "    </ssd:Connections>");
