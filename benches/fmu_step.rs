@@ -142,7 +142,7 @@ fn communication_steps(c: &mut Criterion) {
 }
 
 fn bare_update(c: &mut Criterion) {
-    let exact = StateSpace::new(&Parameters::default()).discretize(1e-3);
+    let exact = StateSpace::new(&Parameters::default()).discretize(1e-3).unwrap();
     let inputs: Vec<InputVector> = (0..1000).map(|i| road_inputs(i as f64 * 1e-3)).collect();
     let (mut x, mut i) = (StateVector::zeros(), 0);
     c.bench_function("bare_update", |b| {

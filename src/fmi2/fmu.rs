@@ -81,9 +81,15 @@ impl Model for HalfVehicleFmu {
     #[inline]
     fn step(&mut self, _time: f64, step_size: f64) -> CallResult {
         let ramp = self.input_slopes.iter().any(|&slope| slope != 0.0).then_some(&self.input_slopes);
+        // Where the inputs' ramps end, checked before anything moves: an accepted step leaves
+        // every stored number finite.
+        let next_inputs = ramp.map(|slopes| self.inputs + slopes * step_size);
+        if next_inputs.is_some_and(|inputs| !all_finite(inputs.as_slice())) {
+            return Err(step_error(model::StepError::Overflow));
+        }
         self.vehicle.step(step_size, &self.inputs, ramp).map_err(step_error)?;
-        if let Some(slopes) = ramp {
-            self.inputs += slopes * step_size;
+        if let Some(inputs) = next_inputs {
+            self.inputs = inputs;
         }
         Ok(())
     }
@@ -327,6 +333,12 @@ impl HalfVehicleFmu {
             let (signal, shape) = output_signal(output);
             let variation = self.vehicle.system().signal(signal, &state_seed, &input_seed);
             *value = shape.rate(self.vehicle.signal(signal, &self.inputs), variation);
+            if !value.is_finite() {
+                fail!(
+                    "the variation of {} = {value} is not finite: the seed is too large to compute with",
+                    output.name()
+                );
+            }
         }
         Ok(())
     }

@@ -13,8 +13,8 @@ pub type Discretization = exact_lti::Discretization<STATES, INPUTS>;
 pub type DiscretizationCache = exact_lti::DiscretizationCache<STATES, INPUTS, AUGMENTED>;
 
 impl StateSpace {
-    /// The exact step matrices for step `h` (finite, > 0, within the model's step limit).
-    pub fn discretize(&self, h: f64) -> Discretization {
+    /// The exact step matrices for step `h` (finite, > 0), or why there are none.
+    pub fn discretize(&self, h: f64) -> Result<Discretization, exact_lti::ExactStepError> {
         Discretization::new::<AUGMENTED>(&self.a, &self.b, h)
     }
 }
@@ -56,7 +56,7 @@ mod tests {
         let u = InputVector::from_column_slice(&[0.02, -0.01, 0.5, -0.7, 300.0, -120.0]);
         let slope = InputVector::from_column_slice(&[0.3, 0.1, -2.0, 1.0, 1000.0, 50.0]);
         for h in [1e-3, 0.05, 0.4] {
-            let exact = system.discretize(h);
+            let exact = system.discretize(h).unwrap();
             let zero = InputVector::zeros();
             let held = exact.step(&x0, &u, &zero);
             assert!(relative_error(&held, &rk4(&system, &x0, &u, &zero, h)) < 1e-11, "hold, h = {h}");

@@ -25,17 +25,32 @@ pub const MAX_STIFFNESS_TIMES_STEP: f64 = 1e12;
 pub enum ParameterError {
     /// One parameter breaks its own rule.
     Invalid(InvalidParameter),
-    /// Each valid on its own, together they give a rate beyond [`MAX_RATE`].
-    OutOfRange { largest_rate: f64 },
+    /// Each valid on its own, together they give a rate (an entry of A, or of B: a rate per unit
+    /// input) beyond [`MAX_RATE`].
+    OutOfRange { matrix: &'static str, largest: f64, parameters: Parameters },
+    /// Each valid on its own, together they give an entry of A, B, C or D that is not finite.
+    NotFinite { matrix: &'static str, row: usize, column: usize, value: f64, parameters: Parameters },
+}
+
+/// The parameters as the FMU names them, for messages.
+fn listed(parameters: &Parameters) -> String {
+    let names: Vec<String> = parameters.rules().iter().map(|(name, value, _)| format!("{name} = {value:e}")).collect();
+    names.join(", ")
 }
 
 impl fmt::Display for ParameterError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::Invalid(invalid) => invalid.fmt(f),
-            Self::OutOfRange { largest_rate } => write!(
+            Self::OutOfRange { matrix, largest, parameters } => write!(
                 f,
-                "the parameters give a rate of {largest_rate:e} in the system matrix (the Defender's is ~2.5e3, the limit {MAX_RATE:e}): a mass, inertia, stiffness or damping is off by orders of magnitude"
+                "the parameters give a rate of {largest:e} in the system matrix {matrix} (the Defender's is ~2.5e3, the limit {MAX_RATE:e}): a mass, inertia, stiffness or damping is off by orders of magnitude ({})",
+                listed(parameters)
+            ),
+            Self::NotFinite { matrix, row, column, value, parameters } => write!(
+                f,
+                "the parameters give {matrix}[{row}][{column}] = {value} in the system matrices, which is not finite: their products or quotients overflow ({})",
+                listed(parameters)
             ),
         }
     }
@@ -58,6 +73,8 @@ pub enum StepError {
     TooLong { h: f64, longest: f64 },
     /// The new state would not be finite: inputs or state of absurd size overflowed.
     Overflow,
+    /// No exact step matrices for this step: see [`exact_lti::ExactStepError`].
+    Exact(exact_lti::ExactStepError),
 }
 
 impl fmt::Display for StepError {
@@ -71,6 +88,7 @@ impl fmt::Display for StepError {
                 )
             }
             Self::Overflow => write!(f, "the step overflows: the inputs or the state are too large to compute with"),
+            Self::Exact(error) => write!(f, "no exact step of this size: {error}"),
         }
     }
 }
@@ -105,12 +123,15 @@ impl HalfVehicle {
     fn system_of(parameters: &Parameters) -> Result<StateSpace, ParameterError> {
         parameters.validate()?;
         let system = StateSpace::new(parameters);
-        let largest_rate = system.largest_rate();
-        if largest_rate.is_finite() && largest_rate <= MAX_RATE {
-            Ok(system)
-        } else {
-            Err(ParameterError::OutOfRange { largest_rate })
+        if let Some((matrix, row, column, value)) = system.first_non_finite() {
+            return Err(ParameterError::NotFinite { matrix, row, column, value, parameters: *parameters });
         }
+        for (matrix, largest) in [("A", system.largest_rate()), ("B", system.largest_input_gain())] {
+            if largest > MAX_RATE {
+                return Err(ParameterError::OutOfRange { matrix, largest, parameters: *parameters });
+            }
+        }
+        Ok(system)
     }
 
     pub fn parameters(&self) -> &Parameters {
@@ -148,7 +169,7 @@ impl HalfVehicle {
         if h > self.longest_step {
             return Err(StepError::TooLong { h, longest: self.longest_step });
         }
-        let exact = self.cache.get(&self.system.a, &self.system.b, h);
+        let exact = self.cache.get(&self.system.a, &self.system.b, h).map_err(StepError::Exact)?;
         let next = match slope {
             // Held inputs skip the ramp term: that is a third of the arithmetic of a step.
             None => exact.step_held(&self.state, u),

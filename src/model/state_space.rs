@@ -215,6 +215,28 @@ impl StateSpace {
         self.a.amax()
     }
 
+    /// The largest |entry| of B: the states' rates per unit input (for a force, 1/mass).
+    pub fn largest_input_gain(&self) -> f64 {
+        self.b.amax()
+    }
+
+    /// The first entry of A, B, C or D that is not finite: (matrix, row, column, value). Checked
+    /// entry by entry: a NaN compares false with everything, so a largest-entry test skips it.
+    pub fn first_non_finite(&self) -> Option<(&'static str, usize, usize, f64)> {
+        let find = |name: &'static str, entries: &[f64], rows: usize, transposed: bool| {
+            entries.iter().position(|x| !x.is_finite()).map(|i| {
+                // nalgebra stores by column: entry i is (i % rows, i / rows) of the stored matrix.
+                let (r, c) = (i % rows, i / rows);
+                let (row, column) = if transposed { (c, r) } else { (r, c) };
+                (name, row, column, entries[i])
+            })
+        };
+        find("A", self.a.as_slice(), STATES, false)
+            .or_else(|| find("B", self.b.as_slice(), STATES, false))
+            .or_else(|| find("C", self.c_rows.as_slice(), STATES, true))
+            .or_else(|| find("D", self.d_rows.as_slice(), INPUTS, true))
+    }
+
     /// The state derivative ẋ = A x + B u.
     pub fn derivative(&self, x: &StateVector, u: &InputVector) -> StateVector {
         self.a * x + self.b * u

@@ -26,6 +26,9 @@ pub struct Model {
     /// A value outside the moderate range was accepted: later calls may then be refused by the
     /// FMU's bounds (a step too long for the rates, an overflow).
     pub extreme: bool,
+    /// The time the last step started from, since initialisation (README: a step may not start
+    /// as far back as that).
+    pub step_start: Option<f64>,
 }
 
 impl Model {
@@ -36,6 +39,7 @@ impl Model {
             parameters: Parameter::ALL.map(Parameter::start),
             stop: None,
             extreme: false,
+            step_start: None,
         }
     }
 }
@@ -260,7 +264,11 @@ impl Run {
                 Function::EnterInitializationMode,
                 unsafe { fmi2EnterInitializationMode(c) },
                 Expect::Status(OK),
-                nothing,
+                Box::new(|run| {
+                    if let Some(m) = &mut run.model {
+                        m.step_start = None;
+                    }
+                }),
             ),
             Op::ExitInitializationMode => (
                 Function::ExitInitializationMode,
@@ -414,14 +422,14 @@ impl Run {
                 let time = self.time()?;
                 let t = match *at {
                     At::Current => time,
-                    At::Rounded(r) => time + r * time.abs().max(1.0),
+                    At::Rounded(ulps) => time + ulps * f64::EPSILON * time.abs(),
                     At::Off(delta) => time + delta,
                     At::Raw(v) => v,
                 };
                 let status = unsafe { fmi2DoStep(c, t, *h, fmi2Boolean::from(*no_set_prior)) };
                 let expect = match &model {
                     Some(m) if m.state == State::StepComplete => {
-                        step_expectation(time, t, *h, m.stop, longest_step(&m.parameters))
+                        step_expectation(time, m.step_start, t, *h, m.stop, longest_step(&m.parameters))
                     }
                     _ => Expect::Status(ERROR),
                 };
@@ -429,6 +437,7 @@ impl Run {
                 let effect: Box<dyn FnOnce(&mut Run)> = Box::new(move |run| {
                     if let Some(m) = &mut run.model {
                         m.extreme |= extreme;
+                        m.step_start = Some(time);
                     }
                 });
                 (Function::DoStep, status, expect, effect)
@@ -648,27 +657,30 @@ pub fn array_mut<X>(values: &mut [X], null: bool) -> *mut X {
 }
 
 /// fmi2DoStep in stepComplete: the step size must be finite and > 0, the communication point the
-/// FMU's time up to a master's rounding (README: 1e-9 relative), the step must end by stopTime.
-/// Within a factor of ten of those tolerances either answer is fine.
-pub fn step_expectation(time: f64, t: f64, h: f64, stop: Option<f64>, longest: f64) -> Expect {
+/// FMU's time up to a master's rounding (README: 16 units in the last place or 1e-9 of the step,
+/// and less than half the last step), the step must advance the time and end by stopTime (up to
+/// 16 units in the last place).
+/// Within a factor of two of those tolerances either answer is fine.
+pub fn step_expectation(time: f64, step_start: Option<f64>, t: f64, h: f64, stop: Option<f64>, longest: f64) -> Expect {
     if !(h.is_finite() && h > 0.0 && t.is_finite()) || h > longest * (1.0 + 1e-12) {
         return Expect::Status(ERROR);
     }
-    let tolerance = 1e-9 * time.abs().max(1.0);
+    let ulps = |a: f64, b: f64| 16.0 * f64::EPSILON * a.abs().max(b.abs());
+    let mut tolerance = ulps(t, time).max(1e-9 * h);
+    if let Some(start) = step_start.filter(|start| time > *start) {
+        tolerance = tolerance.min(0.5 * (time - start));
+    }
     let offset = (t - time).abs();
-    let mut expect = if offset <= tolerance / 10.0 {
-        Expect::Status(OK)
-    } else if offset > tolerance * 10.0 {
+    let end = t + h;
+    if offset > tolerance * 2.0 || end <= time {
         return Expect::Status(ERROR);
-    } else {
-        Expect::OkOrError
-    };
+    }
+    let mut expect = if offset <= tolerance / 2.0 { Expect::Status(OK) } else { Expect::OkOrError };
     if let Some(stop) = stop {
-        let end = t + h;
-        let slack = 1e-9 * stop.abs().max(1.0);
-        if end > stop + slack * 10.0 {
+        let slack = ulps(end, stop);
+        if end > stop + slack * 2.0 {
             return Expect::Status(ERROR);
-        } else if end > stop + slack / 10.0 {
+        } else if end > stop + slack / 2.0 {
             expect = Expect::OkOrError;
         }
     }

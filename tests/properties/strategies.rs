@@ -83,7 +83,7 @@ pub fn category() -> BoxedStrategy<Category> {
 pub enum At {
     /// The time the FMU is at (fmi2LastSuccessfulTime).
     Current,
-    /// That time with a master's rounding (relative error below 1e-12).
+    /// That time with a master's rounding, in units of its last place (up to 8).
     Rounded(f64),
     /// That time plus an offset.
     Off(f64),
@@ -94,7 +94,7 @@ pub enum At {
 pub fn at() -> BoxedStrategy<At> {
     prop_oneof![
         8 => Just(At::Current),
-        2 => (-1e-13..1e-13f64).prop_map(At::Rounded),
+        2 => (-8.0..8.0f64).prop_map(At::Rounded),
         2 => prop_oneof![select(vec![1e-3, -1e-3, 1.0, -1.0, 1e-6, -1e-6, 100.0]), real()].prop_map(At::Off),
         1 => real().prop_map(At::Raw),
     ]

@@ -15,8 +15,42 @@
 //! Generic over the numbers of states `N` and inputs `M`, with fixed-size matrices so that a step
 //! never allocates; the augmented size `AUGMENTED` = N + 2M is a parameter of its own (stable Rust
 //! cannot compute it in a type), checked at compile time.
+//!
+//! The exponential scales its matrix down by 2^s before its Padé approximant and squares s times,
+//! with s from the matrix's norm: an infinite or NaN norm would make that loop practically endless.
+//! So the augmented matrix is checked first (every entry finite, the norm at most
+//! [`MAX_EXPONENT_NORM`]), and the result after: either exact matrices or an error, never a hang.
+
+use std::fmt;
 
 use nalgebra::{Const, DimMin, SMatrix, SVector};
+
+/// The largest entry-wise 1-norm of the exponentiated matrix A·h (with B·h beside it): about a
+/// hundred squarings at most, and far beyond any step a physical system asks for.
+pub const MAX_EXPONENT_NORM: f64 = 1e30;
+
+/// Why no exact step matrices could be computed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ExactStepError {
+    /// A·h or B·h has an entry that is not finite, or their norm exceeds [`MAX_EXPONENT_NORM`].
+    TooStiff { norm: f64 },
+    /// The exponential itself is not finite: the system grows beyond f64 over the step.
+    Overflow,
+}
+
+impl fmt::Display for ExactStepError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::TooStiff { norm } => write!(
+                f,
+                "the step is too long for the system's rates (the exponentiated matrix has norm {norm:e}, at most {MAX_EXPONENT_NORM:e})"
+            ),
+            Self::Overflow => write!(f, "the system's response over the step exceeds the range of f64"),
+        }
+    }
+}
+
+impl std::error::Error for ExactStepError {}
 
 /// The exact step matrices of one system for one step size.
 #[derive(Clone, Debug, PartialEq)]
@@ -30,9 +64,13 @@ pub struct Discretization<const N: usize, const M: usize> {
 }
 
 impl<const N: usize, const M: usize> Discretization<N, M> {
-    /// The step matrices of ẋ = A x + B u for step `h`. `h` must be finite, > 0 and small enough
-    /// for the system (the caller bounds h·max|A_ij|) that the exponential's powers stay finite.
-    pub fn new<const AUGMENTED: usize>(a: &SMatrix<f64, N, N>, b: &SMatrix<f64, N, M>, h: f64) -> Self
+    /// The step matrices of ẋ = A x + B u for step `h` (finite and > 0: the caller checks), or why
+    /// they cannot be had: every entry of the result is finite.
+    pub fn new<const AUGMENTED: usize>(
+        a: &SMatrix<f64, N, N>,
+        b: &SMatrix<f64, N, M>,
+        h: f64,
+    ) -> Result<Self, ExactStepError>
     where
         Const<AUGMENTED>: DimMin<Const<AUGMENTED>, Output = Const<AUGMENTED>>,
     {
@@ -41,12 +79,20 @@ impl<const N: usize, const M: usize> Discretization<N, M> {
         m.fixed_view_mut::<N, N>(0, 0).copy_from(&(a * h));
         m.fixed_view_mut::<N, M>(0, N).copy_from(&(b * h));
         m.fixed_view_mut::<M, M>(N, N + M).fill_diagonal(h);
+        // The sum of |entries|, NaN included (a NaN entry makes it NaN, which fails the test).
+        let norm = m.iter().map(|x| x.abs()).sum::<f64>();
+        if !(norm <= MAX_EXPONENT_NORM) {
+            return Err(ExactStepError::TooStiff { norm });
+        }
         let e = m.exp();
-        Self {
+        if !e.iter().all(|x| x.is_finite()) {
+            return Err(ExactStepError::Overflow);
+        }
+        Ok(Self {
             phi: e.fixed_view::<N, N>(0, 0).into_owned(),
             gamma_hold: e.fixed_view::<N, M>(0, N).into_owned(),
             gamma_ramp: e.fixed_view::<N, M>(0, N + M).into_owned(),
-        }
+        })
     }
 
     /// The state after one step from `x` with inputs `u` held over the step: x ← Φx + Γ₀u.
@@ -82,14 +128,19 @@ where
     /// oldest entry). A and B must be those the cache has served so far: a new system needs a new
     /// cache.
     #[inline]
-    pub fn get(&mut self, a: &SMatrix<f64, N, N>, b: &SMatrix<f64, N, M>, h: f64) -> &Discretization<N, M> {
+    pub fn get(
+        &mut self,
+        a: &SMatrix<f64, N, N>,
+        b: &SMatrix<f64, N, M>,
+        h: f64,
+    ) -> Result<&Discretization<N, M>, ExactStepError> {
         let key = h.to_bits();
         // Masters mostly repeat one step size: one comparison with the last hit, the rest out of line.
         if !self.holds(self.last, key) {
-            self.last = self.find_or_fill(a, b, h);
+            self.last = self.find_or_fill(a, b, h)?;
         }
         match &self.entries[self.last] {
-            Some((_, discretization)) => discretization,
+            Some((_, discretization)) => Ok(discretization),
             None => unreachable!("entry {} holds step size {h}", self.last),
         }
     }
@@ -100,15 +151,21 @@ where
 
     /// The entry that holds `h`, filled on a miss.
     #[inline(never)]
-    fn find_or_fill(&mut self, a: &SMatrix<f64, N, N>, b: &SMatrix<f64, N, M>, h: f64) -> usize {
+    fn find_or_fill(
+        &mut self,
+        a: &SMatrix<f64, N, N>,
+        b: &SMatrix<f64, N, M>,
+        h: f64,
+    ) -> Result<usize, ExactStepError> {
         let key = h.to_bits();
         if let Some(slot) = (0..CACHED_STEP_SIZES).find(|&slot| self.holds(slot, key)) {
-            return slot;
+            return Ok(slot);
         }
+        let discretization = Discretization::new::<AUGMENTED>(a, b, h)?;
         let slot = self.oldest;
-        self.entries[slot] = Some((key, Discretization::new::<AUGMENTED>(a, b, h)));
+        self.entries[slot] = Some((key, discretization));
         self.oldest = (slot + 1) % CACHED_STEP_SIZES;
-        slot
+        Ok(slot)
     }
 }
 

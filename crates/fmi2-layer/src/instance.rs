@@ -7,9 +7,18 @@ use crate::logger::{Category, Logger, Status};
 use crate::model::Model;
 use crate::state_machine::{Call, Phase};
 
-/// Relative tolerance on a master's `currentCommunicationPoint`: rounding in a master's time
-/// arithmetic must not fail a run, a step from the wrong time must.
-const TIME_TOLERANCE: f64 = 1e-9;
+/// A master's rounding of its time points, in units of the last place: FMPy sums t + h or
+/// computes n·h, libcosim converts integer nanoseconds; each is off by an ulp or two.
+const ROUNDING_ULPS: f64 = 16.0;
+
+/// A master's rounding as a fraction of the step it asks for (a master that computes its time from
+/// a coarser clock, or in single steps of a different size).
+const ROUNDING_OF_STEP: f64 = 1e-9;
+
+/// How far a master's time point `t` may lie from the FMU's own `time` by rounding alone.
+pub fn rounding(t: f64, time: f64) -> f64 {
+    ROUNDING_ULPS * f64::EPSILON * t.abs().max(time.abs())
+}
 
 /// An experiment's time frame, from `fmi2SetupExperiment`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -25,6 +34,10 @@ pub struct Simulation<M> {
     pub phase: Phase,
     pub experiment: Experiment,
     pub time: f64,
+    /// Where the last step started (the FMU's time then); equal to `time` before the first step.
+    /// A step may not start as far back as this: the rounding a master is allowed stays below
+    /// half of the last step.
+    pub step_start: f64,
     pub model: M,
 }
 
@@ -35,6 +48,7 @@ impl<M: Model> Simulation<M> {
             phase: Phase::Instantiated,
             experiment: Experiment { start_time: 0.0, stop_time: None },
             time: 0.0,
+            step_start: 0.0,
             model: M::instantiate()?,
         })
     }
@@ -133,6 +147,7 @@ impl<M: Model> Instance<M> {
 
     pub fn enter_initialization_mode(&mut self) {
         self.simulation.time = self.simulation.experiment.start_time;
+        self.simulation.step_start = self.simulation.time;
         self.simulation.phase = Phase::InitializationMode;
     }
 
@@ -226,7 +241,8 @@ impl<M: Model> Instance<M> {
         self.simulation.model.get_directional_derivative(self.simulation.time, unknowns, knowns, seed, result)
     }
 
-    /// One step of the model, from the instance's time only, ending within the stop time.
+    /// One step of the model, from the instance's time only (up to a master's rounding, and never
+    /// from where the last step started), that advances the time and ends within the stop time.
     #[inline]
     pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> CallResult {
         let sim = &mut self.simulation;
@@ -234,17 +250,28 @@ impl<M: Model> Instance<M> {
         if !(step_size.is_finite() && step_size > 0.0) {
             fail!("communicationStepSize = {step_size} must be finite and > 0");
         }
-        let tolerance = TIME_TOLERANCE * sim.time.abs().max(1.0);
+        let since_last_step = sim.time - sim.step_start;
+        let mut tolerance = rounding(t, sim.time).max(ROUNDING_OF_STEP * step_size);
+        if since_last_step > 0.0 {
+            tolerance = tolerance.min(0.5 * since_last_step);
+        }
         if !t.is_finite() || (t - sim.time).abs() > tolerance {
             fail!("currentCommunicationPoint = {t} but the FMU is at time {}: steps must follow each other", sim.time);
         }
         let end = t + step_size;
+        if end <= sim.time {
+            fail!(
+                "a step of {step_size} from {t} ends at {end}, not after the FMU's time {}: too short to advance it",
+                sim.time
+            );
+        }
         if let Some(stop) = sim.experiment.stop_time {
-            if end > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
+            if end > stop + rounding(end, stop) {
                 fail!("a step to {end} passes the stopTime {stop} given to fmi2SetupExperiment");
             }
         }
         sim.model.step(sim.time, step_size)?;
+        sim.step_start = sim.time;
         sim.time = end;
         Ok(())
     }

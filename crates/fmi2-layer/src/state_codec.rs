@@ -4,21 +4,23 @@
 //! ```text
 //! magic (the model's 8 bytes) | format version u16 | GUID length u16, GUID bytes | payload length u32
 //! | payload | FNV-1a 64 checksum of everything before it
-//! payload: phase u8, stop-time-defined u8, then f64s: start time, stop time, time; then the model's
-//!          own bytes (Model::encode)
+//! payload: phase u8, stop-time-defined u8, then f64s: start time, stop time, time, the last
+//!          step's start; then the model's own bytes (Model::encode)
 //! ```
 //! All numbers are little-endian. The model's part follows its variables, so it is tied to the
-//! GUID, which is checked on reading.
+//! GUID, which is checked on reading. A decoded state must be one an instance can reach: its times
+//! in order (start ≤ last step's start ≤ time ≤ stop, or nothing run yet).
 
-use crate::instance::{Experiment, Simulation};
+use crate::instance::{rounding, Experiment, Simulation};
 use crate::model::Model;
 use crate::state_machine::Phase;
 
-const FORMAT_VERSION: u16 = 1;
+/// Version 2 added the last step's start.
+const FORMAT_VERSION: u16 = 2;
 const PHASES: [Phase; 5] =
     [Phase::Instantiated, Phase::InitializationMode, Phase::StepComplete, Phase::Terminated, Phase::Error];
-/// Phase, stop-time flag, start time, stop time, time.
-const LAYER_LENGTH: usize = 2 + 8 * 3;
+/// Phase, stop-time flag, start time, stop time, time, the last step's start.
+const LAYER_LENGTH: usize = 2 + 8 * 4;
 const CHECKSUM_LENGTH: usize = 8;
 
 const fn header_length<M: Model>() -> usize {
@@ -45,7 +47,8 @@ pub fn encode<M: Model>(simulation: &Simulation<M>) -> Vec<u8> {
     bytes.push(phase as u8);
     bytes.push(u8::from(simulation.experiment.stop_time.is_some()));
     let experiment = &simulation.experiment;
-    for value in [experiment.start_time, experiment.stop_time.unwrap_or(0.0), simulation.time] {
+    let times = [experiment.start_time, experiment.stop_time.unwrap_or(0.0), simulation.time, simulation.step_start];
+    for value in times {
         bytes.extend_from_slice(&value.to_le_bytes());
     }
     simulation.model.encode(&mut bytes);
@@ -86,17 +89,37 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
         1 => true,
         other => return Err(format!("bad stop-time flag {other}")),
     };
-    let mut times = [0.0; 3];
+    let mut times = [0.0; 4];
     for value in &mut times {
         *value = reader.finite("time")?;
     }
+    let [start_time, stop, time, step_start] = times;
+    let stop_time = stop_defined.then_some(stop);
+    check_times(phase, start_time, stop_time, time, step_start)?;
     let model = M::decode(reader.take(M::STATE_LENGTH)?)?;
-    Ok(Simulation {
-        phase,
-        experiment: Experiment { start_time: times[0], stop_time: stop_defined.then_some(times[1]) },
-        time: times[2],
-        model,
-    })
+    Ok(Simulation { phase, experiment: Experiment { start_time, stop_time }, time, step_start, model })
+}
+
+/// The order an instance keeps its times in: the stop time not before the start time; then either
+/// nothing run yet (time and the last step's start both 0, before initialisation: instantiated, or
+/// an error there) or start ≤ the last step's start ≤ time, and time not past the stop time by more
+/// than a master's rounding.
+fn check_times(phase: Phase, start: f64, stop: Option<f64>, time: f64, step_start: f64) -> Result<(), String> {
+    if let Some(stop) = stop {
+        if stop < start {
+            return Err(format!("the stored stop time {stop} lies before the start time {start}"));
+        }
+        if time > stop + rounding(time, stop) {
+            return Err(format!("the stored time {time} lies after the stop time {stop}"));
+        }
+    }
+    let not_started = time == 0.0 && step_start == 0.0 && matches!(phase, Phase::Instantiated | Phase::Error);
+    if !not_started && !(start <= step_start && step_start <= time) {
+        return Err(format!(
+            "the stored times are out of order: start {start}, last step from {step_start}, time {time}"
+        ));
+    }
+    Ok(())
 }
 
 /// Reads a model's part of a state: the inverse of appending little-endian numbers.
