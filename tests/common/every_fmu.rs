@@ -33,6 +33,8 @@ pub struct FmuUnderTest {
     pub parameters: Vec<Real>,
     /// Real parameters of variability tunable: settable after initialisation.
     pub tunable: Vec<Real>,
+    /// The value references of the Integer variables.
+    pub integers: Vec<u32>,
     pub interpolates_inputs: bool,
     pub output_derivatives: bool,
     pub directional_derivatives: bool,
@@ -73,8 +75,11 @@ pub fn load(path: &std::path::Path) -> FmuUnderTest {
     // side effects).
     let library =
         unsafe { Fmi2Binding::new(&library_path) }.unwrap_or_else(|e| panic!("{}: {e}", library_path.display()));
-    let (mut inputs, mut outputs, mut parameters, mut tunable) = (vec![], vec![], vec![], vec![]);
+    let (mut inputs, mut outputs, mut parameters, mut tunable, mut integers) = (vec![], vec![], vec![], vec![], vec![]);
     for v in md.get_model_variables() {
+        if let ScalarVariableElement::Integer(_) = &v.elem {
+            integers.push(v.value_reference);
+        }
         let ScalarVariableElement::Real(real) = &v.elem else { continue };
         let variable = Real { name: v.name.clone(), vr: v.value_reference, start: real.start };
         match v.causality {
@@ -103,6 +108,7 @@ pub fn load(path: &std::path::Path) -> FmuUnderTest {
         outputs,
         parameters,
         tunable,
+        integers,
         _import: import,
     }
 }

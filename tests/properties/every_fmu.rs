@@ -28,6 +28,7 @@ enum AnyOp {
     Reset,
     SetReal { entries: Vec<(Pick, f64)> },
     GetReal { picks: Vec<Pick> },
+    SetInteger { entries: Vec<(Index, i32)> },
     DoStep { h: f64, off: f64 },
     SetInputDerivatives { picks: Vec<Pick>, order: i32, value: f64 },
     GetOutputDerivatives { picks: Vec<Pick>, order: i32 },
@@ -49,12 +50,22 @@ fn pick() -> BoxedStrategy<Pick> {
     prop_oneof![9 => any::<Index>().prop_map(Pick::Variable), 1 => any::<u32>().prop_map(Pick::Unknown)].boxed()
 }
 
-/// What a master passes: moderate values mostly, non-finite ones sometimes.
-fn value() -> BoxedStrategy<f64> {
-    prop_oneof![8 => moderate(), 1 => non_finite()].boxed()
+/// What a master passes: moderate values mostly, non-finite ones sometimes; with `Range::Full`
+/// also huge and tiny ones (subnormals included).
+fn value(range: Range) -> BoxedStrategy<f64> {
+    match range {
+        Range::Moderate => prop_oneof![8 => moderate(), 1 => non_finite()].boxed(),
+        Range::Full => real(),
+    }
 }
 
-fn any_op() -> BoxedStrategy<AnyOp> {
+/// An Integer: the small codes FMUs take (selections, classes, seeds), and the extremes.
+fn integer() -> BoxedStrategy<i32> {
+    prop_oneof![8 => -2..12i32, 1 => any::<i32>()].boxed()
+}
+
+fn any_op(range: Range) -> BoxedStrategy<AnyOp> {
+    let value = move || value(range);
     let picks = || prop::collection::vec(pick(), 0..4);
     prop_oneof![
         2 => (value(), prop::option::of(value())).prop_map(|(start, stop)| AnyOp::SetupExperiment { start, stop }),
@@ -64,6 +75,7 @@ fn any_op() -> BoxedStrategy<AnyOp> {
         1 => Just(AnyOp::Reset),
         6 => prop::collection::vec((pick(), value()), 0..4).prop_map(|entries| AnyOp::SetReal { entries }),
         3 => picks().prop_map(|picks| AnyOp::GetReal { picks }),
+        2 => prop::collection::vec((any::<Index>(), integer()), 0..3).prop_map(|entries| AnyOp::SetInteger { entries }),
         8 => (prop_oneof![4 => 1e-4..0.1f64, 1 => value()], prop_oneof![8 => Just(0.0), 1 => value()])
             .prop_map(|(h, off)| AnyOp::DoStep { h, off }),
         2 => (picks(), order(), value()).prop_map(|(picks, order, value)| AnyOp::SetInputDerivatives { picks, order, value }),
@@ -150,6 +162,16 @@ impl<'a> AnyRun<'a> {
                     let vrs: Vec<u32> = entries.iter().map(|&(p, _)| self.vr(p)).collect();
                     let values: Vec<f64> = entries.iter().map(|&(_, v)| v).collect();
                     (Function::SetReal, lib.fmi2SetReal(c, vrs.as_ptr(), vrs.len(), values.as_ptr()))
+                }
+                AnyOp::SetInteger { entries } => {
+                    let integers = &self.under.integers;
+                    let entries: Vec<(u32, i32)> = if integers.is_empty() {
+                        vec![]
+                    } else {
+                        entries.iter().map(|(i, v)| (integers[i.index(integers.len())], *v)).collect()
+                    };
+                    let (vrs, values): (Vec<u32>, Vec<i32>) = entries.into_iter().unzip();
+                    (Function::SetInteger, lib.fmi2SetInteger(c, vrs.as_ptr(), vrs.len(), values.as_ptr()))
                 }
                 AnyOp::GetReal { picks } => {
                     let vrs = self.vrs(picks);
@@ -297,6 +319,33 @@ impl<'a> AnyRun<'a> {
         Ok(())
     }
 
+    /// Sets each value on its own before initialisation (one the FMU refuses is dropped: a reset,
+    /// then the accepted ones again), then initialises: the run goes on from values the FMU took.
+    fn start(&mut self, integers: Vec<(Index, i32)>, reals: Vec<(Pick, f64)>) -> Result<(), TestCaseError> {
+        let singles = integers
+            .into_iter()
+            .map(|entry| AnyOp::SetInteger { entries: vec![entry] })
+            .chain(reals.into_iter().map(|entry| AnyOp::SetReal { entries: vec![entry] }));
+        let mut accepted: Vec<AnyOp> = Vec::new();
+        for op in singles {
+            self.apply(&op)?;
+            if self.state == State::Error {
+                self.apply(&AnyOp::Reset)?;
+                for earlier in &accepted {
+                    self.apply(earlier)?;
+                }
+            } else {
+                accepted.push(op);
+            }
+        }
+        let initialise = [
+            AnyOp::SetupExperiment { start: 0.0, stop: None },
+            AnyOp::EnterInitializationMode,
+            AnyOp::ExitInitializationMode,
+        ];
+        initialise.iter().try_for_each(|op| self.apply(op))
+    }
+
     /// Frees what is left; fmi2FreeInstance frees the FMU states too.
     fn finish(self) {
         unsafe { self.under.library.fmi2FreeInstance(self.c) };
@@ -313,6 +362,7 @@ fn op_function(op: &AnyOp) -> Function {
         AnyOp::Reset => Function::Reset,
         AnyOp::SetReal { .. } => Function::SetReal,
         AnyOp::GetReal { .. } => Function::GetReal,
+        AnyOp::SetInteger { .. } => Function::SetInteger,
         AnyOp::DoStep { .. } => Function::DoStep,
         AnyOp::SetInputDerivatives { .. } => Function::SetRealInputDerivatives,
         AnyOp::GetOutputDerivatives { .. } => Function::GetRealOutputDerivatives,
@@ -322,20 +372,44 @@ fn op_function(op: &AnyOp) -> Function {
     }
 }
 
-#[test]
-fn random_call_sequences_on_every_fmu_follow_the_standard_and_explain_every_refusal() {
-    let test = "random_call_sequences_on_every_fmu_follow_the_standard_and_explain_every_refusal";
-    let _watchdog = watchdog(test, LIMIT);
+/// `cases` random sequences of values of `range` on each packaged FMU. Each starts as a master
+/// does, with values set before initialisation (any parameters and inputs, Integers included),
+/// then initialises, so that what the FMU accepted is then computed with; then any calls.
+fn on_every_fmu(cases: u32, range: Range) {
     for under in every_fmu::every_fmu() {
-        let mut runner = TestRunner::new(config(128));
-        let sequences = prop::collection::vec(any_op(), 1..40);
+        let mut runner = TestRunner::new(config(cases));
+        let prologue = (
+            prop::collection::vec((any::<Index>(), integer()), 0..3),
+            prop::collection::vec((pick(), value(range)), 0..8),
+        );
+        let sequences = (prologue, prop::collection::vec(any_op(range), 1..40));
         runner
-            .run(&sequences, |ops| {
+            .run(&sequences, |((integers, reals), ops)| {
                 let mut run = AnyRun::new(&under);
-                let result = ops.iter().try_for_each(|op| run.apply(op));
+                let result = run.start(integers, reals).and_then(|()| ops.iter().try_for_each(|op| run.apply(op)));
                 run.finish();
                 result
             })
             .unwrap_or_else(|e| panic!("{}: {e}", under.model_identifier));
     }
+}
+
+#[test]
+fn random_call_sequences_on_every_fmu_follow_the_standard_and_explain_every_refusal() {
+    let _watchdog = watchdog("random_call_sequences_on_every_fmu_follow_the_standard_and_explain_every_refusal", LIMIT);
+    on_every_fmu(128, Range::Moderate);
+}
+
+/// The same with values of every magnitude, 1e-320 (subnormals) to 1e308: each FMU refuses what it
+/// cannot compute with, and hands back nothing that is not finite. In a child process, so that a
+/// call that never returns fails this test rather than the suite.
+#[test]
+fn any_values_on_every_fmu_are_refused_or_give_finite_results() {
+    in_child_process("every_fmu::child_any_values_on_every_fmu", CHILD_LIMIT);
+}
+
+#[test]
+#[ignore = "run in a child process by any_values_on_every_fmu_are_refused_or_give_finite_results"]
+fn child_any_values_on_every_fmu() {
+    on_every_fmu(256, Range::Full);
 }

@@ -12,9 +12,16 @@ use crate::serialized_states::*;
 use crate::*;
 
 /// The random sequences again, now also demanding that every value returned with fmi2OK is finite
-/// and that every state the FMU serialized deserializes, after any value it accepted.
+/// and that every state the FMU serialized deserializes, after any value it accepted. In a child
+/// process (as every test with values of every magnitude), so that a hang fails this test only.
 #[test]
 fn random_call_sequences_never_report_non_finite_values_as_ok() {
+    in_child_process("extreme_values::child_random_call_sequences_never_report_non_finite_values_as_ok", CHILD_LIMIT);
+}
+
+#[test]
+#[ignore = "run in a child process by random_call_sequences_never_report_non_finite_values_as_ok"]
+fn child_random_call_sequences_never_report_non_finite_values_as_ok() {
     sequence_property("random_call_sequences_never_report_non_finite_values_as_ok", Range::Full, true);
 }
 
@@ -22,6 +29,12 @@ fn random_call_sequences_never_report_non_finite_values_as_ok() {
 /// stepping from them included.
 #[test]
 fn damaged_states_with_any_values_are_refused_or_work() {
+    in_child_process("extreme_values::child_damaged_states_with_any_values_are_refused_or_work", CHILD_LIMIT);
+}
+
+#[test]
+#[ignore = "run in a child process by damaged_states_with_any_values_are_refused_or_work"]
+fn child_damaged_states_with_any_values_are_refused_or_work() {
     let (_watchdog, mut runner) = watched_runner("damaged_states_with_any_values_are_refused_or_work");
     let damage = prop::collection::vec(mutation(Range::Full), 1..5);
     runner

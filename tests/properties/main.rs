@@ -22,6 +22,7 @@ mod call_sequences;
 mod every_fmu;
 mod extreme_values;
 mod oracle;
+mod robustness;
 mod serialized_states;
 mod strategies;
 mod variables;
@@ -91,4 +92,45 @@ pub fn watched_runner(test: &'static str) -> (Watchdog, TestRunner) {
 pub fn sequence_property(test: &'static str, range: Range, strict: bool) {
     let (_watchdog, mut runner) = watched_runner(test);
     runner.run(&sequences(range), |ops| run_sequence(&ops, strict)).unwrap();
+}
+
+/// How long a property test in a child process may take before it counts as hung.
+pub const CHILD_LIMIT: std::time::Duration = std::time::Duration::from_secs(300);
+
+/// Runs the ignored test `child` (its path in this binary, `module::name`) in a child process, given
+/// `limit`: a crash, or a
+/// call that never returns, fails the test that asked (the child is killed) instead of the whole
+/// suite. The child's output goes to files, so a full pipe cannot stall it.
+pub fn in_child_process(child: &str, limit: std::time::Duration) {
+    let folder = std::env::temp_dir().join(format!("hvr-properties-{}-{child}", std::process::id()));
+    std::fs::create_dir_all(&folder).unwrap();
+    let (out_path, err_path) = (folder.join("stdout"), folder.join("stderr"));
+    let mut process = std::process::Command::new(std::env::current_exe().unwrap())
+        .args(["--ignored", "--exact", child, "--test-threads=1", "--nocapture"])
+        .stdout(std::fs::File::create(&out_path).unwrap())
+        .stderr(std::fs::File::create(&err_path).unwrap())
+        .spawn()
+        .unwrap();
+    let started = std::time::Instant::now();
+    let status = loop {
+        if let Some(status) = process.try_wait().unwrap() {
+            break Some(status);
+        }
+        if started.elapsed() > limit {
+            let _ = process.kill();
+            let _ = process.wait();
+            break None;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    };
+    let (stdout, stderr) = (
+        std::fs::read_to_string(&out_path).unwrap_or_default(),
+        std::fs::read_to_string(&err_path).unwrap_or_default(),
+    );
+    let _ = std::fs::remove_dir_all(&folder);
+    let report = format!("--- stdout\n{stdout}\n--- stderr\n{stderr}");
+    let status = status
+        .unwrap_or_else(|| panic!("{child}: still running after {limit:?}: an FMU call does not return\n{report}"));
+    assert!(status.success(), "{child} failed ({status}):\n{report}");
+    assert!(stdout.contains("1 passed"), "{child} ran no test:\n{report}");
 }

@@ -16,16 +16,19 @@ pub fn valid_state_bytes(parameters: &[(usize, f64)], inputs: &[f64; 6], steps: 
     let run = Run::new("source", false);
     let c = run.c;
     unsafe {
-        // Moderate values only: the strict tests at the end take the extreme ones.
-        let valid: Vec<(u32, f64)> = parameters
-            .iter()
-            .filter(|(i, v)| {
-                let mut p = Parameter::ALL.map(Parameter::start);
-                p[*i] = *v;
-                parameters_valid(&p) && !extreme_parameter(Parameter::ALL[*i], *v)
-            })
-            .map(|&(i, v)| (Parameter::ALL[i].value_reference(), v))
-            .collect();
+        // Moderate values only (the strict tests take the extreme ones), each kept if the set with
+        // it stays valid: a combination can be refused where each value alone is not.
+        let mut set = Parameter::ALL.map(Parameter::start);
+        let mut valid: Vec<(u32, f64)> = Vec::new();
+        for &(i, v) in parameters {
+            let mut with = set;
+            with[i] = v;
+            if parameters_valid(&with) && !extreme_parameter(Parameter::ALL[i], v) {
+                set = with;
+                valid.retain(|&(vr, _)| vr != Parameter::ALL[i].value_reference());
+                valid.push((Parameter::ALL[i].value_reference(), v));
+            }
+        }
         let (vrs, values): (Vec<u32>, Vec<f64>) = valid.into_iter().unzip();
         assert_eq!(fmi2SetReal(c, vrs.as_ptr(), vrs.len(), values.as_ptr()), OK);
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, 100.0), OK);

@@ -26,10 +26,23 @@ pub fn non_finite() -> BoxedStrategy<f64> {
 }
 
 pub fn huge_or_tiny() -> BoxedStrategy<f64> {
-    let edges = select(vec![f64::MAX, -f64::MAX, 1e300, -1e300, 1e100, f64::MIN_POSITIVE, 5e-324, -5e-324, 1e-300]);
-    // Every magnitude from 1e-300 to 1e300, either sign (log-uniform).
+    let edges = select(vec![
+        f64::MAX,
+        -f64::MAX,
+        1e308,
+        1e300,
+        -1e300,
+        1e100,
+        f64::MIN_POSITIVE,
+        1e-310,
+        1e-320,
+        5e-324,
+        -5e-324,
+        1e-300,
+    ]);
+    // Every magnitude from 1e-320 (subnormal) to 1e308, either sign (log-uniform).
     let magnitudes =
-        (-300.0..300.0f64, any::<bool>())
+        (-320.0..308.0f64, any::<bool>())
             .prop_map(|(e, negative)| if negative { -(10f64.powf(e)) } else { 10f64.powf(e) });
     prop_oneof![edges, magnitudes].boxed()
 }

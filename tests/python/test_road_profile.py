@@ -156,6 +156,13 @@ def test_output_derivatives_are_exact(make_road_slave):
         ({"road": 4, "iso_rho": 1.5}, ["1.5", "[0, 1]"]),
         ({"road": 2, "obstacle_L": -1.0}, ["L = -1"]),
         ({"iso_class": 0}, ["iso_class = 0", "[1, 8]"]),
+        # Beyond what can be computed (they once gave NaN or infinite outputs with fmi2OK): the
+        # bounds the README's table states.
+        ({"V": 1e300}, ["V = 1e300", "at most 1000 m/s"]),
+        ({"sinusoid_lambda": 1e-300}, ["lambda = 1e-300", "0.001 m to 1e6 m"]),
+        ({"sinusoid_h": 1e308}, ["h = 1e308", "within ±10 m"]),
+        ({"road": 4, "iso_fade_in": 1e-320}, ["iso_fade_in = 1e-320", "0.001 m to 1e6 m"]),
+        ({"road": 3, "bumps_t1": 1e12}, ["t1 = 1e12", "0 to 1e9 s"]),
     ],
 )
 def test_bad_parameters_are_refused_with_a_reason(make_road_slave, start_values, words):

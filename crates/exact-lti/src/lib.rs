@@ -81,7 +81,7 @@ impl<const N: usize, const M: usize> Discretization<N, M> {
         m.fixed_view_mut::<M, M>(N, N + M).fill_diagonal(h);
         // The sum of |entries|, NaN included (a NaN entry makes it NaN, which fails the test).
         let norm = m.iter().map(|x| x.abs()).sum::<f64>();
-        if !(norm <= MAX_EXPONENT_NORM) {
+        if norm.is_nan() || norm > MAX_EXPONENT_NORM {
             return Err(ExactStepError::TooStiff { norm });
         }
         let e = m.exp();

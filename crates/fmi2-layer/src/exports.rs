@@ -109,11 +109,18 @@ unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> CallResult<&'a [T
     Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
 }
 
-/// The `n` writable elements at `ptr`.
+/// The numbers a master's output arrays hold, for which all-zero bytes are a valid value.
+pub trait Plain: Copy {}
+impl Plain for f64 {}
+impl Plain for i32 {}
+
+/// The `n` writable elements at `ptr`, which the master need not have initialised: they are
+/// zeroed through the raw pointer (a memset) before the slice is made, so the slice only ever
+/// covers initialised values.
 ///
 /// # Safety
 /// A non-null `ptr` points to `n` aligned elements, writable and unaliased for the call.
-unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> CallResult<&'a mut [T]> {
+unsafe fn slice_mut<'a, T: Plain>(ptr: *mut T, n: usize, what: &str) -> CallResult<&'a mut [T]> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -121,9 +128,21 @@ unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> CallResult<&'a 
         return Err(null_array(what, n));
     }
     check_count::<T>(n, what)?;
-    // SAFETY: non-null, a possible array length, and valid and exclusive for n elements per this
-    // function's contract.
+    // SAFETY: within the n writable elements of this function's contract; a write needs no
+    // initialised value behind it, and all-zero bytes are a value of a `Plain` type.
+    unsafe { ptr.write_bytes(0, n) };
+    // SAFETY: non-null, a possible array length, valid, exclusive and now initialised for n
+    // elements.
     Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
+}
+
+/// Checks an array the call does not read (the value array of a type the FMU has no variables
+/// of): NULL with elements announced, or an impossible count, is an error.
+fn check_array<T>(ptr: *const T, n: usize, what: &str) -> CallResult {
+    if n > 0 && ptr.is_null() {
+        return Err(null_array(what, n));
+    }
+    check_count::<T>(n, what)
 }
 
 /// The error of a count larger than any array: out of line, like [`null_array`].
@@ -310,7 +329,7 @@ pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
 /// # Safety
 /// The standard's contract: `vr` and `value` hold `nvr` elements each.
 #[inline]
-unsafe fn get_values<M: Model, T: std::fmt::Debug>(
+unsafe fn get_values<M: Model, T: std::fmt::Debug + Plain>(
     c: fmi2Component,
     call: Call,
     (vr, nvr, value): (*const fmi2ValueReference, usize, *mut T),
@@ -397,8 +416,7 @@ fn no_variables<M: Model, T>(
         // SAFETY: the standard's contract: vr and value hold nvr elements each.
         let references = unsafe { slice(vr, nvr, "vr[]")? };
         instance.trace(|| format!("{}(vr={references:?})", call.name()));
-        // SAFETY: as above; only checked for null, never read.
-        unsafe { slice(value, nvr, "value[]")? };
+        check_array(value, nvr, "value[]")?;
         crate::model::no_variables_of_type(type_name, references)
     })
 }

@@ -114,7 +114,8 @@ fn check_times(phase: Phase, start: f64, stop: Option<f64>, time: f64, step_star
         }
     }
     let not_started = time == 0.0 && step_start == 0.0 && matches!(phase, Phase::Instantiated | Phase::Error);
-    if !not_started && !(start <= step_start && step_start <= time) {
+    let in_order = start <= step_start && step_start <= time;
+    if !(not_started || in_order) {
         return Err(format!(
             "the stored times are out of order: start {start}, last step from {step_start}, time {time}"
         ));

@@ -118,7 +118,7 @@ pub enum Spacing {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Iso8608Settings {
     pub class: RoadClass,
-    /// V, the vehicle's speed, m/s: finite and > 0.
+    /// V, the vehicle's speed, m/s: > 0 and at most [`crate::MAX_SPEED`].
     pub speed: f64,
     /// ρ in [0, 1], how much the right track follows the left.
     pub coherence: f64,
@@ -147,7 +147,7 @@ impl Iso8608Settings {
     }
 
     fn check(&self) -> Result<(), Iso8608Error> {
-        if !(self.speed.is_finite() && self.speed > 0.0) {
+        if !(self.speed > 0.0 && self.speed <= crate::MAX_SPEED) {
             return Err(Iso8608Error::Speed(self.speed));
         }
         if !(0.0..=1.0).contains(&self.coherence) {
@@ -180,7 +180,13 @@ impl fmt::Display for Iso8608Error {
             Self::UnknownClass(text) => {
                 write!(f, "\"{text}\" is not an ISO 8608 road class; the classes are A, B, C, D, E, F, G, H")
             }
-            Self::Speed(value) => write!(f, "V = {value} is refused: a speed must be a finite number > 0"),
+            Self::Speed(value) => {
+                write!(
+                    f,
+                    "V = {} is refused: a speed must be a finite number > 0 and at most 1000 m/s",
+                    crate::Number(*value)
+                )
+            }
             Self::Coherence(value) => write!(f, "rho = {value} is refused: a coherence must be a number in [0, 1]"),
             Self::Band { low, high } => write!(
                 f,

@@ -280,11 +280,15 @@ fn bad_settings_are_refused_with_a_clear_message() {
     assert!(RoadClass::parse("AB").is_err() && RoadClass::parse("").is_err());
     let band = "it must be finite with 0 < lowest < highest frequency";
     type Change = fn(&mut Iso8608Settings);
-    let cases: [(Change, String); 10] = [
-        (|s| s.speed = 0.0, "V = 0 is refused: a speed must be a finite number > 0".into()),
-        (|s| s.speed = -8.0, "V = -8 is refused: a speed must be a finite number > 0".into()),
-        (|s| s.speed = f64::NAN, "V = NaN is refused: a speed must be a finite number > 0".into()),
-        (|s| s.speed = f64::INFINITY, "V = inf is refused: a speed must be a finite number > 0".into()),
+    let cases: [(Change, String); 11] = [
+        (|s| s.speed = 0.0, "V = 0 is refused: a speed must be a finite number > 0 and at most 1000 m/s".into()),
+        (|s| s.speed = -8.0, "V = -8 is refused: a speed must be a finite number > 0 and at most 1000 m/s".into()),
+        (|s| s.speed = f64::NAN, "V = NaN is refused: a speed must be a finite number > 0 and at most 1000 m/s".into()),
+        (
+            |s| s.speed = f64::INFINITY,
+            "V = inf is refused: a speed must be a finite number > 0 and at most 1000 m/s".into(),
+        ),
+        (|s| s.speed = 1e300, "V = 1e300 is refused: a speed must be a finite number > 0 and at most 1000 m/s".into()),
         (|s| s.coherence = 1.5, "rho = 1.5 is refused: a coherence must be a number in [0, 1]".into()),
         (|s| s.coherence = -0.1, "rho = -0.1 is refused: a coherence must be a number in [0, 1]".into()),
         (|s| s.band = (0.0, 2.83), format!("the band [0, 2.83] cycles/m is refused: {band}")),

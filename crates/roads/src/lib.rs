@@ -123,25 +123,52 @@ impl Dimension {
 
     /// The values that make a road: a speed or length of zero would make a bump last forever or
     /// not at all, a negative start would cut a bump at t = 0 and start the run off equilibrium.
+    /// Each is also bounded to what can be computed with room to spare: the road's curvature
+    /// h·(2πV/L)² stays below 1e15 m/s² and every time far inside f64's range, so no output or
+    /// derivative can overflow (10 m, 1 km/s, 1 mm to 1000 km, a billion seconds).
     fn check(self, value: f64) -> Result<(), &'static str> {
         let allowed = match self {
-            Self::Height => value.is_finite(),
-            Self::Speed | Self::Length | Self::Duration => value.is_finite() && value > 0.0,
-            Self::Start => value.is_finite() && value >= 0.0,
+            Self::Height => value.abs() <= MAX_HEIGHT,
+            Self::Speed => value > 0.0 && value <= MAX_SPEED,
+            Self::Length => (MIN_LENGTH..=MAX_LENGTH).contains(&value),
+            Self::Start => (0.0..=MAX_TIME).contains(&value),
+            Self::Duration => value > 0.0 && value <= MAX_TIME,
         };
         if allowed {
             Ok(())
         } else {
             Err(match self {
-                Self::Height => "a height must be a finite number",
-                Self::Speed => "a speed must be a finite number > 0",
-                Self::Length => "a length must be a finite number > 0",
-                Self::Start => "a start time must be a finite number >= 0",
-                Self::Duration => "a run length must be a finite number > 0",
+                Self::Height => "a height must be a finite number within ±10 m",
+                Self::Speed => "a speed must be a finite number > 0 and at most 1000 m/s",
+                Self::Length => "a length must be a finite number from 0.001 m to 1e6 m",
+                Self::Start => "a start time must be a finite number from 0 to 1e9 s",
+                Self::Duration => "a run length must be a finite number > 0 and at most 1e9 s",
             })
         }
     }
 }
+
+/// A value as a message shows it: as written for everyday magnitudes, in e-notation for huge and
+/// tiny ones (`1e300`, not three hundred digits).
+pub struct Number(pub f64);
+
+impl fmt::Display for Number {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let magnitude = self.0.abs();
+        if magnitude.is_finite() && magnitude != 0.0 && !(1e-4..1e6).contains(&magnitude) {
+            write!(f, "{:e}", self.0)
+        } else {
+            write!(f, "{}", self.0)
+        }
+    }
+}
+
+/// The bounds of [`Dimension::check`] (NaN fails every comparison, so it is refused too).
+pub const MAX_HEIGHT: f64 = 10.0;
+pub const MAX_SPEED: f64 = 1000.0;
+pub const MIN_LENGTH: f64 = 1e-3;
+pub const MAX_LENGTH: f64 = 1e6;
+pub const MAX_TIME: f64 = 1e9;
 
 /// A setting's name, what it sets, and how it is explained.
 struct Spec {
@@ -186,7 +213,7 @@ impl fmt::Display for SettingError {
             }
             Self::NotANumber { road, name, text } => write!(f, "{road}.{name} = \"{text}\" is not a number"),
             Self::OutOfRange { road, name, value, requirement } => {
-                write!(f, "{road}.{name} = {value} is refused: {requirement}")
+                write!(f, "{road}.{name} = {} is refused: {requirement}", Number(*value))
             }
         }
     }

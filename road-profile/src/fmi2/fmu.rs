@@ -17,6 +17,14 @@ pub struct RoadProfileFmu {
     road: SelectedRoad,
 }
 
+/// A value the road cannot hand out: the settings' bounds keep every output finite, so this guards
+/// against a road at a time far beyond them.
+#[cold]
+fn not_finite(vr: u32, value: f64) -> CallError {
+    let name = Variable::from_value_reference(vr).map_or("?", Variable::name);
+    CallError(format!("{name} = {value}: the road at this time is too large to compute with"))
+}
+
 fn resolve(vr: u32) -> CallResult<Variable> {
     fmi2_layer::resolve(vr, Variable::from_value_reference)
 }
@@ -89,6 +97,9 @@ impl Model for RoadProfileFmu {
                 }
                 Variable::Input(input) => match input {},
             };
+            if !value.is_finite() {
+                return Err(not_finite(vr, *value));
+            }
         }
         Ok(())
     }
@@ -141,6 +152,9 @@ impl Model for RoadProfileFmu {
             };
             fmi2_layer::first_output_derivative(order, output.name())?;
             *value = output_value(output, &output_profile(output, &sample)).1;
+            if !value.is_finite() {
+                return Err(not_finite(vr, *value));
+            }
         }
         Ok(())
     }

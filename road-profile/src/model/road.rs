@@ -87,8 +87,12 @@ pub struct FadeIn {
 
 impl FadeIn {
     pub fn new(length: f64, speed: f64) -> Result<Self, String> {
-        if !(length.is_finite() && length >= 0.0) {
-            return Err(format!("iso_fade_in = {length} is refused: a length must be a finite number >= 0"));
+        // Zero for none; else a length the taper's curvature (π V / length)² stays computable for.
+        if !(length == 0.0 || (roads::MIN_LENGTH..=roads::MAX_LENGTH).contains(&length)) {
+            return Err(format!(
+                "iso_fade_in = {} is refused: a length must be 0 (no taper) or from 0.001 m to 1e6 m",
+                roads::Number(length)
+            ));
         }
         Ok(Self { duration: length / speed })
     }

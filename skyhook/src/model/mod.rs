@@ -72,7 +72,12 @@ impl Skyhook {
     /// The actuator forces for the body's rates. A product too large for f64 saturates like any
     /// other force beyond F_max.
     pub fn forces(&self, body: BodyRates) -> Forces {
-        let [left, right] = self.velocities(body).map(|v| (-self.c_sky * v).clamp(-self.f_max, self.f_max));
+        let [left, right] = self.velocities(body).map(|v| {
+            // With c_sky = 0 and a velocity beyond f64 at a spring (huge rates times d), -c_sky·v
+            // is 0·∞ = NaN: no damping gives no force.
+            let raw = if self.c_sky == 0.0 { 0.0 } else { -self.c_sky * v };
+            raw.clamp(-self.f_max, self.f_max)
+        });
         Forces { left, right }
     }
 
@@ -115,6 +120,9 @@ mod tests {
         assert_eq!(LAW.force_variation(body, delta), Forces { left: 0.0, right: 0.0 });
         let huge = Skyhook { c_sky: 1e308, ..LAW }.forces(BodyRates { zv_dot: 1e10, theta_v_dot: 0.0 });
         assert_eq!(huge, Forces { left: -5000.0, right: -5000.0 });
+        // Rates beyond f64 at the springs without damping: no force, not NaN.
+        let undamped = Skyhook { c_sky: 0.0, d: 1e308, ..LAW }.forces(BodyRates { zv_dot: 0.0, theta_v_dot: 1e308 });
+        assert_eq!(undamped, Forces { left: 0.0, right: 0.0 });
     }
 
     #[test]

@@ -128,8 +128,11 @@ fn bad_settings_fail_with_a_message_and_write_nothing() {
     let cases: [(&[&str], &str); 14] = [
         (&["gravel"], "unknown road \"gravel\"; the roads are sinusoidal, obstacle, double_bump"),
         (&["--set", "foo=1"], "--set foo: unknown name. FMU parameters: m_v, I_vx"),
-        (&["--set", "V=-1"], "sinusoidal.V = -1 is refused: a speed must be a finite number > 0"),
-        (&["obstacle", "--set", "L=0"], "obstacle.L = 0 is refused: a length must be a finite number > 0"),
+        (&["--set", "V=-1"], "sinusoidal.V = -1 is refused: a speed must be a finite number > 0 and at most 1000 m/s"),
+        (
+            &["obstacle", "--set", "L=0"],
+            "obstacle.L = 0 is refused: a length must be a finite number from 0.001 m to 1e6 m",
+        ),
         (&["--set", "V=fast"], "sinusoidal.V = \"fast\" is not a number"),
         (&["--set", "c=abc"], "--set c=abc: \"abc\" is not a number"),
         (&["--set", "c=inf"], "--set c=inf: not a finite number"),
