@@ -96,11 +96,13 @@ impl<const N: usize, const M: usize> Discretization<N, M> {
     }
 
     /// The state after one step from `x` with inputs `u` held over the step: x ← Φx + Γ₀u.
+    #[inline]
     pub fn step_held(&self, x: &SVector<f64, N>, u: &SVector<f64, M>) -> SVector<f64, N> {
         self.phi * x + self.gamma_hold * u
     }
 
     /// The state after one step from `x` with inputs `u + u_slope·t` over the step.
+    #[inline]
     pub fn step(&self, x: &SVector<f64, N>, u: &SVector<f64, M>, u_slope: &SVector<f64, M>) -> SVector<f64, N> {
         self.phi * x + self.gamma_hold * u + self.gamma_ramp * u_slope
     }

@@ -41,6 +41,22 @@ pub struct Simulation<M> {
     pub model: M,
 }
 
+impl<M> Simulation<M> {
+    /// Whether a step from `t` (not the FMU's time) continues it within a master's rounding: 16
+    /// ulps or 1e-9 of the step, whichever is larger, but less than half of the last step, so a
+    /// step never starts where the last one started. Out of line: the usual step starts exactly.
+    #[cold]
+    #[inline(never)]
+    fn continues_within_rounding(&self, t: f64, step_size: f64) -> bool {
+        let since_last_step = self.time - self.step_start;
+        let mut tolerance = rounding(t, self.time).max(ROUNDING_OF_STEP * step_size);
+        if since_last_step > 0.0 {
+            tolerance = tolerance.min(0.5 * since_last_step);
+        }
+        t.is_finite() && (t - self.time).abs() <= tolerance
+    }
+}
+
 impl<M: Model> Simulation<M> {
     /// Just instantiated, with the start values of modelDescription.xml.
     pub fn new() -> CallResult<Self> {
@@ -250,12 +266,8 @@ impl<M: Model> Instance<M> {
         if !(step_size.is_finite() && step_size > 0.0) {
             fail!("communicationStepSize = {step_size} must be finite and > 0");
         }
-        let since_last_step = sim.time - sim.step_start;
-        let mut tolerance = rounding(t, sim.time).max(ROUNDING_OF_STEP * step_size);
-        if since_last_step > 0.0 {
-            tolerance = tolerance.min(0.5 * since_last_step);
-        }
-        if !t.is_finite() || (t - sim.time).abs() > tolerance {
+        // A master that passes the FMU's own time needs no tolerance worked out.
+        if t != sim.time && !sim.continues_within_rounding(t, step_size) {
             fail!("currentCommunicationPoint = {t} but the FMU is at time {}: steps must follow each other", sim.time);
         }
         let end = t + step_size;

@@ -15,6 +15,7 @@ pub enum Phase {
 }
 
 impl Phase {
+    #[inline]
     const fn bit(self) -> u8 {
         1 << self as u8
     }
@@ -101,6 +102,7 @@ macro_rules! call_table {
 
         impl Call {
             /// The phases in which the standard allows the call, one bit per [`Phase`].
+            #[inline]
             const fn allowed(self) -> u8 {
                 match self {
                     $(Call::$call => $allowed),*
@@ -120,6 +122,7 @@ macro_rules! call_table {
 crate::fmi2_instance_calls!(call_table);
 
 impl Call {
+    #[inline]
     pub fn is_allowed_in(self, phase: Phase) -> bool {
         self.allowed() & phase.bit() != 0
     }
