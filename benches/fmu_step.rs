@@ -16,7 +16,7 @@ use std::ptr::null;
 use criterion::{criterion_group, BenchmarkId, Criterion};
 use fmi_sys::fmi2::*;
 use halfvehicleroll::fmi2::Instance;
-use halfvehicleroll::model::{InputVector, Parameters, StateSpace, StateVector};
+use halfvehicleroll::model::{Discretization, InputVector, Parameters, StateSpace, StateVector};
 use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
 
 /// The communication steps of the report.
@@ -141,6 +141,15 @@ fn communication_steps(c: &mut Criterion) {
     group.finish();
 }
 
+/// The bare update as one call, the way it was timed before the step matrices moved to
+/// `crates/exact-lti`: from another crate it was a call then, and its `#[inline]` version would
+/// now vanish into the loop (21 ns against 29), which would change the baseline of the ratio
+/// target, not the FMU.
+#[inline(never)]
+fn update(exact: &Discretization, x: &StateVector, u: &InputVector) -> StateVector {
+    exact.step_held(x, u)
+}
+
 fn bare_update(c: &mut Criterion) {
     let exact = StateSpace::new(&Parameters::default()).discretize(1e-3).unwrap();
     let inputs: Vec<InputVector> = (0..1000).map(|i| road_inputs(i as f64 * 1e-3)).collect();
@@ -148,7 +157,7 @@ fn bare_update(c: &mut Criterion) {
     c.bench_function("bare_update", |b| {
         b.iter(|| {
             i = next_index(i, inputs.len());
-            x = exact.step_held(&x, black_box(&inputs[i]));
+            x = update(&exact, &x, black_box(&inputs[i]));
             black_box(&x);
         })
     });
