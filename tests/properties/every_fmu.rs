@@ -100,6 +100,8 @@ struct AnyRun<'a> {
     time: f64,
     /// The FMU states handed out, with the state-machine state each holds.
     saved: Vec<(fmi2FMUstate, State, f64)>,
+    /// The last round trip serialized a state of this instance and could not deserialize it.
+    own_state_refused: bool,
     log: Vec<String>,
 }
 
@@ -117,6 +119,7 @@ impl<'a> AnyRun<'a> {
             state: State::Instantiated,
             time: 0.0,
             saved: vec![],
+            own_state_refused: false,
             log: vec![],
         }
     }
@@ -255,6 +258,8 @@ impl<'a> AnyRun<'a> {
                     if serialized && status == fmi2Status_fmi2OK {
                         self.saved.push((back, phase, time));
                     }
+                    // The FMU's own bytes of a state it reached must come back.
+                    self.own_state_refused = serialized && status != fmi2Status_fmi2OK;
                     (Function::DeSerializeFMUstate, status)
                 }
                 AnyOp::SetState(_) | AnyOp::RoundTrip(_) => (Function::GetFMUstate, {
@@ -284,6 +289,11 @@ impl<'a> AnyRun<'a> {
             || format!("{}, after\n  {}\nlog: {messages:?}", self.under.model_identifier, self.log.join("\n  "));
         prop_assert!((fmi2Status_fmi2OK..=fmi2Status_fmi2Error).contains(&status), "status {status}; {}", context());
         prop_assert!(!messages.iter().any(|(_, m)| m.contains("panic")), "a panic was caught; {}", context());
+        prop_assert!(
+            !std::mem::take(&mut self.own_state_refused),
+            "its own serialized state was refused; {}",
+            context()
+        );
         if !legal {
             prop_assert_eq!(
                 status,
@@ -412,4 +422,34 @@ fn any_values_on_every_fmu_are_refused_or_give_finite_results() {
 #[ignore = "run in a child process by any_values_on_every_fmu_are_refused_or_give_finite_results"]
 fn child_any_values_on_every_fmu() {
     on_every_fmu(256, Range::Full);
+}
+
+/// Times at the edges, on every FMU: a step whose end leaves f64 is refused (an FMU that takes any
+/// step would otherwise reach an infinite time), and a state captured before initialisation after
+/// an experiment below t = 0 (start −10, stop −5, the time still 0) deserializes.
+#[test]
+fn steps_to_infinity_are_refused_and_early_states_deserialize() {
+    for under in every_fmu::every_fmu() {
+        let lib = &under.library;
+        let run = AnyRun::new(&under);
+        let (c, who) = (run.c, under.model_identifier.clone());
+        unsafe {
+            assert_eq!(lib.fmi2SetupExperiment(c, 0, 0.0, -10.0, 1, -5.0), fmi2Status_fmi2OK, "{who}");
+            let mut state = null_mut();
+            assert_eq!(lib.fmi2GetFMUstate(c, &mut state), fmi2Status_fmi2OK, "{who}");
+            let mut size = 0;
+            assert_eq!(lib.fmi2SerializedFMUstateSize(c, state, &mut size), fmi2Status_fmi2OK, "{who}");
+            let mut bytes = vec![0u8; size];
+            assert_eq!(lib.fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr().cast(), size), fmi2Status_fmi2OK);
+            let mut back = null_mut();
+            let status = lib.fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), size, &mut back);
+            assert_eq!(status, fmi2Status_fmi2OK, "{who}: a state before initialisation, start -10, stop -5");
+            assert_eq!(lib.fmi2Reset(c), fmi2Status_fmi2OK);
+            assert_eq!(lib.fmi2SetupExperiment(c, 0, 0.0, 1e308, 0, 0.0), fmi2Status_fmi2OK);
+            assert_eq!(lib.fmi2EnterInitializationMode(c), fmi2Status_fmi2OK);
+            assert_eq!(lib.fmi2ExitInitializationMode(c), fmi2Status_fmi2OK);
+            assert_eq!(lib.fmi2DoStep(c, 1e308, 1e308, 1), fmi2Status_fmi2Error, "{who}: a step to beyond f64");
+        }
+        run.finish();
+    }
 }

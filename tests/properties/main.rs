@@ -102,7 +102,8 @@ pub const CHILD_LIMIT: std::time::Duration = std::time::Duration::from_secs(300)
 /// call that never returns, fails the test that asked (the child is killed) instead of the whole
 /// suite. The child's output goes to files, so a full pipe cannot stall it.
 pub fn in_child_process(child: &str, limit: std::time::Duration) {
-    let folder = std::env::temp_dir().join(format!("hvr-properties-{}-{child}", std::process::id()));
+    let folder =
+        std::env::temp_dir().join(format!("hvr-properties-{}-{}", std::process::id(), child.replace(':', "-")));
     std::fs::create_dir_all(&folder).unwrap();
     let (out_path, err_path) = (folder.join("stdout"), folder.join("stderr"));
     let mut process = std::process::Command::new(std::env::current_exe().unwrap())

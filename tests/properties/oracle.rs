@@ -29,6 +29,8 @@ pub struct Model {
     /// The time the last step started from, since initialisation (README: a step may not start
     /// as far back as that).
     pub step_start: Option<f64>,
+    /// The experiment's start time (a master's rounding scales with it too).
+    pub start: f64,
 }
 
 impl Model {
@@ -40,6 +42,7 @@ impl Model {
             stop: None,
             extreme: false,
             step_start: None,
+            start: 0.0,
         }
     }
 }
@@ -252,10 +255,11 @@ impl Run {
                     // The standard says nothing of a meaningless tolerance; it is only a hint.
                     expect = Expect::OkOrError;
                 }
-                let stop = *stop;
+                let (start, stop) = (*start, *stop);
                 let effect: Box<dyn FnOnce(&mut Run)> = Box::new(move |run| {
                     if let Some(m) = &mut run.model {
                         m.stop = stop;
+                        m.start = start;
                     }
                 });
                 (Function::SetupExperiment, status, expect, effect)
@@ -429,7 +433,7 @@ impl Run {
                 let status = unsafe { fmi2DoStep(c, t, *h, fmi2Boolean::from(*no_set_prior)) };
                 let expect = match &model {
                     Some(m) if m.state == State::StepComplete => {
-                        step_expectation(time, m.step_start, t, *h, m.stop, longest_step(&m.parameters))
+                        step_expectation(time, m.start, m.step_start, t, *h, m.stop, longest_step(&m.parameters))
                     }
                     _ => Expect::Status(ERROR),
                 };
@@ -657,27 +661,35 @@ pub fn array_mut<X>(values: &mut [X], null: bool) -> *mut X {
 }
 
 /// fmi2DoStep in stepComplete: the step size must be finite and > 0, the communication point the
-/// FMU's time up to a master's rounding (README: 16 units in the last place or 1e-9 of the step,
-/// and less than half the last step), the step must advance the time and end by stopTime (up to
-/// 16 units in the last place).
+/// FMU's time up to a master's rounding (README: 16 units in the last place of the times involved,
+/// the start's included, or 1e-9 of the step, and less than half the last step), the step must
+/// advance the time to a finite end, by stopTime (up to the larger of the same ulps and 1e-9 of it).
 /// Within a factor of two of those tolerances either answer is fine.
-pub fn step_expectation(time: f64, step_start: Option<f64>, t: f64, h: f64, stop: Option<f64>, longest: f64) -> Expect {
+pub fn step_expectation(
+    time: f64,
+    start: f64,
+    step_start: Option<f64>,
+    t: f64,
+    h: f64,
+    stop: Option<f64>,
+    longest: f64,
+) -> Expect {
     if !(h.is_finite() && h > 0.0 && t.is_finite()) || h > longest * (1.0 + 1e-12) {
         return Expect::Status(ERROR);
     }
-    let ulps = |a: f64, b: f64| 16.0 * f64::EPSILON * a.abs().max(b.abs());
-    let mut tolerance = ulps(t, time).max(1e-9 * h);
-    if let Some(start) = step_start.filter(|start| time > *start) {
-        tolerance = tolerance.min(0.5 * (time - start));
+    let ulps = |values: [f64; 3]| 16.0 * f64::EPSILON * values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let mut tolerance = ulps([t, time, start]).max(1e-9 * h);
+    if let Some(last) = step_start.filter(|last| time > *last) {
+        tolerance = tolerance.min(0.5 * (time - last));
     }
     let offset = (t - time).abs();
     let end = t + h;
-    if offset > tolerance * 2.0 || end <= time {
+    if offset > tolerance * 2.0 || end <= time || !end.is_finite() {
         return Expect::Status(ERROR);
     }
     let mut expect = if offset <= tolerance / 2.0 { Expect::Status(OK) } else { Expect::OkOrError };
     if let Some(stop) = stop {
-        let slack = ulps(end, stop);
+        let slack = ulps([end, stop, start]).max(1e-9 * stop.abs().max(1.0));
         if end > stop + slack * 2.0 {
             return Expect::Status(ERROR);
         } else if end > stop + slack / 2.0 {

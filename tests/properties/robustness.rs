@@ -13,7 +13,7 @@ use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 
-use crate::common::{self, errors_of};
+use crate::common::{self, errors_of, take_messages_of};
 use crate::serialized_states::valid_state_bytes;
 use crate::*;
 
@@ -52,7 +52,7 @@ fn finite_or_refused(
 /// Any parameter set (the ten model parameters at any magnitude), any step: every call is refused
 /// with a message or gives finite values, and each returns (classes 1 to 3: the exponential that
 /// would loop, the NaN from 0·∞ in the matrices, unchecked results).
-fn any_parameters_and_steps(parameters: [f64; 10], h: f64, seed: f64, slope: f64) -> Result<(), TestCaseError> {
+fn any_parameters_and_steps(parameters: [f64; 10], h: f64, seed: f64, slope: f64) -> Result<bool, TestCaseError> {
     let run = Run::new("any-parameters", false);
     let (c, name) = (run.c, run.name.clone());
     let vrs: Vec<u32> = Parameter::ALL[..10].iter().map(|p| p.value_reference()).collect();
@@ -62,7 +62,7 @@ fn any_parameters_and_steps(parameters: [f64; 10], h: f64, seed: f64, slope: f64
     unsafe {
         let set = fmi2SetReal(c, vrs.as_ptr(), vrs.len(), parameters.as_ptr());
         if !finite_or_refused(&name, "fmi2SetReal", set, &[])? {
-            return run.finish();
+            return run.finish().map(|()| false);
         }
         prop_assert_eq!(fmi2EnterInitializationMode(c), OK);
         prop_assert_eq!(fmi2ExitInitializationMode(c), OK);
@@ -106,7 +106,26 @@ fn any_parameters_and_steps(parameters: [f64; 10], h: f64, seed: f64, slope: f64
         // Whatever was accepted serializes into bytes that deserialize.
         prop_assert_eq!(run.round_trip()?, OK, "its own state deserializes");
     }
-    run.finish()
+    run.finish().map(|()| true)
+}
+
+/// Runs `cases` of the property, counting those whose parameters were accepted (and so went on
+/// to the step and the reads): at least `share` of them must be, or the property checked little.
+fn with_accepted_share(test: &'static str, share: f64, strategy: impl Strategy<Value = ([f64; 10], f64, f64, f64)>) {
+    let (_watchdog, mut runner) = watched_runner(test);
+    let accepted = std::cell::Cell::new(0usize);
+    let total = std::cell::Cell::new(0usize);
+    runner
+        .run(&strategy, |(parameters, h, seed, slope)| {
+            total.set(total.get() + 1);
+            let taken = any_parameters_and_steps(parameters, h, seed, slope)?;
+            accepted.set(accepted.get() + usize::from(taken));
+            Ok(())
+        })
+        .unwrap();
+    let (accepted, total) = (accepted.get(), total.get());
+    println!("{test}: {accepted} of {total} parameter sets accepted");
+    assert!(accepted as f64 >= share * total as f64, "{test}: only {accepted} of {total} parameter sets were accepted");
 }
 
 #[test]
@@ -127,19 +146,31 @@ fn seed() -> BoxedStrategy<f64> {
 #[test]
 #[ignore = "run in a child process by any_parameter_set_and_step_is_refused_or_gives_finite_results"]
 fn child_any_parameter_set_and_step() {
-    let (_watchdog, mut runner) = watched_runner("any_parameter_set_and_step");
-    // Each parameter at any magnitude on its own (k = 1e308 with d = 1e-160 once gave 0·∞ = NaN).
+    // Each parameter at any magnitude on its own (k = 1e308 with d = 1e-160 once gave 0·∞ = NaN):
+    // mostly refused, as such sets should be; a few go on to the step.
     let damping = prop_oneof![1 => Just(0.0), 3 => any_magnitude()];
     let parameters = (
         (any_magnitude(), any_magnitude(), any_magnitude(), any_magnitude(), any_magnitude()),
         (damping.clone(), any_magnitude(), damping, any_magnitude(), any_magnitude()),
     )
         .prop_map(|((m_v, i_vx, m_a, i_ax, k), (c, k_t, c_t, d, b))| [m_v, i_vx, m_a, i_ax, k, c, k_t, c_t, d, b]);
-    runner
-        .run(&(parameters, step(), seed(), any_magnitude()), |(parameters, h, seed, slope)| {
-            any_parameters_and_steps(parameters, h, seed, slope)
-        })
-        .unwrap();
+    with_accepted_share("any_parameter_set_and_step", 0.002, (parameters, step(), seed(), any_magnitude()));
+}
+
+/// The Defender's ten model parameters with masses, stiffnesses and dampings times `mass`, the
+/// lever arms times `arm` and the inertias times mass·arm²: the same rates (A), any B.
+fn scaled_defender(mass: f64, arm: f64) -> [f64; 10] {
+    let defender = Parameter::ALL.map(Parameter::start);
+    let mut p = [0.0; 10];
+    for (i, value) in p.iter_mut().enumerate() {
+        *value = defender[i]
+            * match i {
+                1 | 3 => mass * arm * arm,
+                8 | 9 => arm,
+                _ => mass,
+            };
+    }
+    p
 }
 
 #[test]
@@ -150,30 +181,27 @@ fn any_scale_of_the_vehicle_is_refused_or_gives_finite_results() {
 #[test]
 #[ignore = "run in a child process by any_scale_of_the_vehicle_is_refused_or_gives_finite_results"]
 fn child_any_scale_of_the_vehicle() {
-    let (_watchdog, mut runner) = watched_runner("any_scale_of_the_vehicle");
-    // The Defender's set with masses, stiffnesses and dampings scaled by one factor, inertias by
-    // another and the lever arms by a third: its rates (A) can stay the Defender's while
-    // B = 1/mass goes anywhere (m_v = 1e-280 with k = 1e-281 and a step of 1e6 s once made the
-    // exponential square without end).
-    let factor = || prop_oneof![any_magnitude(), (-320.0..0.0f64).prop_map(|e| 10f64.powf(e))];
-    let defender = Parameter::ALL.map(Parameter::start);
-    let scaled = (factor(), factor(), factor()).prop_map(move |(mass, inertia, arm)| {
-        let mut p = [0.0; 10];
-        p.copy_from_slice(&defender[..10]);
-        for (i, value) in p.iter_mut().enumerate() {
-            *value *= match i {
-                1 | 3 => inertia,
-                8 | 9 => arm,
-                _ => mass,
-            };
-        }
-        p
-    });
-    runner
-        .run(&(scaled, step(), seed(), any_magnitude()), |(parameters, h, seed, slope)| {
-            any_parameters_and_steps(parameters, h, seed, slope)
-        })
-        .unwrap();
+    // The Defender's set with masses, stiffnesses and dampings scaled by one factor, the lever arms
+    // by another and the inertias by mass·arm², so that its rates (A) stay the Defender's while B
+    // (1/mass, d/inertia) goes anywhere: m_v = 1e-280 with k = 1e-281 and a step of 1e6 s once
+    // made the exponential square without end.
+    // Factors of any magnitude, tiny ones (where B explodes), and moderate ones (mostly accepted,
+    // so that the property reaches the step and the reads).
+    let factor = || {
+        prop_oneof![
+            any_magnitude(),
+            (-320.0..0.0f64).prop_map(|e| 10f64.powf(e)),
+            (-12.0..12.0f64).prop_map(|e| 10f64.powf(e))
+        ]
+    };
+    let scaled = (factor(), factor()).prop_map(|(mass, arm)| scaled_defender(mass, arm));
+    with_accepted_share("any_scale_of_the_vehicle", 0.1, (scaled, step(), seed(), any_magnitude()));
+    // The region of that hang itself: tiny masses (B = 1/mass beyond 1e200) and long steps, where
+    // B·h overflowed the exponential's norm estimates. Refused (B's rate bound), never a hang.
+    let tiny = (-320.0..-200.0f64).prop_map(|e| 10f64.powf(e));
+    let long = (3.0..9.0f64).prop_map(|e| 10f64.powf(e));
+    let tiny_masses = (tiny, 1e-2..1e2f64).prop_map(|(mass, arm)| scaled_defender(mass, arm));
+    with_accepted_share("tiny_masses_and_long_steps", 0.0, (tiny_masses, long, seed(), any_magnitude()));
 }
 
 /// Class 4: a step never starts where the last one started, and a step must advance the time,
@@ -187,7 +215,8 @@ fn a_step_never_starts_where_the_last_one_started() {
 #[ignore = "run in a child process by a_step_never_starts_where_the_last_one_started"]
 fn child_a_step_never_starts_where_the_last_one_started() {
     let (_watchdog, mut runner) = watched_runner("a_step_never_starts_where_the_last_one_started");
-    let start = prop_oneof![1 => Just(0.0), 3 => (-6.0..9.0f64).prop_map(|e| 10f64.powf(e))];
+    let magnitude = (-6.0..9.0f64).prop_map(|e| 10f64.powf(e));
+    let start = prop_oneof![1 => Just(0.0), 3 => magnitude.clone(), 1 => magnitude.prop_map(|m| -m)];
     let h = (-12.0..2.0f64).prop_map(|e| 10f64.powf(e));
     runner
         .run(&(start, h, -4i32..=4), |(start, h, ulps)| {
@@ -284,7 +313,8 @@ fn blank_instance_names_are_refused() {
                 fmi2Instantiate(c_name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), null(), &*callbacks, 0, 0)
             };
             prop_assert!(c.is_null(), "instanceName {:?} was taken", name);
-            let errors = errors_of(&name);
+            // This case's messages only (names repeat across cases).
+            let errors: Vec<String> = take_messages_of(&name).into_iter().map(|(_, m)| m).collect();
             prop_assert!(errors.iter().any(|m| m.contains("instanceName") && m.contains("empty")), "{:?}", errors);
             Ok(())
         })

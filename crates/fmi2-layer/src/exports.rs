@@ -109,10 +109,15 @@ unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> CallResult<&'a [T
     Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
 }
 
-/// The numbers a master's output arrays hold, for which all-zero bytes are a valid value.
-pub trait Plain: Copy {}
-impl Plain for f64 {}
-impl Plain for i32 {}
+/// The numbers a master's output arrays hold.
+///
+/// # Safety
+/// All-zero bytes must be a valid value of the type: [`slice_mut`] relies on it.
+pub unsafe trait Plain: Copy {}
+// SAFETY: all-zero bytes are 0.0 and 0.
+unsafe impl Plain for f64 {}
+// SAFETY: as above.
+unsafe impl Plain for i32 {}
 
 /// The `n` writable elements at `ptr`, which the master need not have initialised: they are
 /// zeroed through the raw pointer (a memset) before the slice is made, so the slice only ever

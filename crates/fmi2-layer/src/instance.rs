@@ -15,9 +15,17 @@ const ROUNDING_ULPS: f64 = 16.0;
 /// a coarser clock, or in single steps of a different size).
 const ROUNDING_OF_STEP: f64 = 1e-9;
 
-/// How far a master's time point `t` may lie from the FMU's own `time` by rounding alone.
-pub fn rounding(t: f64, time: f64) -> f64 {
-    ROUNDING_ULPS * f64::EPSILON * t.abs().max(time.abs())
+/// How far a master's time point may lie from the FMU's by rounding alone, for times of the
+/// magnitudes given (the point, the FMU's time, the start: a master that counts from a start of
+/// -10 is off by ulps of 10 near t = 0).
+pub fn rounding(magnitudes: [f64; 3]) -> f64 {
+    ROUNDING_ULPS * f64::EPSILON * magnitudes.iter().fold(0.0f64, |largest, m| largest.max(m.abs()))
+}
+
+/// How far past the stop time a step may end: a master's rounding, and FMPy's own (it treats a
+/// point within 1e-9 relative of the stop time as the stop time).
+pub fn stop_slack(end: f64, stop: f64, start: f64) -> f64 {
+    rounding([end, stop, start]).max(ROUNDING_OF_STEP * stop.abs().max(1.0))
 }
 
 /// An experiment's time frame, from `fmi2SetupExperiment`.
@@ -49,7 +57,7 @@ impl<M> Simulation<M> {
     #[inline(never)]
     fn continues_within_rounding(&self, t: f64, step_size: f64) -> bool {
         let since_last_step = self.time - self.step_start;
-        let mut tolerance = rounding(t, self.time).max(ROUNDING_OF_STEP * step_size);
+        let mut tolerance = rounding([t, self.time, self.experiment.start_time]).max(ROUNDING_OF_STEP * step_size);
         if since_last_step > 0.0 {
             tolerance = tolerance.min(0.5 * since_last_step);
         }
@@ -277,8 +285,11 @@ impl<M: Model> Instance<M> {
                 sim.time
             );
         }
+        if !end.is_finite() {
+            fail!("a step of {step_size} from {t} ends beyond the range of f64");
+        }
         if let Some(stop) = sim.experiment.stop_time {
-            if end > stop + rounding(end, stop) {
+            if end > stop + stop_slack(end, stop, sim.experiment.start_time) {
                 fail!("a step to {end} passes the stopTime {stop} given to fmi2SetupExperiment");
             }
         }

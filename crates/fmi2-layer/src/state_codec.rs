@@ -11,7 +11,7 @@
 //! GUID, which is checked on reading. A decoded state must be one an instance can reach: its times
 //! in order (start ≤ last step's start ≤ time ≤ stop, or nothing run yet).
 
-use crate::instance::{rounding, Experiment, Simulation};
+use crate::instance::{stop_slack, Experiment, Simulation};
 use crate::model::Model;
 use crate::state_machine::Phase;
 
@@ -105,15 +105,17 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
 /// an error there) or start ≤ the last step's start ≤ time, and time not past the stop time by more
 /// than a master's rounding.
 fn check_times(phase: Phase, start: f64, stop: Option<f64>, time: f64, step_start: f64) -> Result<(), String> {
+    let not_started = time == 0.0 && step_start == 0.0 && matches!(phase, Phase::Instantiated | Phase::Error);
     if let Some(stop) = stop {
         if stop < start {
             return Err(format!("the stored stop time {stop} lies before the start time {start}"));
         }
-        if time > stop + rounding(time, stop) {
+        // Before initialisation the time is 0 whatever the experiment (fmi2SetupExperiment may
+        // have set start and stop below it).
+        if !not_started && time > stop + stop_slack(time, stop, start) {
             return Err(format!("the stored time {time} lies after the stop time {stop}"));
         }
     }
-    let not_started = time == 0.0 && step_start == 0.0 && matches!(phase, Phase::Instantiated | Phase::Error);
     let in_order = start <= step_start && step_start <= time;
     if !(not_started || in_order) {
         return Err(format!(
