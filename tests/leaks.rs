@@ -98,7 +98,7 @@ unsafe fn life(under: &FmuUnderTest, n: usize, free_states: bool) {
             }
         }
 
-        if under.fmu_states && under.serializes {
+        if under.serializes {
             // FMU states: get, update in place, serialize, deserialize (new and in place), set, free.
             let mut state = null_mut();
             assert_eq!(lib.fmi2GetFMUstate(c, &mut state), OK);

@@ -218,7 +218,7 @@ impl<'a> Run<'a> {
                     assert_eq!((fns.free_state)(c, &mut saved), OK);
                 }
                 // The state through its bytes and back into the instance.
-                if n == 3 * s.steps / 4 && under.fmu_states && under.serializes {
+                if n == 3 * s.steps / 4 && under.serializes {
                     let mut saved = null_mut();
                     assert_eq!((fns.get_state)(c, &mut saved), OK);
                     let mut size = 0;

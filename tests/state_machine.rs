@@ -161,7 +161,7 @@ fn supported(function: Function, under: &FmuUnderTest) -> bool {
         GetRealOutputDerivatives => under.output_derivatives,
         GetDirectionalDerivative => under.directional_derivatives,
         GetFMUstate | SetFMUstate | FreeFMUstate => under.fmu_states,
-        SerializedFMUstateSize | SerializeFMUstate | DeSerializeFMUstate => under.fmu_states && under.serializes,
+        SerializedFMUstateSize | SerializeFMUstate | DeSerializeFMUstate => under.serializes,
         _ => true,
     }
 }

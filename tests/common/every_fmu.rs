@@ -26,7 +26,6 @@ pub struct Real {
 pub struct FmuUnderTest {
     pub model_identifier: String,
     pub guid: CString,
-    pub library_path: PathBuf,
     pub library: Fmi2Binding,
     pub inputs: Vec<Real>,
     pub outputs: Vec<Real>,
@@ -39,6 +38,7 @@ pub struct FmuUnderTest {
     pub output_derivatives: bool,
     pub directional_derivatives: bool,
     pub fmu_states: bool,
+    /// FMU states can be got and set, and serialized.
     pub serializes: bool,
     /// Owns the extracted folder the library lives in.
     _import: Fmi2Import,
@@ -100,9 +100,8 @@ pub fn load(path: &std::path::Path) -> FmuUnderTest {
         output_derivatives: cs.max_output_derivative_order.unwrap_or(0) >= 1,
         directional_derivatives: cs.provides_directional_derivative == Some(true),
         fmu_states: cs.can_get_and_set_fmu_state == Some(true),
-        serializes: cs.can_serialize_fmu_state == Some(true),
+        serializes: cs.can_get_and_set_fmu_state == Some(true) && cs.can_serialize_fmu_state == Some(true),
         model_identifier,
-        library_path,
         library,
         inputs,
         outputs,

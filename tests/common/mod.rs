@@ -1,6 +1,6 @@
-//! Helpers shared by the Rust integration tests: the packaged FMU's path (and its extracted
-//! library), a logger that keeps messages per instance, instances of the linked library with that
-//! logger, the variables' value references, and the sinusoidal test road.
+//! Helpers shared by the Rust integration tests: the packaged vehicle FMU's path, every packaged
+//! FMU loaded (`every_fmu`), a logger that keeps messages per instance, instances of the linked
+//! library with that logger, the variables' value references, and the sinusoidal test road.
 
 #![allow(dead_code)] // each test binary uses its own part of this module
 
@@ -12,8 +12,6 @@ use std::path::PathBuf;
 use std::ptr::{null, null_mut};
 use std::sync::{Mutex, Once};
 
-use fmi::fmi2::import::Fmi2Import;
-use fmi::traits::FmiImport;
 use fmi_sys::fmi2::{fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Status, fmi2Status_fmi2OK, fmi2Type};
 use halfvehicleroll::fmi2::exports::{fmi2GetReal, fmi2Instantiate, fmi2SerializeFMUstate, fmi2SerializedFMUstateSize};
 use halfvehicleroll::variables::{Input, Output, Parameter};
@@ -44,14 +42,6 @@ pub fn packaged_fmu() -> PathBuf {
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu/HalfVehicleRoll.fmu"));
     assert!(path.exists(), "{} is missing: run `cargo xtask test` (or `cargo xtask fmu` first)", path.display());
     path
-}
-
-/// The packaged FMU, extracted; the shared library's path. The import owns the folder.
-pub fn extracted_library() -> (Fmi2Import, PathBuf) {
-    let import: Fmi2Import = fmi::import::from_path(packaged_fmu()).expect("the packaged FMU extracts");
-    let library = import.archive_path().join(import.shared_lib_path("HalfVehicleRoll").expect("a supported platform"));
-    assert!(library.exists(), "{} missing", library.display());
-    (import, library)
 }
 
 /// The value references of every output, in declaration order.

@@ -56,7 +56,7 @@ from fmpy.ssp.ssd import read_ssd
 import reference as ref
 from conftest import packaged
 from fmu_driver import input_signals
-from libcosim_workarounds import log_warnings_only, real_samples
+from libcosim_workarounds import NS_SSD, run_ssp
 
 SSP_VAR = "HALFVEHICLEROLL_SSP"
 H = 1e-3
@@ -70,9 +70,6 @@ SIGNALS = ref.OUTPUT_NAMES  # every vehicle output: zv, theta_v, za, theta_a, th
 TOL = 1e-9  # of each output's peak
 DELAY = 1  # steps: what a weakly coupled master gives the vehicle (see the module docstring)
 MISSED_BY = 1e-4  # of peak, at least, for a wrong delay (one step is ~6e-3 of peak here)
-NS_SSD = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
-          "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
-          "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations"}
 
 
 @pytest.fixture(scope="module")
@@ -206,29 +203,11 @@ def test_fmpy_ssp_is_missed_without_the_delay_or_by_a_step_more(fmpy_ssp, vehicl
 def libcosim_ssp(ssp_path):
     """libcosim runs the .ssp as it is: step size from its OSP annotation, N steps; every vehicle
     output recorded by a time-series observer, samples 0..N."""
-    from libcosimpy.CosimEnums import CosimErrorCode, CosimVariableType
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimObserver import CosimObserver
-
-    log_warnings_only()
-    execution = CosimExecution.from_ssp_file(ssp_path=ssp_path)
-    assert sorted(info.name.decode() for info in execution.slave_infos()) == ["road", "vehicle"]
-    vehicle = execution.slave_index_from_instance_name("vehicle")
-    vr = {v.name.decode(): v.reference for v in execution.slave_variables(vehicle)}
-    observer = CosimObserver.create_time_series(buffer_size=N + 1)
-    assert execution.add_observer(observer=observer)
-    for name in SIGNALS:
-        assert observer.start_time_series(vehicle, vr[name], CosimVariableType.REAL), name
-    assert execution.step(N)
-    status = execution.status()
-    assert CosimErrorCode(status.error_code) == CosimErrorCode.SUCCESS, status
+    names, status, samples = run_ssp(ssp_path, {"vehicle": SIGNALS}, N)
+    assert names == ["road", "vehicle"]
     assert status.current_time == N * NS, "the SSD's 1 ms step"
-
     outputs = {}
-    for name in SIGNALS:
-        # libcosimpy 0.0.6 loses a sample of a request from step 0: see libcosim_workarounds.
-        times, steps, values = real_samples(observer, vehicle, vr[name], N)
-        assert steps == list(range(N + 1)), name
+    for name, (times, values) in samples.items():
         assert times == [n * NS for n in range(N + 1)], name
         outputs[name] = np.array(values)
     return outputs

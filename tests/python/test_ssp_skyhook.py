@@ -33,7 +33,7 @@ from fmpy.ssp.ssd import read_ssd
 
 import reference as ref
 from conftest import packaged
-from libcosim_workarounds import log_warnings_only, real_samples
+from libcosim_workarounds import NS_SSD, run_ssp
 
 SSP_VAR = "HALFVEHICLEROLL_SKYHOOK_SSP"
 PASSIVE_SSP_VAR = "HALFVEHICLEROLL_SSP"
@@ -43,9 +43,6 @@ STATES = ("zv", "zv_dot", "theta_v", "theta_v_dot", "za", "theta_a")
 FORCES = ("Fa_l", "Fa_r")
 TOL = 1e-9  # of each signal's peak
 MISSED_BY = 1e-4  # of peak, at least, without the delay
-NS_SSD = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
-          "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
-          "oms": "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"}
 
 
 @pytest.fixture(scope="module")
@@ -135,28 +132,8 @@ def test_fmpy_runs_the_closed_loop_as_the_example_with_the_delay(fmpy_run, loop)
 
 def libcosim_run(path, components):
     """libcosim runs the .ssp as it is; samples 0..N of `components`' {name: [variables]}."""
-    from libcosimpy.CosimEnums import CosimVariableType
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimObserver import CosimObserver
-
-    log_warnings_only()
-    execution = CosimExecution.from_ssp_file(ssp_path=path)
-    observer = CosimObserver.create_time_series(buffer_size=N + 1)
-    assert execution.add_observer(observer=observer)
-    recorded = []
-    for component, names in components.items():
-        index = execution.slave_index_from_instance_name(component)
-        vr = {v.name.decode(): v.reference for v in execution.slave_variables(index)}
-        for name in names:
-            assert observer.start_time_series(index, vr[name], CosimVariableType.REAL), name
-            recorded.append((name, index, vr[name]))
-    assert execution.step(N)
-    outputs = {}
-    for name, index, reference in recorded:
-        _, steps, values = real_samples(observer, index, reference, N)
-        assert steps == list(range(N + 1)), name
-        outputs[name] = np.array(values)
-    return outputs
+    _, _, samples = run_ssp(path, components, N)
+    return {name: np.array(values) for name, (_, values) in samples.items()}
 
 
 @pytest.fixture(scope="module")

@@ -646,38 +646,34 @@ pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, Call::CancelStep, |_| Ok(()))
 }
 
-/// A status kind this FMU has no value for: steps never pend, so only fmi2LastSuccessfulTime (Real)
-/// and fmi2Terminated (Boolean) are answered. fmi2Discard, as the standard asks, not an error.
-fn no_status<M: Model>(instance: &mut Instance<M>, function: &str, kind: fmi2StatusKind) -> CallResult {
-    instance.report(
-        Status::Discard,
-        &format!("{function}: status kind {kind} has no value here: this FMU never returns fmi2Pending"),
-    );
-    Ok(())
-}
-
-/// A status query: traced, then answered by `answer`.
+/// A status query: traced, then answered by `answer`, which gives `None` for a status kind this FMU
+/// has no value for. Steps never pend, so only fmi2LastSuccessfulTime (Real) and fmi2Terminated
+/// (Boolean) are answered; the rest get fmi2Discard, as the standard asks, not an error.
 fn status_query<M: Model>(
     c: fmi2Component,
     call: Call,
     kind: fmi2StatusKind,
-    answer: impl FnOnce(&mut Instance<M>) -> CallResult,
+    answer: impl FnOnce(&mut Instance<M>) -> Option<CallResult>,
 ) -> fmi2Status {
     with_instance::<M>(c, call, |instance| {
         instance.trace(|| format!("{}(s={kind})", call.name()));
-        answer(instance)
+        answer(instance).unwrap_or_else(|| {
+            let message =
+                format!("{}: status kind {kind} has no value here: this FMU never returns fmi2Pending", call.name());
+            instance.report(Status::Discard, &message);
+            Ok(())
+        })
     })
 }
 
 pub unsafe fn get_status<M: Model>(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2Status) -> fmi2Status {
-    status_query::<M>(c, Call::GetStatus, s, |instance| no_status(instance, "fmi2GetStatus", s))
+    status_query::<M>(c, Call::GetStatus, s, |_| None)
 }
 
 pub unsafe fn get_real_status<M: Model>(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
-    status_query::<M>(c, Call::GetRealStatus, s, |instance| match s {
+    status_query::<M>(c, Call::GetRealStatus, s, |instance| {
         // SAFETY: the standard's contract: `value` points to one writable fmi2Real.
-        fmi2StatusKind_fmi2LastSuccessfulTime => unsafe { write_out(value, instance.time(), "value") },
-        _ => no_status(instance, "fmi2GetRealStatus", s),
+        (s == fmi2StatusKind_fmi2LastSuccessfulTime).then(|| unsafe { write_out(value, instance.time(), "value") })
     })
 }
 
@@ -686,18 +682,17 @@ pub unsafe fn get_integer_status<M: Model>(
     s: fmi2StatusKind,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
-    status_query::<M>(c, Call::GetIntegerStatus, s, |instance| no_status(instance, "fmi2GetIntegerStatus", s))
+    status_query::<M>(c, Call::GetIntegerStatus, s, |_| None)
 }
 
 pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
-    status_query::<M>(c, Call::GetBooleanStatus, s, |instance| match s {
-        // The FMU never asks the master to stop.
+    // The FMU never asks the master to stop.
+    status_query::<M>(c, Call::GetBooleanStatus, s, |_| {
         // SAFETY: the standard's contract: `value` points to one writable fmi2Boolean.
-        fmi2StatusKind_fmi2Terminated => unsafe { write_out(value, 0, "value") },
-        _ => no_status(instance, "fmi2GetBooleanStatus", s),
+        (s == fmi2StatusKind_fmi2Terminated).then(|| unsafe { write_out(value, 0, "value") })
     })
 }
 
 pub unsafe fn get_string_status<M: Model>(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
-    status_query::<M>(c, Call::GetStringStatus, s, |instance| no_status(instance, "fmi2GetStringStatus", s))
+    status_query::<M>(c, Call::GetStringStatus, s, |_| None)
 }

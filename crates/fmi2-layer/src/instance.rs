@@ -18,7 +18,7 @@ const ROUNDING_OF_STEP: f64 = 1e-9;
 /// How far a master's time point may lie from the FMU's by rounding alone, for times of the
 /// magnitudes given (the point, the FMU's time, the start: a master that counts from a start of
 /// -10 is off by ulps of 10 near t = 0).
-pub fn rounding(magnitudes: [f64; 3]) -> f64 {
+fn rounding(magnitudes: [f64; 3]) -> f64 {
     ROUNDING_ULPS * f64::EPSILON * magnitudes.iter().fold(0.0f64, |largest, m| largest.max(m.abs()))
 }
 
