@@ -249,8 +249,9 @@ const MEMCHECK: [&str; 6] = [
 
 #[test]
 fn instance_lives_under_valgrind_leak_nothing() {
+    let valgrind = valgrind();
     for packaged in every_fmu::packaged_paths() {
-        let output = run_child(&packaged, 200, "full", Some((&valgrind(), &MEMCHECK)));
+        let output = run_child(&packaged, 200, "full", Some((&valgrind, &MEMCHECK)));
         let report = format!("{}: {}", packaged.display(), describe(&output));
         assert!(output.status.code() != Some(99), "valgrind found leaks or memory errors:\n{report}");
         assert!(output.status.success(), "the child failed:\n{report}");
@@ -275,8 +276,9 @@ fn ten_thousand_instance_lives_do_not_grow_the_process() {
 /// free included.
 #[test]
 fn free_instance_frees_the_fmu_states_left_to_it() {
+    let valgrind = valgrind();
     for packaged in every_fmu::packaged_paths() {
-        let output = run_child(&packaged, 20, "unfreed-states", Some((&valgrind(), &MEMCHECK)));
+        let output = run_child(&packaged, 20, "unfreed-states", Some((&valgrind, &MEMCHECK)));
         let report = format!("{}: {}", packaged.display(), describe(&output));
         assert!(output.status.code() != Some(99), "valgrind found leaks or memory errors:\n{report}");
         assert!(output.status.success(), "the child failed:\n{report}");

@@ -233,9 +233,7 @@ impl HalfVehicleFmu {
         let mut changed_parameters: Option<(Parameters, StateVector)> = None;
         for (&vr, &value) in references.iter().zip(values) {
             let variable = resolve(vr)?;
-            if !value.is_finite() {
-                fail!("{} = {value} is not a finite number (value reference {vr})", variable.name());
-            }
+            fmi2_layer::check_finite_setting(variable.name(), value, vr)?;
             match variable {
                 Variable::Input(input) => inputs[input_channel(input) as usize] = value,
                 Variable::Output(output) => return Err(fmi2_layer::output_not_settable(output.name())),

@@ -69,12 +69,7 @@ pub fn load(path: &std::path::Path) -> FmuUnderTest {
     let md = import.model_description();
     let cs = md.co_simulation.as_ref().expect("a Co-Simulation FMU");
     let model_identifier = cs.model_identifier.clone();
-    let library_path =
-        import.archive_path().join(import.shared_lib_path(&model_identifier).expect("a supported platform"));
-    // SAFETY: the FMU's own library, whose initialisers are Rust's (no global constructors with
-    // side effects).
-    let library =
-        unsafe { Fmi2Binding::new(&library_path) }.unwrap_or_else(|e| panic!("{}: {e}", library_path.display()));
+    let library = import.binding(&model_identifier).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let (mut inputs, mut outputs, mut parameters, mut tunable, mut integers) = (vec![], vec![], vec![], vec![], vec![]);
     for v in md.get_model_variables() {
         if let ScalarVariableElement::Integer(_) = &v.elem {

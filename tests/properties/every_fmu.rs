@@ -221,14 +221,6 @@ impl<'a> AnyRun<'a> {
                     );
                     (Function::GetDirectionalDerivative, status)
                 }
-                AnyOp::GetState => {
-                    let mut state = null_mut();
-                    let status = lib.fmi2GetFMUstate(c, &mut state);
-                    if status == fmi2Status_fmi2OK {
-                        self.saved.push((state, self.state, self.time));
-                    }
-                    (Function::GetFMUstate, status)
-                }
                 AnyOp::SetState(index) if !self.saved.is_empty() => {
                     let (state, phase, time) = self.saved[index.index(self.saved.len())];
                     let status = lib.fmi2SetFMUstate(c, state);
@@ -262,14 +254,15 @@ impl<'a> AnyRun<'a> {
                     self.own_state_refused = serialized && status != fmi2Status_fmi2OK;
                     (Function::DeSerializeFMUstate, status)
                 }
-                AnyOp::SetState(_) | AnyOp::RoundTrip(_) => (Function::GetFMUstate, {
+                // Without a state to use, the state calls get one.
+                AnyOp::GetState | AnyOp::SetState(_) | AnyOp::RoundTrip(_) => {
                     let mut state = null_mut();
                     let status = lib.fmi2GetFMUstate(c, &mut state);
                     if status == fmi2Status_fmi2OK {
                         self.saved.push((state, self.state, self.time));
                     }
-                    status
-                }),
+                    (Function::GetFMUstate, status)
+                }
                 AnyOp::SetDebugLogging(on) => {
                     let categories = [c"logCalls".as_ptr()];
                     (Function::SetDebugLogging, lib.fmi2SetDebugLogging(c, i32::from(*on), 1, categories.as_ptr()))
@@ -281,14 +274,14 @@ impl<'a> AnyRun<'a> {
 
     fn apply(&mut self, op: &AnyOp) -> Result<(), TestCaseError> {
         take_messages_of(&self.name);
-        let legal = op_function(op).legal_in().contains(&self.state);
+        let before = self.state;
         let (function, status, values) = self.call(op);
+        let legal = function.legal_in().contains(&before);
         let messages = take_messages_of(&self.name);
         self.log.push(format!("{op:?} in {:?} -> {status}", self.state));
         let context =
             || format!("{}, after\n  {}\nlog: {messages:?}", self.under.model_identifier, self.log.join("\n  "));
-        prop_assert!((fmi2Status_fmi2OK..=fmi2Status_fmi2Error).contains(&status), "status {status}; {}", context());
-        prop_assert!(!messages.iter().any(|(_, m)| m.contains("panic")), "a panic was caught; {}", context());
+        check_outcome(function, status, &messages, context)?;
         prop_assert!(
             !std::mem::take(&mut self.own_state_refused),
             "its own serialized state was refused; {}",
@@ -304,16 +297,7 @@ impl<'a> AnyRun<'a> {
                 context()
             );
         }
-        if status != fmi2Status_fmi2OK {
-            prop_assert!(!messages.is_empty(), "status {status} without a logger message; {}", context());
-        }
         if status == fmi2Status_fmi2Error {
-            prop_assert!(
-                messages.iter().any(|(level, m)| *level == log::Level::Error && m.contains(&function.name())),
-                "fmi2Error without an error message naming {}; {}",
-                function.name(),
-                context()
-            );
             self.state = State::Error;
         } else {
             prop_assert!(
@@ -359,26 +343,6 @@ impl<'a> AnyRun<'a> {
     /// Frees what is left; fmi2FreeInstance frees the FMU states too.
     fn finish(self) {
         unsafe { self.under.library.fmi2FreeInstance(self.c) };
-    }
-}
-
-/// The function `op` calls when it can (the state calls without a state to use get one instead).
-fn op_function(op: &AnyOp) -> Function {
-    match op {
-        AnyOp::SetupExperiment { .. } => Function::SetupExperiment,
-        AnyOp::EnterInitializationMode => Function::EnterInitializationMode,
-        AnyOp::ExitInitializationMode => Function::ExitInitializationMode,
-        AnyOp::Terminate => Function::Terminate,
-        AnyOp::Reset => Function::Reset,
-        AnyOp::SetReal { .. } => Function::SetReal,
-        AnyOp::GetReal { .. } => Function::GetReal,
-        AnyOp::SetInteger { .. } => Function::SetInteger,
-        AnyOp::DoStep { .. } => Function::DoStep,
-        AnyOp::SetInputDerivatives { .. } => Function::SetRealInputDerivatives,
-        AnyOp::GetOutputDerivatives { .. } => Function::GetRealOutputDerivatives,
-        AnyOp::DirectionalDerivative { .. } => Function::GetDirectionalDerivative,
-        AnyOp::GetState | AnyOp::SetState(_) | AnyOp::RoundTrip(_) => Function::GetFMUstate,
-        AnyOp::SetDebugLogging(_) => Function::SetDebugLogging,
     }
 }
 

@@ -39,6 +39,32 @@ pub const WARNING: fmi2Status = fmi2Status_fmi2Warning;
 pub const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
 pub const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
+/// The rules every call's outcome obeys, whatever it was: a status the FMU may return, no caught
+/// panic, a logger message with any status but OK, and with fmi2Error an Error-level message that
+/// names the function.
+pub fn check_outcome(
+    function: fmi2_standard::Function,
+    status: fmi2Status,
+    messages: &[(log::Level, String)],
+    context: impl Fn() -> String,
+) -> Result<(), proptest::test_runner::TestCaseError> {
+    use proptest::prop_assert;
+    prop_assert!((OK..=ERROR).contains(&status), "not a status this FMU may return: {status}; {}", context());
+    prop_assert!(!messages.iter().any(|(_, m)| m.contains("panic")), "a panic was caught; {}", context());
+    if status != OK {
+        prop_assert!(!messages.is_empty(), "status {status} without a logger message; {}", context());
+    }
+    if status == ERROR {
+        prop_assert!(
+            messages.iter().any(|(level, m)| *level == log::Level::Error && m.contains(&function.name())),
+            "fmi2Error without an error message naming {}; {}",
+            function.name(),
+            context()
+        );
+    }
+    Ok(())
+}
+
 /// `cases` cases, unless PROPTEST_CASES says otherwise.
 /// In CI (`CI` set) the seed is fixed, so that a submission's result does not depend on the draw;
 /// elsewhere each run explores new cases (PROPTEST_RNG_SEED pins one to replay a failure).

@@ -167,24 +167,14 @@ impl Run {
         let messages = take_messages_of(&self.name);
         let context = || format!("after\n  {}\nlog: {messages:?}", self.log.join("\n  "));
 
-        prop_assert!((OK..=ERROR).contains(&status), "not a status this FMU may return: {status}; {}", context());
+        check_outcome(function, status, &messages, context)?;
         prop_assert!(
             expect.admits(status),
             "{} returned {status}, expected {expect:?}; {}",
             function.name(),
             context()
         );
-        prop_assert!(!messages.iter().any(|(_, m)| m.contains("panic")), "a panic was caught; {}", context());
-        if status != OK {
-            prop_assert!(!messages.is_empty(), "status {status} without a logger message; {}", context());
-        }
         if status == ERROR {
-            prop_assert!(
-                messages.iter().any(|(level, m)| *level == log::Level::Error && m.contains(&function.name())),
-                "fmi2Error without an error message naming {}; {}",
-                function.name(),
-                context()
-            );
             if let Some(model) = &mut self.model {
                 model.state = State::Error;
             }

@@ -4,11 +4,14 @@ import importlib.util
 import os
 from pathlib import Path
 
+import numpy as np
 import pytest
 from fmpy import extract, read_model_description
 
+import reference as ref
 from fmpy_workarounds import input_derivative_buffer_fix
 from fmu_driver import Slave, instances
+from libcosim_workarounds import run_ssp
 
 ENV_VAR = "HALFVEHICLEROLL_FMU"
 ROAD_ENV_VAR = "ROADPROFILE_FMU"
@@ -17,6 +20,8 @@ SKYHOOK_ENV_VAR = "SKYHOOK_FMU"
 # pass run on each, so a new FMU is covered without a line here.
 ALL_ENV_VAR = "HALFVEHICLEROLL_ALL_FMUS"
 ALL_FMUS = [path for path in os.environ.get(ALL_ENV_VAR, "").split(os.pathsep) if path]
+SSP_ENV_VAR = "HALFVEHICLEROLL_SSP"  # the passive system, HalfVehicleOnRoad.ssp
+SSP_STEP, SSP_STEPS = 1e-3, 5000  # the systems' step (their SSDs' 1 ms), and 5 s of it
 
 
 def packaged(env_var):
@@ -77,6 +82,22 @@ def skyhook_example():
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
+
+
+@pytest.fixture(scope="session")
+def libcosim_passive_ssp():
+    """libcosim runs HalfVehicleOnRoad.ssp as it is: step size from its OSP annotation, SSP_STEPS
+    steps, every vehicle output recorded by a time-series observer, samples 0..N. Run once a
+    session: test_ssp.py checks it, test_ssp_skyhook.py compares the controller's loop with it."""
+    names, status, samples = run_ssp(packaged(SSP_ENV_VAR), {"vehicle": ref.OUTPUT_NAMES}, SSP_STEPS)
+    step_ns = round(SSP_STEP * 1e9)  # libcosim's time is integer nanoseconds
+    assert names == ["road", "vehicle"]
+    assert status.current_time == SSP_STEPS * step_ns, "the SSD's 1 ms step"
+    outputs = {}
+    for name, (times, values) in samples.items():
+        assert times == [n * step_ns for n in range(SSP_STEPS + 1)], name
+        outputs[name] = np.array(values)
+    return outputs
 
 
 @pytest.fixture(scope="session", params=ALL_FMUS or [None],

@@ -54,15 +54,12 @@ from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import read_ssd
 
 import reference as ref
-from conftest import packaged
+from conftest import SSP_ENV_VAR, SSP_STEP, SSP_STEPS, packaged
 from fmu_driver import input_signals
-from libcosim_workarounds import NS_SSD, run_ssp
+from libcosim_workarounds import NS_SSD
 
-SSP_VAR = "HALFVEHICLEROLL_SSP"
-H = 1e-3
-NS = 1_000_000  # H in libcosim's integer nanoseconds
-STOP_TIME = 5.0
-N = int(round(STOP_TIME / H))
+H, N = SSP_STEP, SSP_STEPS
+STOP_TIME = N * H
 T = np.arange(N + 1) * H  # the floats fmpy.simulate_fmu computes for its communication points
 ROAD_OUTPUTS = ("z0l", "z0r", "dz0l", "dz0r")
 CONNECTIONS = [("road", name, "vehicle", name) for name in ROAD_OUTPUTS]
@@ -75,7 +72,7 @@ MISSED_BY = 1e-4  # of peak, at least, for a wrong delay (one step is ~6e-3 of p
 @pytest.fixture(scope="module")
 def ssp_path():
     """The SSP package `cargo xtask test` writes (as `cargo xtask ssp` does) and points this at."""
-    return packaged(SSP_VAR)
+    return packaged(SSP_ENV_VAR)
 
 
 @pytest.fixture(scope="module")
@@ -199,28 +196,14 @@ def test_fmpy_ssp_is_missed_without_the_delay_or_by_a_step_more(fmpy_ssp, vehicl
 
 # -- libcosim --------------------------------------------------------------------------------------
 
-@pytest.fixture(scope="module")
-def libcosim_ssp(ssp_path):
-    """libcosim runs the .ssp as it is: step size from its OSP annotation, N steps; every vehicle
-    output recorded by a time-series observer, samples 0..N."""
-    names, status, samples = run_ssp(ssp_path, {"vehicle": SIGNALS}, N)
-    assert names == ["road", "vehicle"]
-    assert status.current_time == N * NS, "the SSD's 1 ms step"
-    outputs = {}
-    for name, (times, values) in samples.items():
-        assert times == [n * NS for n in range(N + 1)], name
-        outputs[name] = np.array(values)
-    return outputs
-
-
-def test_libcosim_ssp_is_the_vehicle_alone_with_the_one_step_delay(libcosim_ssp, vehicle_alone, road):
+def test_libcosim_ssp_is_the_vehicle_alone_with_the_one_step_delay(libcosim_passive_ssp, vehicle_alone, road):
     """libcosim's sample n is the reference's sample n; over the first step the vehicle holds
     road(t_0), which libcosim passes on during initialisation."""
     expected = vehicle_alone(DELAY, road[0])
-    ref.assert_signals_close(libcosim_ssp, expected, SIGNALS, TOL, label="libcosim SSP vs the vehicle alone in FMPy")
+    ref.assert_signals_close(libcosim_passive_ssp, expected, SIGNALS, TOL, label="libcosim SSP vs the vehicle alone in FMPy")
 
 
-def test_libcosim_ssp_is_missed_without_the_delay_or_by_a_step_more(libcosim_ssp, vehicle_alone, road):
+def test_libcosim_ssp_is_missed_without_the_delay_or_by_a_step_more(libcosim_passive_ssp, vehicle_alone, road):
     for delay in (DELAY - 1, DELAY + 1):
-        error = worst_error(libcosim_ssp, vehicle_alone(delay, road[0]))
+        error = worst_error(libcosim_passive_ssp, vehicle_alone(delay, road[0]))
         assert error > MISSED_BY, f"a delay of {delay} steps also matches ({error:.2e} of peak)"

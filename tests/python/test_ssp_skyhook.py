@@ -32,13 +32,12 @@ from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import read_ssd
 
 import reference as ref
-from conftest import packaged
+from conftest import SSP_ENV_VAR, SSP_STEP, SSP_STEPS, packaged
 from libcosim_workarounds import NS_SSD, run_ssp
 
 SSP_VAR = "HALFVEHICLEROLL_SKYHOOK_SSP"
-PASSIVE_SSP_VAR = "HALFVEHICLEROLL_SSP"
-H, STOP_TIME = 1e-3, 5.0
-N = int(round(STOP_TIME / H))
+H, N = SSP_STEP, SSP_STEPS
+STOP_TIME = N * H
 STATES = ("zv", "zv_dot", "theta_v", "theta_v_dot", "za", "theta_a")
 FORCES = ("Fa_l", "Fa_r")
 TOL = 1e-9  # of each signal's peak
@@ -87,7 +86,7 @@ def test_the_package_holds_the_three_fmus_and_closes_the_loop(ssp_path, fmu_path
     assert len(connections) == 8
 
 
-@pytest.mark.parametrize("variable", [SSP_VAR, PASSIVE_SSP_VAR])
+@pytest.mark.parametrize("variable", [SSP_VAR, SSP_ENV_VAR])
 def test_both_systems_carry_the_annotation_omsimulator_imports_them_by(variable):
     """OMSimulator's importer takes the system type and step from the first ssc:Annotation of the
     system's ssd:Annotations, of type org.openmodelica: oms:Annotations / oms:SimulationInformation /
@@ -138,7 +137,7 @@ def libcosim_run(path, components):
 
 @pytest.fixture(scope="module")
 def libcosim_closed_loop(ssp_path):
-    return libcosim_run(ssp_path, {"vehicle": STATES + ("zv_ddot", "theta_v", "f3"), "skyhook": FORCES})
+    return libcosim_run(ssp_path, {"vehicle": STATES + ("zv_ddot", "f3"), "skyhook": FORCES})
 
 
 def test_libcosim_runs_the_closed_loop_as_the_example_with_the_delay(libcosim_closed_loop, loop):
@@ -149,23 +148,12 @@ def test_libcosim_runs_the_closed_loop_as_the_example_with_the_delay(libcosim_cl
     assert worst_error(libcosim_closed_loop, loop(0)) > MISSED_BY
 
 
-def test_the_controller_in_the_ssp_improves_comfort(libcosim_closed_loop, skyhook_example):
+def test_the_controller_in_the_ssp_improves_comfort(libcosim_closed_loop, libcosim_passive_ssp, skyhook_example):
     """The comfort gain of the SSP run against the passive system (HalfVehicleOnRoad.ssp), as the
     README reports it: the example's figures with the masters' one-step delay in the loop."""
-    passive = libcosim_run(packaged(PASSIVE_SSP_VAR), {"vehicle": ("zv_ddot", "theta_v", "f3")})
-    active = libcosim_closed_loop
-
-    def figures(run, forces):
-        return {
-            "max |zv_ddot| (m/s2)": np.max(np.abs(run["zv_ddot"])),
-            "RMS zv_ddot (m/s2)": np.sqrt(np.mean(run["zv_ddot"] ** 2)),
-            "max |theta_v| (rad)": np.max(np.abs(run["theta_v"])),
-            "max f3 = |zv - za| (m)": np.max(run["f3"]),
-            "max |Fa| (N)": forces,
-        }
-
-    p = figures(passive, 0.0)
-    s = figures(active, max(np.max(np.abs(active[name])) for name in FORCES))
+    no_force = np.zeros(1)
+    p = skyhook_example.metrics({**libcosim_passive_ssp, "Fa_l": no_force, "Fa_r": no_force})
+    s = skyhook_example.metrics(libcosim_closed_loop)
     print("\n" + skyhook_example.table(p, s, skyhook_example.C_SKY))
     # The README's table, to its digits.
     expected_passive = {"max |zv_ddot| (m/s2)": 7.203, "RMS zv_ddot (m/s2)": 4.611, "max |theta_v| (rad)": 0.1006,

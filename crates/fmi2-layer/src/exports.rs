@@ -97,13 +97,10 @@ fn check_count<T>(n: usize, what: &str) -> CallResult {
 /// # Safety
 /// A non-null `ptr` points to `n` initialised, aligned elements valid for the duration of the call.
 unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> CallResult<&'a [T]> {
+    check_array(ptr, n, what)?;
     if n == 0 {
         return Ok(&[]);
     }
-    if ptr.is_null() {
-        return Err(null_array(what, n));
-    }
-    check_count::<T>(n, what)?;
     // SAFETY: non-null, a possible array length, and valid for n elements per this function's
     // contract.
     Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
@@ -126,13 +123,10 @@ unsafe impl Plain for i32 {}
 /// # Safety
 /// A non-null `ptr` points to `n` aligned elements, writable and unaliased for the call.
 unsafe fn slice_mut<'a, T: Plain>(ptr: *mut T, n: usize, what: &str) -> CallResult<&'a mut [T]> {
+    check_array(ptr.cast_const(), n, what)?;
     if n == 0 {
         return Ok(&mut []);
     }
-    if ptr.is_null() {
-        return Err(null_array(what, n));
-    }
-    check_count::<T>(n, what)?;
     // SAFETY: within the n writable elements of this function's contract; a write needs no
     // initialised value behind it, and all-zero bytes are a value of a `Plain` type.
     unsafe { ptr.write_bytes(0, n) };
@@ -141,8 +135,9 @@ unsafe fn slice_mut<'a, T: Plain>(ptr: *mut T, n: usize, what: &str) -> CallResu
     Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
 }
 
-/// Checks an array the call does not read (the value array of a type the FMU has no variables
-/// of): NULL with elements announced, or an impossible count, is an error.
+/// Checks an array argument: NULL with elements announced, or an impossible count, is an error.
+/// Alone, it checks an array the call does not read (the value array of a type the FMU has no
+/// variables of).
 fn check_array<T>(ptr: *const T, n: usize, what: &str) -> CallResult {
     if n > 0 && ptr.is_null() {
         return Err(null_array(what, n));
@@ -199,7 +194,7 @@ pub unsafe fn set_debug_logging<M: Model>(
         let names: Vec<&str> = names.iter().map(|n| n.as_ref()).collect();
         instance.set_debug_logging(loggingOn != 0, &names);
         // After the setting, so that the call that turns logCalls on is traced too.
-        instance.trace(|| format!("fmi2SetDebugLogging(loggingOn={loggingOn}, categories={names:?})"));
+        instance.trace(Call::SetDebugLogging.name(), || format!("loggingOn={loggingOn}, categories={names:?}"));
         Ok(())
     })
 }
@@ -252,9 +247,10 @@ pub unsafe fn instantiate<M: Model>(
         }
         match Instance::<M>::new(logger) {
             Ok(instance) => {
-                instance.trace(|| {
+                // fmi2Instantiate is not a call on an instance, so it is not in the call list.
+                instance.trace("fmi2Instantiate", || {
                     let (name, guid) = (name.as_deref().unwrap_or(""), M::GUID);
-                    format!("fmi2Instantiate(instanceName={name:?}, fmuType={fmuType}, fmuGUID={guid:?}, visible={visible}, loggingOn={loggingOn})")
+                    format!("instanceName={name:?}, fmuType={fmuType}, fmuGUID={guid:?}, visible={visible}, loggingOn={loggingOn}")
                 });
                 Box::into_raw(Box::new(Handle { tag: Handle::<M>::LIVE, instance })).cast()
             }
@@ -269,7 +265,7 @@ pub unsafe fn instantiate<M: Model>(
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
     guard((), || {
         if let Some(handle) = handle::<M>(c) {
-            handle.instance.trace(|| "fmi2FreeInstance()".into());
+            handle.instance.trace(Call::FreeInstance.name(), String::new);
             handle.tag = 0;
             // SAFETY: `c` came from Box::into_raw in fmi2Instantiate and is freed exactly once: the
             // tag was live and is now cleared.
@@ -287,8 +283,8 @@ pub unsafe fn setup_experiment<M: Model>(
     stopTime: fmi2Real,
 ) -> fmi2Status {
     with_instance::<M>(c, Call::SetupExperiment, |instance| {
-        instance.trace(move || {
-            format!("fmi2SetupExperiment(toleranceDefined={toleranceDefined}, tolerance={tolerance}, startTime={startTime}, stopTimeDefined={stopTimeDefined}, stopTime={stopTime})")
+        instance.trace(Call::SetupExperiment.name(), move || {
+            format!("toleranceDefined={toleranceDefined}, tolerance={tolerance}, startTime={startTime}, stopTimeDefined={stopTimeDefined}, stopTime={stopTime}")
         });
         instance.setup_experiment(startTime, (stopTimeDefined != 0).then_some(stopTime))
     })
@@ -296,7 +292,7 @@ pub unsafe fn setup_experiment<M: Model>(
 
 pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, Call::EnterInitializationMode, |instance| {
-        instance.trace(|| "fmi2EnterInitializationMode()".into());
+        instance.trace(Call::EnterInitializationMode.name(), String::new);
         instance.enter_initialization_mode();
         Ok(())
     })
@@ -304,7 +300,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Statu
 
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, Call::ExitInitializationMode, |instance| {
-        instance.trace(|| "fmi2ExitInitializationMode()".into());
+        instance.trace(Call::ExitInitializationMode.name(), String::new);
         instance.exit_initialization_mode();
         Ok(())
     })
@@ -312,7 +308,7 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status
 
 pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, Call::Terminate, |instance| {
-        instance.trace(|| "fmi2Terminate()".into());
+        instance.trace(Call::Terminate.name(), String::new);
         instance.terminate();
         Ok(())
     })
@@ -320,7 +316,7 @@ pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
 
 pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, Call::Reset, |instance| {
-        instance.trace(|| "fmi2Reset()".into());
+        instance.trace(Call::Reset.name(), String::new);
         instance.reset()
     })
 }
@@ -343,7 +339,7 @@ unsafe fn get_values<M: Model, T: std::fmt::Debug + Plain>(
     with_instance::<M>(c, call, |instance| {
         // SAFETY: per this function's contract.
         let (references, values) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
-        instance.trace(move || format!("{}(vr={references:?})", call.name()));
+        instance.trace(call.name(), move || format!("vr={references:?}"));
         get(instance, references, values)
     })
 }
@@ -362,7 +358,7 @@ unsafe fn set_values<M: Model, T: std::fmt::Debug>(
     with_instance::<M>(c, call, |instance| {
         // SAFETY: per this function's contract.
         let (references, values) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
-        instance.trace(move || format!("{}(vr={references:?}, value={values:?})", call.name()));
+        instance.trace(call.name(), move || format!("vr={references:?}, value={values:?}"));
         set(instance, references, values)
     })
 }
@@ -420,7 +416,7 @@ fn no_variables<M: Model, T>(
     with_instance::<M>(c, call, |instance| {
         // SAFETY: the standard's contract: vr and value hold nvr elements each.
         let references = unsafe { slice(vr, nvr, "vr[]")? };
-        instance.trace(|| format!("{}(vr={references:?})", call.name()));
+        instance.trace(call.name(), || format!("vr={references:?}"));
         check_array(value, nvr, "value[]")?;
         crate::model::no_variables_of_type(type_name, references)
     })
@@ -484,7 +480,7 @@ unsafe fn keep_state<M: Model>(
 
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
     with_instance::<M>(c, Call::GetFMUstate, |instance| {
-        instance.trace(|| format!("fmi2GetFMUstate(FMUstate={FMUstate:?})"));
+        instance.trace(Call::GetFMUstate.name(), || format!("FMUstate={FMUstate:?}"));
         let simulation = instance.simulation().clone();
         // SAFETY: the standard's contract: FMUstate points to one fmi2FMUstate.
         unsafe { keep_state(instance, FMUstate, simulation) }
@@ -493,14 +489,14 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, FMUstate: *mut fmi2FMUst
 
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     with_instance::<M>(c, Call::SetFMUstate, |instance| {
-        instance.trace(|| format!("fmi2SetFMUstate(FMUstate={FMUstate:?})"));
+        instance.trace(Call::SetFMUstate.name(), || format!("FMUstate={FMUstate:?}"));
         instance.restore_state(FMUstate)
     })
 }
 
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
     with_instance::<M>(c, Call::FreeFMUstate, |instance| {
-        instance.trace(|| format!("fmi2FreeFMUstate(FMUstate={FMUstate:?})"));
+        instance.trace(Call::FreeFMUstate.name(), || format!("FMUstate={FMUstate:?}"));
         // SAFETY: the standard's contract: FMUstate points to one fmi2FMUstate.
         let Some(slot) = (unsafe { FMUstate.as_mut() }) else { return Ok(()) };
         if !slot.is_null() {
@@ -517,7 +513,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     size: *mut usize,
 ) -> fmi2Status {
     with_instance::<M>(c, Call::SerializedFMUstateSize, |instance| {
-        instance.trace(|| format!("fmi2SerializedFMUstateSize(FMUstate={FMUstate:?})"));
+        instance.trace(Call::SerializedFMUstateSize.name(), || format!("FMUstate={FMUstate:?}"));
         instance.saved_state(FMUstate)?;
         // SAFETY: the standard's contract: size points to one writable size_t.
         unsafe { write_out(size, state_codec::serialized_length::<M>(), "size") }
@@ -531,7 +527,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     size: usize,
 ) -> fmi2Status {
     with_instance::<M>(c, Call::SerializeFMUstate, |instance| {
-        instance.trace(|| format!("fmi2SerializeFMUstate(FMUstate={FMUstate:?}, size={size})"));
+        instance.trace(Call::SerializeFMUstate.name(), || format!("FMUstate={FMUstate:?}, size={size}"));
         let bytes = state_codec::encode(instance.saved_state(FMUstate)?);
         if size < bytes.len() {
             return Err(CallError(format!(
@@ -539,9 +535,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
                 bytes.len()
             )));
         }
-        if serializedState.is_null() {
-            return Err(null_array("serializedState", size));
-        }
+        check_array(serializedState, size, "serializedState")?;
         // SAFETY: the standard's contract: serializedState holds `size` >= bytes.len() writable
         // bytes, which do not overlap the state's own buffer.
         unsafe { std::ptr::copy_nonoverlapping(bytes.as_ptr(), serializedState.cast::<u8>(), bytes.len()) };
@@ -558,7 +552,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     with_instance::<M>(c, Call::DeSerializeFMUstate, |instance| {
         // SAFETY: the standard's contract: serializedState holds `size` readable bytes.
         let bytes = unsafe { slice(serializedState.cast::<u8>(), size, "serializedState") }?;
-        instance.trace(|| format!("fmi2DeSerializeFMUstate(size={size})"));
+        instance.trace(Call::DeSerializeFMUstate.name(), || format!("size={size}"));
         let simulation = state_codec::decode(bytes).map_err(CallError)?;
         // SAFETY: the standard's contract: FMUstate points to one fmi2FMUstate.
         unsafe { keep_state(instance, FMUstate, simulation) }
@@ -584,8 +578,8 @@ pub unsafe fn get_directional_derivative<M: Model>(
                 slice_mut(dvUnknown, nUnknown, "dvUnknown[]")?,
             )
         };
-        instance.trace(move || {
-            format!("fmi2GetDirectionalDerivative(vUnknown_ref={unknowns:?}, vKnown_ref={knowns:?}, dvKnown={seed:?})")
+        instance.trace(Call::GetDirectionalDerivative.name(), move || {
+            format!("vUnknown_ref={unknowns:?}, vKnown_ref={knowns:?}, dvKnown={seed:?}")
         });
         instance.get_directional_derivative(unknowns, knowns, seed, result)
     })
@@ -606,8 +600,8 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
         // SAFETY: the standard's contract: vr, order and value hold nvr elements each.
         let (references, orders, values) =
             unsafe { (slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice(value, nvr, "value[]")?) };
-        instance.trace(move || {
-            format!("fmi2SetRealInputDerivatives(vr={references:?}, order={orders:?}, value={values:?})")
+        instance.trace(Call::SetRealInputDerivatives.name(), move || {
+            format!("vr={references:?}, order={orders:?}, value={values:?}")
         });
         instance.set_input_derivatives(references, orders, values)
     })
@@ -624,7 +618,7 @@ pub unsafe fn get_real_output_derivatives<M: Model>(
         // SAFETY: the standard's contract: vr, order and value hold nvr elements each.
         let (references, orders, values) =
             unsafe { (slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice_mut(value, nvr, "value[]")?) };
-        instance.trace(move || format!("fmi2GetRealOutputDerivatives(vr={references:?}, order={orders:?})"));
+        instance.trace(Call::GetRealOutputDerivatives.name(), move || format!("vr={references:?}, order={orders:?}"));
         instance.get_output_derivatives(references, orders, values)
     })
 }
@@ -636,7 +630,11 @@ pub unsafe fn do_step<M: Model>(
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     with_instance::<M>(c, Call::DoStep, |instance| {
-        instance.trace(move || format!("fmi2DoStep(currentCommunicationPoint={currentCommunicationPoint}, communicationStepSize={communicationStepSize})"));
+        instance.trace(Call::DoStep.name(), move || {
+            format!(
+                "currentCommunicationPoint={currentCommunicationPoint}, communicationStepSize={communicationStepSize}"
+            )
+        });
         instance.do_step(currentCommunicationPoint, communicationStepSize)
     })
 }
@@ -656,7 +654,7 @@ fn status_query<M: Model>(
     answer: impl FnOnce(&mut Instance<M>) -> Option<CallResult>,
 ) -> fmi2Status {
     with_instance::<M>(c, call, |instance| {
-        instance.trace(|| format!("{}(s={kind})", call.name()));
+        instance.trace(call.name(), || format!("s={kind}"));
         answer(instance).unwrap_or_else(|| {
             let message =
                 format!("{}: status kind {kind} has no value here: this FMU never returns fmi2Pending", call.name());

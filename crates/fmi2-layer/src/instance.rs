@@ -133,11 +133,11 @@ impl<M: Model> Instance<M> {
         self.logger.log(status, Category::StatusWarning, message);
     }
 
-    /// Logs a call with its arguments when `logCalls` is on; the text is built only then.
+    /// Logs a call, `function(arguments)`, when `logCalls` is on; the text is built only then.
     #[inline]
-    pub fn trace(&self, text: impl FnOnce() -> String) {
+    pub fn trace(&self, function: &str, arguments: impl FnOnce() -> String) {
         if self.logger.is_enabled(Category::Calls) {
-            self.log_call(text);
+            self.log_call(function, arguments);
         }
     }
 
@@ -145,8 +145,8 @@ impl<M: Model> Instance<M> {
     /// are `move`, so that they do not spill their locals for it either).
     #[cold]
     #[inline(never)]
-    fn log_call(&self, text: impl FnOnce() -> String) {
-        self.logger.log(Status::Ok, Category::Calls, &text());
+    fn log_call(&self, function: &str, arguments: impl FnOnce() -> String) {
+        self.logger.log(Status::Ok, Category::Calls, &format!("{function}({})", arguments()));
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) {
@@ -289,7 +289,8 @@ impl<M: Model> Instance<M> {
             fail!("a step of {step_size} from {t} ends beyond the range of f64");
         }
         if let Some(stop) = sim.experiment.stop_time {
-            if end > stop + stop_slack(end, stop, sim.experiment.start_time) {
+            // The slack (never negative) is worked out only for a step that ends past the stop.
+            if end > stop && end > stop + stop_slack(end, stop, sim.experiment.start_time) {
                 fail!("a step to {end} passes the stopTime {stop} given to fmi2SetupExperiment");
             }
         }

@@ -26,7 +26,10 @@ pub mod state_machine;
 pub use error::{CallError, CallResult};
 pub use export_macro::declares_log_categories;
 pub use instance::{Experiment, Instance, Simulation};
-pub use model::{check_settable, first_output_derivative, no_variables_of_type, output_not_settable, resolve, Model};
+pub use model::{
+    check_finite_setting, check_settable, first_output_derivative, no_variables_of_type, output_not_settable, resolve,
+    Model,
+};
 pub use state_machine::Phase;
 
 /// For [`export_fmi2!`]: the shims' names are made from the calls'.

@@ -105,6 +105,14 @@ pub fn check_settable(name: &str, tunable: bool, phase: Phase) -> CallResult {
     Ok(())
 }
 
+/// `fmi2SetReal` of `name` (value reference `vr`): a value that is not a finite number is refused.
+pub fn check_finite_setting(name: &str, value: f64, vr: u32) -> CallResult {
+    if !value.is_finite() {
+        fail!("{name} = {value} is not a finite number (value reference {vr})");
+    }
+    Ok(())
+}
+
 /// `fmi2Set*` of an output: always refused.
 pub fn output_not_settable(name: &str) -> CallError {
     CallError(format!("{name} is an output: it cannot be set"))

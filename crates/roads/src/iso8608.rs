@@ -147,9 +147,8 @@ impl Iso8608Settings {
     }
 
     fn check(&self) -> Result<(), Iso8608Error> {
-        if !(self.speed > 0.0 && self.speed <= crate::MAX_SPEED) {
-            return Err(Iso8608Error::Speed(self.speed));
-        }
+        // The speed rule of every road, and its words.
+        crate::Dimension::Speed.check(self.speed).map_err(|rule| Iso8608Error::Speed(self.speed, rule))?;
         if !(0.0..=1.0).contains(&self.coherence) {
             return Err(Iso8608Error::Coherence(self.coherence));
         }
@@ -168,9 +167,13 @@ impl Iso8608Settings {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Iso8608Error {
     UnknownClass(String),
-    Speed(f64),
+    /// The speed, and the rule it breaks.
+    Speed(f64, &'static str),
     Coherence(f64),
-    Band { low: f64, high: f64 },
+    Band {
+        low: f64,
+        high: f64,
+    },
     NoComponents,
 }
 
@@ -180,13 +183,7 @@ impl fmt::Display for Iso8608Error {
             Self::UnknownClass(text) => {
                 write!(f, "\"{text}\" is not an ISO 8608 road class; the classes are A, B, C, D, E, F, G, H")
             }
-            Self::Speed(value) => {
-                write!(
-                    f,
-                    "V = {} is refused: a speed must be a finite number > 0 and at most 1000 m/s",
-                    crate::Number(*value)
-                )
-            }
+            Self::Speed(value, rule) => write!(f, "V = {} is refused: {rule}", crate::Number(*value)),
             Self::Coherence(value) => write!(f, "rho = {value} is refused: a coherence must be a number in [0, 1]"),
             Self::Band { low, high } => write!(
                 f,

@@ -89,12 +89,10 @@ impl Model for RoadProfileFmu {
                 Variable::Output(output) => {
                     output_value(output, &output_profile(output, sample.get_or_insert_with(|| self.sample(time)))).0
                 }
-                Variable::Parameter(parameter) if parameter.integer_range().is_none() => {
-                    setting(parameter, &self.settings).as_f64()
-                }
-                Variable::Parameter(parameter) => {
-                    fail!("{} is an Integer: get it with fmi2GetInteger", parameter.name())
-                }
+                Variable::Parameter(parameter) => match setting(parameter, &self.settings) {
+                    Setting::Real(real) => real,
+                    Setting::Integer(_) => fail!("{} is an Integer: get it with fmi2GetInteger", parameter.name()),
+                },
                 Variable::Input(input) => match input {},
             };
             if !value.is_finite() {

@@ -57,9 +57,7 @@ impl Model for SkyhookFmu {
         let (mut law, mut body) = (self.law, self.body);
         for (&vr, &value) in references.iter().zip(values) {
             let variable = resolve(vr)?;
-            if !value.is_finite() {
-                fail!("{} = {value} is not a finite number (value reference {vr})", variable.name());
-            }
+            fmi2_layer::check_finite_setting(variable.name(), value, vr)?;
             match variable {
                 Variable::Input(input) => *input_slot(input, &mut body) = value,
                 Variable::Output(output) => return Err(fmi2_layer::output_not_settable(output.name())),

@@ -12,12 +12,9 @@ pub fn input_slot(input: Input, body: &mut BodyRates) -> &mut f64 {
     }
 }
 
-/// An input's value.
+/// An input's value: read through [`input_slot`] of a copy, so that the match is written once.
 pub fn input_value(input: Input, body: &BodyRates) -> f64 {
-    match input {
-        Input::zv_dot => body.zv_dot,
-        Input::theta_v_dot => body.theta_v_dot,
-    }
+    *input_slot(input, &mut { *body })
 }
 
 /// Where a parameter lives in the law.
@@ -29,13 +26,9 @@ pub fn parameter_slot(parameter: Parameter, law: &mut Skyhook) -> &mut f64 {
     }
 }
 
-/// A parameter's value.
+/// A parameter's value, through [`parameter_slot`] of a copy.
 pub fn parameter_value(parameter: Parameter, law: &Skyhook) -> f64 {
-    match parameter {
-        Parameter::c_sky => law.c_sky,
-        Parameter::d => law.d,
-        Parameter::F_max => law.f_max,
-    }
+    *parameter_slot(parameter, &mut { *law })
 }
 
 /// Which force an output is.
