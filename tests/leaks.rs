@@ -247,14 +247,21 @@ const MEMCHECK: [&str; 6] = [
     "--num-callers=30",
 ];
 
+/// `lives` instance lives of `mode` in a child under valgrind memcheck, asserted clean (no leak or
+/// memory error, which exit 99, and no failure): its output and a report for further assertions.
+fn clean_under_memcheck(packaged: &Path, lives: usize, mode: &str, valgrind: &Path) -> (std::process::Output, String) {
+    let output = run_child(packaged, lives, mode, Some((valgrind, &MEMCHECK)));
+    let report = format!("{}: {}", packaged.display(), describe(&output));
+    assert!(output.status.code() != Some(99), "valgrind found leaks or memory errors:\n{report}");
+    assert!(output.status.success(), "the child failed:\n{report}");
+    (output, report)
+}
+
 #[test]
 fn instance_lives_under_valgrind_leak_nothing() {
     let valgrind = valgrind();
     for packaged in every_fmu::packaged_paths() {
-        let output = run_child(&packaged, 200, "full", Some((&valgrind, &MEMCHECK)));
-        let report = format!("{}: {}", packaged.display(), describe(&output));
-        assert!(output.status.code() != Some(99), "valgrind found leaks or memory errors:\n{report}");
-        assert!(output.status.success(), "the child failed:\n{report}");
+        let (output, report) = clean_under_memcheck(&packaged, 200, "full", &valgrind);
         assert!(String::from_utf8_lossy(&output.stdout).contains("200 instance lives done"), "{report}");
         let stderr = String::from_utf8_lossy(&output.stderr);
         assert!(stderr.contains("ERROR SUMMARY: 0 errors"), "valgrind's summary:\n{report}");
@@ -278,9 +285,6 @@ fn ten_thousand_instance_lives_do_not_grow_the_process() {
 fn free_instance_frees_the_fmu_states_left_to_it() {
     let valgrind = valgrind();
     for packaged in every_fmu::packaged_paths() {
-        let output = run_child(&packaged, 20, "unfreed-states", Some((&valgrind, &MEMCHECK)));
-        let report = format!("{}: {}", packaged.display(), describe(&output));
-        assert!(output.status.code() != Some(99), "valgrind found leaks or memory errors:\n{report}");
-        assert!(output.status.success(), "the child failed:\n{report}");
+        clean_under_memcheck(&packaged, 20, "unfreed-states", &valgrind);
     }
 }

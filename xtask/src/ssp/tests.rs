@@ -65,7 +65,8 @@ fn described(system: &System) -> Vec<(&Component, Vec<Variable>)> {
             let variables = match c.fmu.model_identifier {
                 "HalfVehicleRoll" => vehicle(),
                 "RoadProfile" => road(),
-                _ => skyhook(),
+                "Skyhook" => skyhook(),
+                other => panic!("{other} has no stand-in variables here: add them for its systems' tests"),
             };
             (c, variables)
         })
