@@ -109,8 +109,10 @@ macro_rules! call_table {
                 }
             }
 
-            /// The exported function's name, for messages.
-            pub fn name(self) -> &'static str {
+            /// The exported function's name, for messages and traces. Inline, so that a trace's
+            /// name is a constant in the exports, not a call on every call.
+            #[inline]
+            pub const fn name(self) -> &'static str {
                 match self {
                     $(Call::$call => concat!("fmi2", stringify!($call))),*
                 }
