@@ -9,14 +9,17 @@
 //! - `modelDescription.xml`: the packaged copy, with `@GUID@` replaced by a hash of the source, so the
 //!   GUID is reproducible and changes exactly when the interface does.
 //!
-//! Variables are Real inputs and outputs, and Real or Integer parameters (an Integer needs `min` and
-//! `max`, which the generated `integer_range` carries to the FMU's checks).
+//! Variables are Real inputs, Real (continuous) or Boolean (discrete) outputs, and Real, Integer or
+//! Boolean parameters (an Integer needs `min` and `max`, which the generated `integer_range` carries
+//! to the FMU's checks; a Boolean's start is 1.0 or 0.0 in the `start` table, and `is_boolean` tells
+//! it apart). `kinds.rs` holds the Integer and Boolean rules.
 //!
 //! Any inconsistency in the XML (duplicate names or value references, undeclared units or display
 //! units, factors or nominals that are not finite and positive, an incomplete or untrue
 //! ModelStructure, attributes FMI 2.0 forbids) fails the build with a message. `units.rs` reads and
 //! checks the units, `rust_source.rs` writes `variables.rs`.
 
+mod kinds;
 mod model_exchange;
 mod rust_source;
 mod units;
@@ -45,6 +48,7 @@ enum Causality {
 enum Kind {
     Real,
     Integer,
+    Boolean,
 }
 
 #[derive(Debug)]
@@ -55,10 +59,11 @@ struct Variable {
     variability: String,
     initial: Option<String>,
     kind: Kind,
+    /// A Boolean's is 1.0 (true) or 0.0 (false).
     start: Option<f64>,
     min: Option<f64>,
     max: Option<f64>,
-    /// Integers are dimensionless counts and codes: they carry no unit, display unit or nominal.
+    /// Integers and Booleans carry no unit, display unit or nominal (FMI 2.0 gives them none).
     unit: Option<String>,
     display_unit: Option<String>,
     nominal: Option<f64>,
@@ -147,7 +152,10 @@ fn parse(source: &str) -> Result<ModelDescription, String> {
             Event::End(_) => {
                 if path.pop().as_deref() == Some("ScalarVariable") {
                     if let Some(attrs) = pending.take() {
-                        return Err(format!("ScalarVariable {:?} has no <Real> or <Integer>", attrs.get("name")));
+                        return Err(format!(
+                            "ScalarVariable {:?} has no <Real>, <Integer> or <Boolean>",
+                            attrs.get("name")
+                        ));
                     }
                 }
                 continue;
@@ -180,13 +188,17 @@ fn parse(source: &str) -> Result<ModelDescription, String> {
                 md.log_categories.push(attrs.get("name").ok_or("a log Category has no name")?.clone())
             }
             (Some("ModelVariables"), "ScalarVariable") => pending = Some(attrs),
-            (Some("ScalarVariable"), kind @ ("Real" | "Integer")) => {
-                let sv = pending.take().ok_or_else(|| format!("<{kind}> outside a ScalarVariable"))?;
-                let kind = if kind == "Real" { Kind::Real } else { Kind::Integer };
+            (Some("ScalarVariable"), element @ ("Real" | "Integer" | "Boolean")) => {
+                let sv = pending.take().ok_or_else(|| format!("<{element}> outside a ScalarVariable"))?;
+                let kind = match element {
+                    "Real" => Kind::Real,
+                    "Integer" => Kind::Integer,
+                    _ => Kind::Boolean,
+                };
                 md.variables.push(variable(sv, kind, attrs)?);
             }
             (Some("ScalarVariable"), other) => {
-                return Err(format!("only Real and Integer variables are supported, found <{other}>"))
+                return Err(format!("only Real, Integer and Boolean variables are supported, found <{other}>"))
             }
             (Some("Outputs"), "Unknown") => md.outputs.push((index(&attrs)?, dependencies(&attrs)?)),
             (Some("InitialUnknowns"), "Unknown") => md.initial_unknowns.push(index(&attrs)?),
@@ -229,7 +241,10 @@ fn variable(sv: BTreeMap<String, String>, kind: Kind, typed: BTreeMap<String, St
         variability: get("variability")?,
         initial: sv.get("initial").cloned(),
         kind,
-        start: number("start")?,
+        start: match (kind, typed.get("start")) {
+            (Kind::Boolean, Some(text)) => Some(kinds::boolean(&name, text)?),
+            _ => number("start")?,
+        },
         min: number("min")?,
         max: number("max")?,
         unit: typed.get("unit").cloned(),
@@ -282,9 +297,7 @@ fn check(md: &ModelDescription, model_identifier: &str) -> Result<(), Vec<String
             value_references.insert(v.value_reference),
             format!("{n}: valueReference {} used twice", v.value_reference),
         );
-        if v.kind == Kind::Integer {
-            check_integer(v).into_iter().for_each(|error| expect(false, error));
-        }
+        kinds::check(v).into_iter().for_each(|error| expect(false, error));
         expect(!v.description.trim().is_empty(), format!("{n}: empty description"));
         match v.causality {
             Causality::Input => {
@@ -293,7 +306,14 @@ fn check(md: &ModelDescription, model_identifier: &str) -> Result<(), Vec<String
                 expect(v.initial.is_none(), format!("{n}: an input has no initial attribute"));
             }
             Causality::Output => {
-                expect(v.variability == "continuous", format!("{n}: outputs are continuous"));
+                // FMI 2.0 lets only a Real be continuous, and the FMUs have no discrete Reals.
+                match v.kind {
+                    Kind::Boolean => expect(v.variability == "discrete", format!("{n}: a Boolean output is discrete")),
+                    _ => expect(
+                        v.variability == "continuous",
+                        format!("{n}: a Real output is continuous (discrete outputs are Boolean)"),
+                    ),
+                }
                 expect(v.start.is_none(), format!("{n}: a calculated output has no start value"));
                 expect(v.initial.as_deref().is_none_or(|i| i == "calculated"), format!("{n}: outputs are calculated"));
             }
@@ -348,26 +368,6 @@ fn check(md: &ModelDescription, model_identifier: &str) -> Result<(), Vec<String
     } else {
         Err(errors)
     }
-}
-
-/// An Integer is a parameter with an integral start inside its `min`..`max`, all within `i32`.
-fn check_integer(v: &Variable) -> Vec<String> {
-    let n = &v.name;
-    let mut errors = Vec::new();
-    if v.causality != Causality::Parameter {
-        errors.push(format!("{n}: only parameters may be Integer; inputs and outputs are Real"));
-    }
-    let integral =
-        |x: Option<f64>| x.is_some_and(|x| x.fract() == 0.0 && x >= f64::from(i32::MIN) && x <= f64::from(i32::MAX));
-    match (v.min, v.max, v.start) {
-        (Some(min), Some(max), Some(start)) if [v.min, v.max, v.start].into_iter().all(integral) => {
-            if !(min <= start && start <= max) {
-                errors.push(format!("{n}: start {start} must lie in [min, max] = [{min}, {max}]"));
-            }
-        }
-        _ => errors.push(format!("{n}: an Integer needs integral min, max and start values within 32 bits")),
-    }
-    errors
 }
 
 fn is_identifier(name: &str) -> bool {
@@ -450,7 +450,10 @@ mod tests {
         refused(|s| s.replace(r#"dependencies="1""#, ""), "give dependencies explicitly");
         refused(|s| s.replace(r#"<Unknown index="2" dependencies="1"/>"#, ""), "must list exactly the outputs");
         refused(|s| s.replace(r#"modelIdentifier="M""#, r#"modelIdentifier="N""#), "modelIdentifier must be M");
-        refused(|s| s.replace(r#"<Real unit="m" start="2"/>"#, r#"<Boolean start="true"/>"#), "only Real and Integer");
+        refused(
+            |s| s.replace(r#"<Real unit="m" start="2"/>"#, r#"<String start="a"/>"#),
+            "only Real, Integer and Boolean",
+        );
     }
 
     #[test]

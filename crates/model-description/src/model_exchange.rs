@@ -1,6 +1,6 @@
 //! Model Exchange in a model description: the `<ModelExchange>` element, the continuous states (the
-//! variables a `derivative` attribute points at), ModelStructure/Derivatives, and the tables the
-//! Rust side needs to serve them.
+//! variables a `derivative` attribute points at), ModelStructure/Derivatives, the number of event
+//! indicators, and the tables the Rust side needs to serve them.
 
 use std::collections::BTreeSet;
 use std::fmt::Write as _;
@@ -28,20 +28,39 @@ pub(crate) fn states(md: &ModelDescription) -> BTreeSet<usize> {
     md.variables.iter().filter_map(|v| v.derivative).collect()
 }
 
+/// `numberOfEventIndicators`, 0 when absent (which [`check`] allows only without Model Exchange).
+pub(crate) fn number_of_event_indicators(md: &ModelDescription) -> Result<usize, String> {
+    match md.root.get("numberOfEventIndicators") {
+        None => Ok(0),
+        Some(text) => {
+            text.parse().map_err(|_| format!("numberOfEventIndicators {text:?} must be a non-negative integer"))
+        }
+    }
+}
+
 pub(crate) fn check(md: &ModelDescription, model_identifier: &str) -> Vec<String> {
     let mut errors = Vec::new();
     let with_derivative = indices_where(md, |v| v.derivative.is_some());
+    let event_indicators = number_of_event_indicators(md);
+    if let Err(error) = &event_indicators {
+        errors.push(error.clone());
+    }
     let Some(model_exchange) = &md.model_exchange else {
         if !with_derivative.is_empty() || !md.derivatives.is_empty() {
             errors.push("derivative attributes and ModelStructure/Derivatives need a <ModelExchange>".into());
+        }
+        // Only Model Exchange has event indicators: a Co-Simulation master never asks for them.
+        if event_indicators.is_ok_and(|n| n > 0) {
+            errors.push("numberOfEventIndicators must be 0 or absent without a <ModelExchange>".into());
         }
         return errors;
     };
     if model_exchange.get("modelIdentifier").map(String::as_str) != Some(model_identifier) {
         errors.push(format!("ModelExchange modelIdentifier must be {model_identifier}"));
     }
-    if md.root.get("numberOfEventIndicators").map(String::as_str) != Some("0") {
-        errors.push("numberOfEventIndicators must be 0: the FMI layer's models have no event indicators".into());
+    // FMI 2.0 gives it no default, and a Model Exchange master sizes its arrays by it.
+    if !md.root.contains_key("numberOfEventIndicators") {
+        errors.push("a Model Exchange FMU must give numberOfEventIndicators (0 if it has none)".into());
     }
     for flag in SHARED_FLAGS {
         if let (Some(me), Some(cs)) = (model_exchange.get(flag), md.co_simulation.get(flag)) {
@@ -102,6 +121,13 @@ pub(crate) fn rust_source(md: &ModelDescription, out: &mut String) {
     let list = |indices: &[usize]| indices.iter().map(|&i| name(i)).collect::<Vec<_>>().join(", ");
     let _ = writeln!(out, "\n/// Whether the FMU offers Model Exchange (a <ModelExchange> in modelDescription.xml).");
     let _ = writeln!(out, "pub const MODEL_EXCHANGE: bool = {};", md.model_exchange.is_some());
+    let _ = writeln!(
+        out,
+        "/// numberOfEventIndicators (0 when absent): the length of fmi2GetEventIndicators' array, always 0\n\
+         /// for a Co-Simulation-only FMU."
+    );
+    let indicators = number_of_event_indicators(md).expect("checked before generation");
+    let _ = writeln!(out, "pub const NUMBER_OF_EVENT_INDICATORS: usize = {indicators};");
     let _ =
         writeln!(out, "/// The continuous states, in ModelStructure/Derivatives order: Model Exchange's state vector.");
     let _ = writeln!(out, "pub const CONTINUOUS_STATES: [Output; {n}] = [{}];", list(&states));
@@ -138,6 +164,7 @@ mod tests {
         let code = rust_source(&crate::parse(&source(with_model_exchange)).unwrap(), "{guid}", "M");
         for expected in [
             "pub const MODEL_EXCHANGE: bool = true;",
+            "pub const NUMBER_OF_EVENT_INDICATORS: usize = 0;",
             "pub const CONTINUOUS_STATES: [Output; 1] = [Output::y];",
             "pub const STATE_DERIVATIVES: [Output; 1] = [Output::dy];",
             "pub const STATE_NOMINALS: [f64; 1] = [1.0];",
@@ -147,6 +174,7 @@ mod tests {
         }
         let code = rust_source(&crate::parse(&source(|s| s)).unwrap(), "{guid}", "M");
         assert!(code.contains("pub const MODEL_EXCHANGE: bool = false;") && code.contains("[Output; 0] = [];"));
+        assert!(code.contains("pub const NUMBER_OF_EVENT_INDICATORS: usize = 0;"), "absent: {code}");
         // A state's nominal from its declared type, as its unit would be.
         let typed = |s: String| {
             with_model_exchange(s)
@@ -181,10 +209,6 @@ mod tests {
             "ascending indices of inputs or states",
         );
         refused(
-            me(|s| s.replace(r#"numberOfEventIndicators="0""#, r#"numberOfEventIndicators="1""#)),
-            "numberOfEventIndicators must be 0",
-        );
-        refused(
             me(|s| s.replace(r#"<ModelExchange modelIdentifier="M"/>"#, r#"<ModelExchange modelIdentifier="N"/>"#)),
             "ModelExchange modelIdentifier must be M",
         );
@@ -195,5 +219,32 @@ mod tests {
             "one library serves both",
         );
         refused(me(|s| s.replace(r#"<ModelExchange modelIdentifier="M"/>"#, "")), "need a <ModelExchange>");
+    }
+
+    #[test]
+    fn model_exchange_takes_any_number_of_event_indicators_co_simulation_none() {
+        let count = |n: &'static str| {
+            move |s: String| {
+                with_model_exchange(s)
+                    .replace(r#"numberOfEventIndicators="0""#, &format!(r#"numberOfEventIndicators="{n}""#))
+            }
+        };
+        assert_eq!(errors(count("2")), Vec::<String>::new());
+        let code = rust_source(&crate::parse(&source(count("2"))).unwrap(), "{guid}", "M");
+        assert!(code.contains("pub const NUMBER_OF_EVENT_INDICATORS: usize = 2;"), "{code}");
+        for junk in ["-1", "two", "1.5", ""] {
+            refused(count(junk), &format!("numberOfEventIndicators {junk:?} must be a non-negative integer"));
+        }
+        refused(
+            |s| with_model_exchange(s).replace(r#" numberOfEventIndicators="0""#, ""),
+            "a Model Exchange FMU must give numberOfEventIndicators (0 if it has none)",
+        );
+        // Co-Simulation only: absent (the test description) or 0, nothing else.
+        let co_simulation = |n: &'static str| {
+            move |s: String| s.replace(r#"guid="@GUID@">"#, &format!(r#"guid="@GUID@" numberOfEventIndicators="{n}">"#))
+        };
+        assert_eq!(errors(co_simulation("0")), Vec::<String>::new());
+        refused(co_simulation("1"), "numberOfEventIndicators must be 0 or absent without a <ModelExchange>");
+        refused(co_simulation("-1"), r#"numberOfEventIndicators "-1" must be a non-negative integer"#);
     }
 }

@@ -65,6 +65,11 @@ pub(crate) fn rust_source(md: &ModelDescription, guid: &str, model_identifier: &
             }
             Causality::Output => {}
         }
+        if causality != Causality::Input {
+            let _ =
+                writeln!(out, "    /// Whether the variable is a Boolean (an fmi2Boolean), not a Real or an Integer.");
+            emit_match(&mut out, "is_boolean", "bool", &members, |v| (v.kind == Kind::Boolean).to_string());
+        }
         if causality == Causality::Parameter {
             emit_table(&mut out, "is_tunable", "bool", &members, |v| (v.variability == "tunable").to_string());
             emit_table(&mut out, "integer_range", "Option<(i32, i32)>", &members, |v| match (v.kind, v.min, v.max) {
@@ -165,6 +170,17 @@ fn emit_table(
     value: impl Fn(&Variable) -> String,
 ) {
     let _ = writeln!(out, "    /// The variable's `{function}` from modelDescription.xml.");
+    emit_match(out, function, return_type, members, value);
+}
+
+/// A `const fn` of the enum with one arm per variable.
+fn emit_match(
+    out: &mut String,
+    function: &str,
+    return_type: &str,
+    members: &[(usize, &Variable)],
+    value: impl Fn(&Variable) -> String,
+) {
     let _ = writeln!(out, "    pub const fn {function}(self) -> {return_type} {{\n        match self {{");
     for (_, v) in members {
         let _ = writeln!(out, "            Self::{} => {},", v.name, value(v));

@@ -153,6 +153,18 @@ pub(crate) fn check(md: &ModelDescription) -> Vec<String> {
         if ty.kind.is_none() {
             errors.push(format!("{what} has no type element (Real, Integer, …)"));
         }
+        // A variable inherits these, and only a Real may carry them.
+        if ty.kind.as_deref().is_some_and(|kind| kind != "Real") {
+            for (given, attribute) in [
+                (ty.unit.is_some(), "unit"),
+                (ty.display_unit.is_some(), "displayUnit"),
+                (ty.nominal.is_some(), "nominal"),
+            ] {
+                if given {
+                    errors.push(format!("{what}: only a Real type has a {attribute}"));
+                }
+            }
+        }
         errors.extend(unit_and_display_unit(md, ty.unit.as_deref(), ty.display_unit.as_deref(), &what));
         errors.extend(ty.nominal.and_then(|x| positive(x, &format!("{what}: nominal"))));
     }
@@ -185,14 +197,15 @@ fn check_variable(md: &ModelDescription, v: &Variable) -> Vec<String> {
             }
             errors.extend(v.nominal.and_then(|x| positive(x, &format!("{n}: nominal"))));
         }
-        Kind::Integer => {
+        Kind::Integer | Kind::Boolean => {
+            let kind = if v.kind == Kind::Integer { "an Integer" } else { "a Boolean" };
             for (given, attribute) in [
                 (v.unit.is_some(), "unit"),
                 (v.display_unit.is_some(), "displayUnit"),
                 (v.nominal.is_some(), "nominal"),
             ] {
                 if given {
-                    errors.push(format!("{n}: an Integer has no {attribute} in FMI 2.0"));
+                    errors.push(format!("{n}: {kind} has no {attribute} in FMI 2.0"));
                 }
             }
         }

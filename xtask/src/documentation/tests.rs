@@ -18,8 +18,10 @@ const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
     <ScalarVariable name="y" valueReference="2" causality="output"><Real declaredType="Angle"/></ScalarVariable>
     <ScalarVariable name="a" valueReference="3" causality="output"><Real unit="m/s2"/></ScalarVariable>
     <ScalarVariable name="n" valueReference="4" causality="parameter" variability="fixed"><Integer start="2" min="1" max="4"/></ScalarVariable>
+    <ScalarVariable name="on" valueReference="5" causality="parameter" variability="tunable" initial="exact"><Boolean start="true"/></ScalarVariable>
+    <ScalarVariable name="lifted" valueReference="6" causality="output" variability="discrete"><Boolean/></ScalarVariable>
   </ModelVariables>
-  <ModelStructure><Outputs><Unknown index="2" dependencies=""/><Unknown index="3" dependencies="1"/></Outputs></ModelStructure>
+  <ModelStructure><Outputs><Unknown index="2" dependencies=""/><Unknown index="3" dependencies="1"/><Unknown index="6" dependencies="1"/></Outputs></ModelStructure>
 </fmiModelDescription>"#;
 
 /// A folder of its own under the system's temporary folder, removed when dropped.
@@ -104,6 +106,11 @@ fn the_page_shows_every_variable_with_its_units_flags_and_the_markdown_table() {
     );
     assert!(row("a").contains(r##"<a href="#variable-1">u</a>"##), "{}", row("a"));
     assert!(row("n").contains("<td>fixed</td><td></td><td>Integer</td><td>2</td><td>1 … 4</td>"), "{}", row("n"));
+    // A Boolean shows its type and start, and no range or unit.
+    let on = "<td>tunable</td><td>exact</td><td>Boolean</td><td>true</td><td></td><td></td><td></td><td></td>";
+    assert!(row("on").contains(on), "{}", row("on"));
+    let lifted = r##"<td>discrete</td><td></td><td>Boolean</td><td></td><td></td><td></td><td></td><td><a href="#variable-1">u</a></td>"##;
+    assert!(row("lifted").contains(lifted), "{}", row("lifted"));
     assert!(html
         .contains("<tr id=\"unit-1\"><td>rad</td><td>rad</td><td>deg: factor 57.29577951308232, offset 0</td></tr>"));
     assert!(html.contains("<td><code>maxOutputDerivativeOrder</code></td><td>1</td>"));
