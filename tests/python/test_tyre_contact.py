@@ -441,6 +441,15 @@ def test_fmu_matches_the_reference(fmu_runs, name):
     assert_booleans_equal(got.outputs, expected, keep, run.t, name)
 
 
+@pytest.mark.parametrize("name", [n for n in FMU_COMPARED if SCENARIOS[n].p["c_t"] == 0])
+def test_fmu_never_separates_without_tyre_damping(fmu_runs, name):
+    """docs/model.md: "With c_t = 0 (the study's) F_lin = k_t delta_t and the wheel is simply in
+    contact or in the air": at a lift-off delta_t is zero with F_lin, and goes negative with it, so
+    the table's "to separating if delta_t > 0" must not be taken on a rounding-level delta_t."""
+    separating = [e.message() for e in fmu_runs(name).events if tr.SEPARATING in (e.before, e.after)]
+    assert separating == [], f"{name} (c_t = 0):\n  " + "\n  ".join(separating)
+
+
 def test_fmu_at_20_ms_steps_is_the_fmu_at_1_ms(fmu_runs):
     """Triangles with corners on the 20 ms grid: the input is the same ramp whether the FMU steps
     every 1 ms or every 20 ms, and each step is exact, so the two agree at the common points."""
@@ -515,7 +524,7 @@ def test_fmu_with_the_linear_tyre_is_the_studys_model(fmu_runs):
         assert abs(closest - crossings[0]) <= EVENT_TOL, \
             f"{side}: crossing at {crossings[0]!r} s (reference), warning says {mine[0]!r}"
         n = int(np.searchsorted(t, crossings[0]))  # the end of the step in which it crossed
-        load = out[f"Fz_{side}"][n]
+        load = out[f"Fz_{side[0]}"][n]
         assert any(abs(v - load) <= 1e-3 * abs(load) for v in numbers), \
             f"{side}: load at the end of the step {load!r} N not in {mine[0]!r}"
     negative = {s for _, s, direction in run.sign_changes if direction < 0}
