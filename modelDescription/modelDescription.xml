@@ -6,15 +6,16 @@
   fmiVersion="2.0"
   modelName="HalfVehicleRoll"
   guid="@GUID@"
-  description="4-DOF half-vehicle suspension of a Land Rover Defender 110 in the roll plane: body heave and roll over a rigid axle's heave and roll, driven by the road under the left and right tyre. Linear, integrated exactly over each communication step (Co-Simulation), or its exact right-hand side and Jacobians for the importer's solver (Model Exchange)."
+  description="4-DOF half-vehicle suspension of a Land Rover Defender 110 in the roll plane: body heave and roll over a rigid axle's heave and roll, driven by the road under the left and right tyre. Linear (piecewise linear with tyre lift-off or bump stops), integrated exactly over each communication step (Co-Simulation), or its exact right-hand side and Jacobians for the importer's solver (Model Exchange)."
   author="HalfVehicleRoll developers"
   version="0.1.0"
   license="MIT OR Apache-2.0"
   generationTool="written by hand; GUID filled in at build time by the HalfVehicleRoll workspace's model-description crate"
   variableNamingConvention="flat"
-  numberOfEventIndicators="0">
-  <!-- Model Exchange: the same library gives a solver the eight states' derivatives (A x + B u)
-       and their exact Jacobians; the model has no events. -->
+  numberOfEventIndicators="8">
+  <!-- Model Exchange: the same library gives a solver the eight states' derivatives (A x + B u + e
+       in the current mode) and their exact Jacobians; its eight event indicators are the switching
+       functions of the tyres and bump stops (docs/model.md, "Where the mode changes"). -->
   <ModelExchange
     modelIdentifier="HalfVehicleRoll"
     completedIntegratorStepNotNeeded="true"
@@ -43,11 +44,13 @@
     <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
     <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
     <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
+    <Unit name="1"><BaseUnit/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Calls that fail: bad arguments, wrong call order, invalid parameters"/>
     <Category name="logStatusWarning" description="Calls that succeed with a warning"/>
     <Category name="logCalls" description="Every FMI call with its arguments (a call illegal in the current state, or refused for a NULL or impossible array before its arguments are read, is reported under logStatusError instead)"/>
+    <Category name="logEvents" description="Each switch of a tyre's contact or a bump stop, with its exact time: 't = 1.2345 s: left tyre contact -> air'"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="5" stepSize="0.001"/>
   <!-- Values are in each variable's SI unit; displayUnit is how a tool shows it (roll in deg, travel
@@ -201,91 +204,151 @@
       <Real unit="N" nominal="10000"/>
     </ScalarVariable>
     <!-- 30 -->
+    <ScalarVariable name="Fz_l" valueReference="124" causality="output" variability="continuous"
+      description="Total vertical load of the left tyre F_z,l = F_s + F_t,l, F_s = (m_v + m_a) g / 2 the static load (0 off the road with tyre_lift_off; may go negative, outside the model's validity, without)">
+      <Real unit="N" nominal="10000"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="Fz_r" valueReference="125" causality="output" variability="continuous"
+      description="Total vertical load of the right tyre F_z,r = F_s + F_t,r">
+      <Real unit="N" nominal="10000"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="LTR" valueReference="126" causality="output" variability="continuous"
+      description="Load transfer ratio (F_z,l - F_z,r)/(F_z,l + F_z,r), the roll-plane rollover index: +-1 when one wheel carries everything (0 when neither carries a load)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="Fstop_l" valueReference="127" causality="output" variability="continuous"
+      description="Left bump-stop force on the body F_stop,l (positive: pushes body up; 0 off the stops, and always with k_stop = 0)">
+      <Real unit="N" nominal="10000"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="Fstop_r" valueReference="128" causality="output" variability="continuous"
+      description="Right bump-stop force on the body F_stop,r (positive: pushes body up)">
+      <Real unit="N" nominal="10000"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="contact_l" valueReference="129" causality="output" variability="discrete"
+      description="Whether the left wheel is on the road: with tyre_lift_off its contact state; without, whether its load F_z,l is >= 0 (false: the linear tyre pulls, outside the model's validity)">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="contact_r" valueReference="130" causality="output" variability="discrete"
+      description="Whether the right wheel is on the road (as contact_l)">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 37 -->
     <ScalarVariable name="m_v" valueReference="201" causality="parameter" variability="tunable" initial="exact"
       description="Sprung (body) mass m_v">
       <Real unit="kg" nominal="2000" start="2125"/>
     </ScalarVariable>
-    <!-- 31 -->
+    <!-- 38 -->
     <ScalarVariable name="I_vx" valueReference="202" causality="parameter" variability="tunable" initial="exact"
       description="Sprung-mass roll inertia I_vx">
       <Real unit="kg.m2" nominal="700" start="744"/>
     </ScalarVariable>
-    <!-- 32 -->
+    <!-- 39 -->
     <ScalarVariable name="m_a" valueReference="203" causality="parameter" variability="tunable" initial="exact"
       description="Unsprung mass (axle with two wheels) m_a">
       <Real unit="kg" nominal="200" start="232"/>
     </ScalarVariable>
-    <!-- 33 -->
+    <!-- 40 -->
     <ScalarVariable name="I_ax" valueReference="204" causality="parameter" variability="tunable" initial="exact"
       description="Unsprung-mass roll inertia I_ax">
       <Real unit="kg.m2" nominal="50" start="45.08"/>
     </ScalarVariable>
-    <!-- 34 -->
+    <!-- 41 -->
     <ScalarVariable name="k" valueReference="205" causality="parameter" variability="tunable" initial="exact"
       description="Suspension spring stiffness k, each side">
       <Real unit="N/m" nominal="50000" start="55000"/>
     </ScalarVariable>
-    <!-- 35 -->
+    <!-- 42 -->
     <ScalarVariable name="c" valueReference="206" causality="parameter" variability="tunable" initial="exact"
       description="Suspension damping c, each side">
       <Real unit="N.s/m" nominal="5000" start="5700"/>
     </ScalarVariable>
-    <!-- 36 -->
+    <!-- 43 -->
     <ScalarVariable name="k_t" valueReference="207" causality="parameter" variability="tunable" initial="exact"
       description="Tyre stiffness k_t, each side">
       <Real unit="N/m" nominal="200000" start="200000"/>
     </ScalarVariable>
-    <!-- 37 -->
+    <!-- 44 -->
     <ScalarVariable name="c_t" valueReference="208" causality="parameter" variability="tunable" initial="exact"
       description="Tyre damping c_t, each side">
       <Real unit="N.s/m" nominal="500" start="0"/>
     </ScalarVariable>
-    <!-- 38 -->
+    <!-- 45 -->
     <ScalarVariable name="d" valueReference="209" causality="parameter" variability="tunable" initial="exact"
       description="Half the lateral distance between the spring/damper units d (not published by the study: chosen to match its roll amplitude)">
       <Real unit="m" nominal="0.5" start="0.47"/>
     </ScalarVariable>
-    <!-- 39 -->
+    <!-- 46 -->
     <ScalarVariable name="b" valueReference="210" causality="parameter" variability="tunable" initial="exact"
       description="Half track, half the lateral distance between the tyre contact points b (half of the Defender 110's 1.486 m track)">
       <Real unit="m" nominal="0.7" start="0.743"/>
     </ScalarVariable>
-    <!-- 40 -->
+    <!-- 47 -->
+    <ScalarVariable name="g" valueReference="211" causality="parameter" variability="tunable" initial="exact"
+      description="Gravitational acceleration g, for the static tyre loads F_s = (m_v + m_a) g / 2">
+      <Real unit="m/s2" nominal="10" start="9.81"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="k_stop" valueReference="212" causality="parameter" variability="tunable" initial="exact"
+      description="Bump-stop stiffness k_stop, each side, in parallel with the spring beyond a clearance (0: no bump stops)">
+      <Real unit="N/m" nominal="100000" start="0"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="clearance_jounce" valueReference="213" causality="parameter" variability="tunable" initial="exact"
+      description="Jounce clearance s_j: the suspension compression from the static position at which the jounce stop is met">
+      <Real unit="m" displayUnit="mm" nominal="0.1" start="0.1"/>
+    </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="clearance_rebound" valueReference="214" causality="parameter" variability="tunable" initial="exact"
+      description="Rebound clearance s_r: the suspension extension from the static position at which the rebound stop is met">
+      <Real unit="m" displayUnit="mm" nominal="0.1" start="0.1"/>
+    </ScalarVariable>
+    <!-- 51 -->
+    <ScalarVariable name="tyre_lift_off" valueReference="215" causality="parameter" variability="fixed" initial="exact"
+      description="Whether a tyre lifts off the road instead of pulling the wheel down (false: the study's linear tyre)">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 52 -->
     <ScalarVariable name="zv_start" valueReference="301" causality="parameter" variability="fixed" initial="exact"
       description="Initial body heave z_v(0), deviation from static equilibrium">
       <Real unit="m" displayUnit="mm" nominal="0.05" start="0"/>
     </ScalarVariable>
-    <!-- 41 -->
+    <!-- 53 -->
     <ScalarVariable name="theta_v_start" valueReference="302" causality="parameter" variability="fixed" initial="exact"
       description="Initial body roll theta_v(0)">
       <Real unit="rad" displayUnit="deg" nominal="0.05" start="0"/>
     </ScalarVariable>
-    <!-- 42 -->
+    <!-- 54 -->
     <ScalarVariable name="za_start" valueReference="303" causality="parameter" variability="fixed" initial="exact"
       description="Initial axle heave z_a(0)">
       <Real unit="m" displayUnit="mm" nominal="0.05" start="0"/>
     </ScalarVariable>
-    <!-- 43 -->
+    <!-- 55 -->
     <ScalarVariable name="theta_a_start" valueReference="304" causality="parameter" variability="fixed" initial="exact"
       description="Initial axle roll theta_a(0)">
       <Real unit="rad" displayUnit="deg" nominal="0.05" start="0"/>
     </ScalarVariable>
-    <!-- 44 -->
+    <!-- 56 -->
     <ScalarVariable name="zv_dot_start" valueReference="305" causality="parameter" variability="fixed" initial="exact"
       description="Initial body heave velocity dz_v/dt(0)">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <!-- 45 -->
+    <!-- 57 -->
     <ScalarVariable name="theta_v_dot_start" valueReference="306" causality="parameter" variability="fixed" initial="exact"
       description="Initial body roll rate dtheta_v/dt(0)">
       <Real unit="rad/s" displayUnit="deg/s" nominal="0.3" start="0"/>
     </ScalarVariable>
-    <!-- 46 -->
+    <!-- 58 -->
     <ScalarVariable name="za_dot_start" valueReference="307" causality="parameter" variability="fixed" initial="exact"
       description="Initial axle heave velocity dz_a/dt(0)">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <!-- 47 -->
+    <!-- 59 -->
     <ScalarVariable name="theta_a_dot_start" valueReference="308" causality="parameter" variability="fixed" initial="exact"
       description="Initial axle roll rate dtheta_a/dt(0)">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
@@ -295,17 +358,17 @@
     <Outputs>
       <Unknown index="7" dependencies="7"/> <!-- zv -->
       <Unknown index="8" dependencies="8"/> <!-- zv_dot -->
-      <Unknown index="9" dependencies="5 6 7 8 13 14"/> <!-- zv_ddot -->
+      <Unknown index="9" dependencies="5 6 7 8 10 13 14 16"/> <!-- zv_ddot -->
       <Unknown index="10" dependencies="10"/> <!-- theta_v -->
       <Unknown index="11" dependencies="11"/> <!-- theta_v_dot -->
-      <Unknown index="12" dependencies="5 6 10 11 16 17"/> <!-- theta_v_ddot -->
+      <Unknown index="12" dependencies="5 6 7 10 11 13 16 17"/> <!-- theta_v_ddot -->
       <Unknown index="13" dependencies="13"/> <!-- za -->
       <Unknown index="14" dependencies="14"/> <!-- za_dot -->
-      <Unknown index="15" dependencies="1 2 3 4 5 6 7 8 13 14"/> <!-- za_ddot -->
+      <Unknown index="15" dependencies="1 2 3 4 5 6 7 8 10 13 14 16 17"/> <!-- za_ddot -->
       <Unknown index="16" dependencies="16"/> <!-- theta_a -->
       <Unknown index="17" dependencies="17"/> <!-- theta_a_dot -->
-      <Unknown index="18" dependencies="1 2 3 4 5 6 10 11 16 17"/> <!-- theta_a_ddot -->
-      <Unknown index="19" dependencies="5 6 7 8 13 14"/> <!-- f1 -->
+      <Unknown index="18" dependencies="1 2 3 4 5 6 7 10 11 13 14 16 17"/> <!-- theta_a_ddot -->
+      <Unknown index="19" dependencies="5 6 7 8 10 13 14 16"/> <!-- f1 -->
       <Unknown index="20" dependencies="1 13"/> <!-- f2l -->
       <Unknown index="21" dependencies="2 13"/> <!-- f2r -->
       <Unknown index="22" dependencies="7 13"/> <!-- f3 -->
@@ -316,16 +379,23 @@
       <Unknown index="27" dependencies="6 7 8 10 11 13 14 16 17"/> <!-- Fs_r -->
       <Unknown index="28" dependencies="1 3 13 14 16 17"/> <!-- Ft_l -->
       <Unknown index="29" dependencies="2 4 13 14 16 17"/> <!-- Ft_r -->
+      <Unknown index="30" dependencies="1 3 13 14 16 17"/> <!-- Fz_l -->
+      <Unknown index="31" dependencies="2 4 13 14 16 17"/> <!-- Fz_r -->
+      <Unknown index="32" dependencies="1 2 3 4 13 14 16 17"/> <!-- LTR -->
+      <Unknown index="33" dependencies="7 10 13 16"/> <!-- Fstop_l -->
+      <Unknown index="34" dependencies="7 10 13 16"/> <!-- Fstop_r -->
+      <Unknown index="35" dependencies="1 3 13 14 16 17"/> <!-- contact_l -->
+      <Unknown index="36" dependencies="2 4 13 14 16 17"/> <!-- contact_r -->
     </Outputs>
     <Derivatives>
       <Unknown index="8" dependencies="8"/> <!-- zv_dot -->
       <Unknown index="11" dependencies="11"/> <!-- theta_v_dot -->
       <Unknown index="14" dependencies="14"/> <!-- za_dot -->
       <Unknown index="17" dependencies="17"/> <!-- theta_a_dot -->
-      <Unknown index="9" dependencies="5 6 7 8 13 14"/> <!-- zv_ddot -->
-      <Unknown index="12" dependencies="5 6 10 11 16 17"/> <!-- theta_v_ddot -->
-      <Unknown index="15" dependencies="1 2 3 4 5 6 7 8 13 14"/> <!-- za_ddot -->
-      <Unknown index="18" dependencies="1 2 3 4 5 6 10 11 16 17"/> <!-- theta_a_ddot -->
+      <Unknown index="9" dependencies="5 6 7 8 10 13 14 16"/> <!-- zv_ddot -->
+      <Unknown index="12" dependencies="5 6 7 10 11 13 16 17"/> <!-- theta_v_ddot -->
+      <Unknown index="15" dependencies="1 2 3 4 5 6 7 8 10 13 14 16 17"/> <!-- za_ddot -->
+      <Unknown index="18" dependencies="1 2 3 4 5 6 7 10 11 13 14 16 17"/> <!-- theta_a_ddot -->
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="7"/> <!-- zv -->
@@ -351,6 +421,13 @@
       <Unknown index="27"/> <!-- Fs_r -->
       <Unknown index="28"/> <!-- Ft_l -->
       <Unknown index="29"/> <!-- Ft_r -->
+      <Unknown index="30"/> <!-- Fz_l -->
+      <Unknown index="31"/> <!-- Fz_r -->
+      <Unknown index="32"/> <!-- LTR -->
+      <Unknown index="33"/> <!-- Fstop_l -->
+      <Unknown index="34"/> <!-- Fstop_r -->
+      <Unknown index="35"/> <!-- contact_l -->
+      <Unknown index="36"/> <!-- contact_r -->
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

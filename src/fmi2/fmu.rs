@@ -3,13 +3,19 @@
 //! generated variable table.
 
 use fmi2_layer::state_codec::Reader as StateReader;
-use fmi2_layer::{fail, CallError, CallResult, Model, Phase};
+use fmi2_layer::{fail, CallError, CallResult, Model, Notes, Phase};
+
+#[path = "contact.rs"]
+mod contact;
 
 use super::mapping::{
-    input_channel, output_signal, parameter_slot, parameter_value, Shape, ValueSource, MOTION_SLOT, MOTION_SLOTS,
-    NOT_MOTION, VALUE_SOURCES,
+    input_channel, output_source, output_state, parameter_value, set_parameter, OutputSource, ValueSource, MOTION_SLOT,
+    MOTION_SLOTS, NOT_MOTION, VALUE_SOURCES,
 };
-use crate::model::{self, all_finite, HalfVehicle, InputVector, Parameters, StateVector, INPUTS, STATES};
+use crate::model::{
+    self, all_finite, HalfVehicle, InputVector, Mode, Parameters, Signal, StateVector, INPUTS, STATES,
+    SWITCHING_FUNCTIONS,
+};
 use crate::variables::{Input, Parameter, Variable, GUID, MODEL_EXCHANGE, MODEL_IDENTIFIER, STATE_NOMINALS};
 
 /// The model behind one instance, with the inputs it is driven by.
@@ -24,20 +30,21 @@ pub struct HalfVehicleFmu {
 }
 
 /// The serialized part of an FMU state: inputs, input slopes, every parameter in modelDescription
-/// order (the initial state included), the state, all f64.
+/// order (the initial state included; a Boolean as 0 or 1), the state, all f64; then the mode's
+/// code and which sides' negative loads were reported (bit 0 left, bit 1 right), a byte each.
 const STATE_FLOATS: usize = 2 * INPUTS + Parameter::COUNT + STATES;
 
 impl Model for HalfVehicleFmu {
     const MODEL_IDENTIFIER: &'static str = MODEL_IDENTIFIER;
     const GUID: &'static str = GUID;
     const STATE_MAGIC: [u8; 8] = *b"HVRSTATE";
-    const STATE_LENGTH: usize = 8 * STATE_FLOATS;
+    const STATE_LENGTH: usize = 8 * STATE_FLOATS + 2;
 
     fn instantiate() -> CallResult<Self> {
         let mut parameters = Parameters::default();
         let mut initial_state = StateVector::zeros();
         for parameter in Parameter::ALL {
-            *parameter_slot(parameter, &mut parameters, &mut initial_state) = parameter.start();
+            set_parameter(parameter, &mut parameters, &mut initial_state, parameter.start());
         }
         let mut inputs = InputVector::zeros();
         for input in Input::ALL {
@@ -56,6 +63,14 @@ impl Model for HalfVehicleFmu {
     #[inline]
     fn set_real(&mut self, phase: Phase, references: &[u32], values: &[f64]) -> CallResult {
         self.write(phase, references, values)
+    }
+
+    fn get_boolean(&self, references: &[u32], values: &mut [i32]) -> CallResult {
+        self.read_booleans(references, values)
+    }
+
+    fn set_boolean(&mut self, phase: Phase, references: &[u32], values: &[i32]) -> CallResult {
+        self.write_booleans(phase, references, values)
     }
 
     fn set_input_derivatives(&mut self, references: &[u32], orders: &[i32], values: &[f64]) -> CallResult {
@@ -79,7 +94,7 @@ impl Model for HalfVehicleFmu {
 
     /// One exact step; the inputs follow their ramp to the new communication point.
     #[inline]
-    fn step(&mut self, _time: f64, step_size: f64) -> CallResult {
+    fn step(&mut self, time: f64, step_size: f64, notes: &mut Notes) -> CallResult {
         let ramp = self.input_slopes.iter().any(|&slope| slope != 0.0).then_some(&self.input_slopes);
         // Where the inputs' ramps end, checked before anything moves: an accepted step leaves
         // every stored number finite.
@@ -91,7 +106,15 @@ impl Model for HalfVehicleFmu {
         if let Some(inputs) = next_inputs {
             self.inputs = inputs;
         }
+        if !self.vehicle.events().is_empty() {
+            self.report_events(time, Some(time + step_size), notes);
+        }
         Ok(())
+    }
+
+    /// The first mode, at the initial state and inputs.
+    fn exit_initialization_mode(&mut self, time: f64, notes: &mut Notes) -> CallResult {
+        self.settle(time, notes)
     }
 
     // Model Exchange: the continuous states are the model's state vector (mapping.rs checks the
@@ -99,6 +122,8 @@ impl Model for HalfVehicleFmu {
     // solver integrates itself (the input slopes are Co-Simulation's and play no part).
     const MODEL_EXCHANGE: bool = MODEL_EXCHANGE;
     const CONTINUOUS_STATES: usize = STATES;
+    const EVENT_INDICATORS: usize = SWITCHING_FUNCTIONS;
+    const LOGS_EVENTS: bool = true;
 
     fn continuous_states(&self, states: &mut [f64]) -> CallResult {
         states.copy_from_slice(self.vehicle.state().as_slice());
@@ -124,6 +149,23 @@ impl Model for HalfVehicleFmu {
         Ok(())
     }
 
+    /// The switching functions of the tyres and stops, ≥ 0 while the mode holds (1 where the mode
+    /// watches none).
+    fn event_indicators(&self, _time: f64, indicators: &mut [f64]) -> CallResult {
+        let mut values = [0.0; SWITCHING_FUNCTIONS];
+        self.vehicle.event_indicators(&self.inputs, &mut values);
+        if !all_finite(&values) {
+            fail!("the event indicators are not finite: the inputs or the states are too large to compute with");
+        }
+        indicators.copy_from_slice(&values);
+        Ok(())
+    }
+
+    /// At an event the mode follows the tyres and stops, as at the start of a Co-Simulation step.
+    fn update_discrete_states(&mut self, time: f64, notes: &mut Notes) -> CallResult {
+        self.settle(time, notes)
+    }
+
     fn encode(&self, bytes: &mut Vec<u8>) {
         let (parameters, initial_state) = (self.vehicle.parameters(), &self.initial_state);
         let floats = self
@@ -136,6 +178,8 @@ impl Model for HalfVehicleFmu {
         for value in floats {
             bytes.extend_from_slice(&value.to_le_bytes());
         }
+        let [left, right] = self.vehicle.negative_load_reported();
+        bytes.extend_from_slice(&[self.vehicle.mode().code(), u8::from(left) | u8::from(right) << 1]);
     }
 
     fn decode(bytes: &[u8]) -> Result<Self, String> {
@@ -150,10 +194,17 @@ impl Model for HalfVehicleFmu {
         let mut parameters = Parameters::default();
         let mut initial_state = StateVector::zeros();
         for (parameter, value) in Parameter::ALL.into_iter().zip(parameter_values) {
-            *parameter_slot(parameter, &mut parameters, &mut initial_state) = *value;
+            set_parameter(parameter, &mut parameters, &mut initial_state, *value);
         }
         let mut vehicle = HalfVehicle::new(parameters).map_err(|e| format!("stored {e}"))?;
         vehicle.set_state(StateVector::from_column_slice(state));
+        let code = reader.u8()?;
+        let mode = Mode::from_code(code).ok_or_else(|| format!("stored mode code {code} is not a mode"))?;
+        let reported = reader.u8()?;
+        if reported > 3 {
+            return Err(format!("stored reports {reported:#04b} are not two flags"));
+        }
+        vehicle.restore(mode, [reported & 1 != 0, reported & 2 != 0]);
         Ok(Self {
             inputs: InputVector::from_column_slice(inputs),
             input_slopes: InputVector::from_column_slice(slopes),
@@ -218,7 +269,9 @@ impl HalfVehicleFmu {
                     shape.value(accelerations.get_or_insert_with(|| self.vehicle.accelerations(&self.inputs))[i])
                 }
                 ValueSource::Signal(signal, shape) => shape.value(self.vehicle.signal(signal, &self.inputs)),
+                ValueSource::LoadTransfer => self.vehicle.load_transfer(&self.inputs, None),
                 ValueSource::Parameter(parameter) => self.parameter(parameter),
+                ValueSource::Boolean(variable) => return Err(boolean_not_real(variable)),
             };
             if !value.is_finite() {
                 return Err(not_finite(vr, *value));
@@ -267,23 +320,46 @@ impl HalfVehicleFmu {
             match variable {
                 Variable::Input(input) => inputs[input_channel(input) as usize] = value,
                 Variable::Output(output) => return Err(fmi2_layer::output_not_settable(output.name())),
+                Variable::Parameter(parameter) if parameter.is_boolean() => return Err(boolean_not_real(variable)),
                 Variable::Parameter(parameter) => {
                     fmi2_layer::check_settable(parameter.name(), parameter.is_tunable(), phase)?;
                     let (parameters, initial_state) =
                         changed_parameters.get_or_insert((*self.vehicle.parameters(), self.initial_state));
-                    *parameter_slot(parameter, parameters, initial_state) = value;
+                    set_parameter(parameter, parameters, initial_state, value);
                 }
             }
         }
         if let Some((parameters, initial_state)) = changed_parameters {
-            self.vehicle.set_parameters(parameters).map_err(|e| CallError(e.to_string()))?;
-            if phase != Phase::StepComplete && initial_state != self.initial_state {
-                self.initial_state = initial_state;
-                self.vehicle.set_state(initial_state);
-            }
+            self.apply_parameters(phase, parameters, initial_state)?;
         }
         self.inputs = inputs;
         Ok(())
+    }
+
+    /// A new parameter set (all valid or none taken) and, before the first step, initial state.
+    fn apply_parameters(&mut self, phase: Phase, parameters: Parameters, initial_state: StateVector) -> CallResult {
+        self.vehicle.set_parameters(parameters).map_err(|e| CallError(e.to_string()))?;
+        if phase != Phase::StepComplete && initial_state != self.initial_state {
+            self.initial_state = initial_state;
+            self.vehicle.set_state(initial_state);
+        }
+        Ok(())
+    }
+
+    /// An output's variation for a variation (δx, δu) of the state and inputs (its rate for
+    /// (ẋ, u̇)), in the current mode.
+    fn variation(&self, output: crate::variables::Output, dx: &StateVector, du: &InputVector) -> CallResult<f64> {
+        let system = self.vehicle.system();
+        Ok(match output_source(output) {
+            OutputSource::Signal(signal, shape) => {
+                shape.rate(self.vehicle.signal(signal, &self.inputs), system.signal_variation(signal, dx, du))
+            }
+            OutputSource::LoadTransfer => {
+                let loads = [Signal::TyreLoadLeft, Signal::TyreLoadRight].map(|s| system.signal_variation(s, dx, du));
+                self.vehicle.load_transfer(&self.inputs, Some((loads[0], loads[1])))
+            }
+            OutputSource::Contact(_) => fail!("{} is a Boolean: it has no derivative", output.name()),
+        })
     }
 
     /// `fmi2SetRealInputDerivatives`: first derivatives of inputs, all or none.
@@ -319,9 +395,7 @@ impl HalfVehicleFmu {
                 other => fail!("{} is not an output: only outputs have derivatives to get", other.name()),
             };
             fmi2_layer::first_output_derivative(order, output.name())?;
-            let (signal, shape) = output_signal(output);
-            let rate = system.signal(signal, &state_rate, &self.input_slopes);
-            *value = shape.rate(self.vehicle.signal(signal, &self.inputs), rate);
+            *value = self.variation(output, &state_rate, &self.input_slopes)?;
             if !value.is_finite() {
                 return Err(not_finite(vr, *value));
             }
@@ -339,11 +413,7 @@ impl HalfVehicleFmu {
                 Variable::Input(input) => input_seed[input_channel(input) as usize] += delta,
                 Variable::Output(output) => {
                     // The magnitudes (f4 = |θ_v|) are outputs of a state, not the state.
-                    let state = match output_signal(output) {
-                        (signal, Shape::Signed) => signal.as_state(),
-                        (_, Shape::Magnitude) => None,
-                    };
-                    match state {
+                    match output_state(output) {
                         Some(state) => state_seed[state as usize] += delta,
                         None => fail!("{} is not a state: knowns are inputs or the state outputs", output.name()),
                     }
@@ -356,9 +426,7 @@ impl HalfVehicleFmu {
                 Variable::Output(output) => output,
                 other => fail!("{} is not an output: unknowns are outputs", other.name()),
             };
-            let (signal, shape) = output_signal(output);
-            let variation = self.vehicle.system().signal(signal, &state_seed, &input_seed);
-            *value = shape.rate(self.vehicle.signal(signal, &self.inputs), variation);
+            *value = self.variation(output, &state_seed, &input_seed)?;
             if !value.is_finite() {
                 fail!(
                     "the variation of {} = {value} is not finite: the seed is too large to compute with",
@@ -368,6 +436,11 @@ impl HalfVehicleFmu {
         }
         Ok(())
     }
+}
+
+#[cold]
+fn boolean_not_real(variable: Variable) -> CallError {
+    CallError(format!("{} is a Boolean: it is read with fmi2GetBoolean and set with fmi2SetBoolean", variable.name()))
 }
 
 #[cold]

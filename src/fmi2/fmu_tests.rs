@@ -93,7 +93,7 @@ fn stepped() -> Simulation<HalfVehicleFmu> {
     fmu.inputs[0] = 0.02;
     fmu.input_slopes[1] = -0.3;
     fmu.vehicle.set_parameters(Parameters { c: 4000.0, ..Parameters::default() }).unwrap();
-    fmu.step(0.0, 0.37).unwrap();
+    Notes::discarded(|notes| fmu.step(0.0, 0.37, notes)).unwrap();
     sim.time = 0.37;
     sim
 }

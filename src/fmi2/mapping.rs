@@ -3,7 +3,7 @@
 //! compile-time tables `fmi2GetReal` reads through. Exhaustive matches without wildcards, so a
 //! variable added to the XML and not mapped here is a compile error.
 
-use crate::model::{InputChannel, Parameters, Signal, State, StateVector, STATES};
+use crate::model::{InputChannel, Parameters, Side, Signal, State, StateVector, STATES};
 use crate::variables::{Input, Output, Parameter, Variable, CONTINUOUS_STATES, MAX_VALUE_REFERENCE, STATE_DERIVATIVES};
 
 /// How an output is made from its linear signal: as it is, or its magnitude (the study's f1–f4).
@@ -32,33 +32,58 @@ impl Shape {
     }
 }
 
-/// Which linear signal each output is, and how it is shaped from it.
-pub const fn output_signal(output: Output) -> (Signal, Shape) {
+/// What each output is made from: an affine signal of the model, shaped; the load transfer ratio,
+/// a quotient of two signals; or a wheel's contact, a Boolean.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OutputSource {
+    Signal(Signal, Shape),
+    LoadTransfer,
+    Contact(Side),
+}
+
+/// Which signal each output is, and how it is shaped from it.
+pub const fn output_source(output: Output) -> OutputSource {
+    use OutputSource::Signal as S;
     use Shape::{Magnitude, Signed};
     match output {
-        Output::zv => (Signal::Zv, Signed),
-        Output::zv_dot => (Signal::ZvDot, Signed),
-        Output::zv_ddot => (Signal::ZvDdot, Signed),
-        Output::theta_v => (Signal::ThetaV, Signed),
-        Output::theta_v_dot => (Signal::ThetaVDot, Signed),
-        Output::theta_v_ddot => (Signal::ThetaVDdot, Signed),
-        Output::za => (Signal::Za, Signed),
-        Output::za_dot => (Signal::ZaDot, Signed),
-        Output::za_ddot => (Signal::ZaDdot, Signed),
-        Output::theta_a => (Signal::ThetaA, Signed),
-        Output::theta_a_dot => (Signal::ThetaADot, Signed),
-        Output::theta_a_ddot => (Signal::ThetaADdot, Signed),
-        Output::f1 => (Signal::ZvDdot, Magnitude),
-        Output::f2l => (Signal::AxleOverRoadLeft, Magnitude),
-        Output::f2r => (Signal::AxleOverRoadRight, Magnitude),
-        Output::f3 => (Signal::BodyOverAxle, Magnitude),
-        Output::f4 => (Signal::ThetaV, Magnitude),
-        Output::spring_defl_l => (Signal::SpringDeflectionLeft, Signed),
-        Output::spring_defl_r => (Signal::SpringDeflectionRight, Signed),
-        Output::Fs_l => (Signal::SuspensionForceLeft, Signed),
-        Output::Fs_r => (Signal::SuspensionForceRight, Signed),
-        Output::Ft_l => (Signal::TyreForceLeft, Signed),
-        Output::Ft_r => (Signal::TyreForceRight, Signed),
+        Output::zv => S(Signal::Zv, Signed),
+        Output::zv_dot => S(Signal::ZvDot, Signed),
+        Output::zv_ddot => S(Signal::ZvDdot, Signed),
+        Output::theta_v => S(Signal::ThetaV, Signed),
+        Output::theta_v_dot => S(Signal::ThetaVDot, Signed),
+        Output::theta_v_ddot => S(Signal::ThetaVDdot, Signed),
+        Output::za => S(Signal::Za, Signed),
+        Output::za_dot => S(Signal::ZaDot, Signed),
+        Output::za_ddot => S(Signal::ZaDdot, Signed),
+        Output::theta_a => S(Signal::ThetaA, Signed),
+        Output::theta_a_dot => S(Signal::ThetaADot, Signed),
+        Output::theta_a_ddot => S(Signal::ThetaADdot, Signed),
+        Output::f1 => S(Signal::ZvDdot, Magnitude),
+        Output::f2l => S(Signal::AxleOverRoadLeft, Magnitude),
+        Output::f2r => S(Signal::AxleOverRoadRight, Magnitude),
+        Output::f3 => S(Signal::BodyOverAxle, Magnitude),
+        Output::f4 => S(Signal::ThetaV, Magnitude),
+        Output::spring_defl_l => S(Signal::SpringDeflectionLeft, Signed),
+        Output::spring_defl_r => S(Signal::SpringDeflectionRight, Signed),
+        Output::Fs_l => S(Signal::SuspensionForceLeft, Signed),
+        Output::Fs_r => S(Signal::SuspensionForceRight, Signed),
+        Output::Ft_l => S(Signal::TyreForceLeft, Signed),
+        Output::Ft_r => S(Signal::TyreForceRight, Signed),
+        Output::Fz_l => S(Signal::TyreLoadLeft, Signed),
+        Output::Fz_r => S(Signal::TyreLoadRight, Signed),
+        Output::LTR => OutputSource::LoadTransfer,
+        Output::Fstop_l => S(Signal::StopForceLeft, Signed),
+        Output::Fstop_r => S(Signal::StopForceRight, Signed),
+        Output::contact_l => OutputSource::Contact(Side::Left),
+        Output::contact_r => OutputSource::Contact(Side::Right),
+    }
+}
+
+/// The state an output is, if it is one (signed, not a magnitude).
+pub const fn output_state(output: Output) -> Option<State> {
+    match output_source(output) {
+        OutputSource::Signal(signal, Shape::Signed) => signal.as_state(),
+        _ => None,
     }
 }
 
@@ -69,15 +94,17 @@ const _: () = {
     assert!(CONTINUOUS_STATES.len() == STATES && STATE_DERIVATIVES.len() == STATES);
     let mut i = 0;
     while i < STATES {
-        let state = output_signal(CONTINUOUS_STATES[i]);
-        assert!(matches!(state, (signal, Shape::Signed) if matches!(signal.as_state(), Some(s) if s as usize == i)));
-        let (derivative, shape) = output_signal(STATE_DERIVATIVES[i]);
-        let is_derivative = if i < STATES / 2 {
-            matches!(derivative.as_state(), Some(s) if s as usize == i + STATES / 2)
-        } else {
-            matches!(derivative.as_acceleration(), Some(a) if a == i - STATES / 2)
+        assert!(matches!(output_state(CONTINUOUS_STATES[i]), Some(s) if s as usize == i));
+        let is_derivative = match output_source(STATE_DERIVATIVES[i]) {
+            OutputSource::Signal(derivative, Shape::Signed) if i < STATES / 2 => {
+                matches!(derivative.as_state(), Some(s) if s as usize == i + STATES / 2)
+            }
+            OutputSource::Signal(derivative, Shape::Signed) => {
+                matches!(derivative.as_acceleration(), Some(a) if a == i - STATES / 2)
+            }
+            _ => false,
         };
-        assert!(is_derivative && matches!(shape, Shape::Signed));
+        assert!(is_derivative);
         i += 1;
     }
 };
@@ -91,20 +118,25 @@ pub enum ValueSource {
     State(usize, Shape),
     Acceleration(usize, Shape),
     Signal(Signal, Shape),
+    LoadTransfer,
     Parameter(Parameter),
+    /// A Boolean variable: `fmi2GetBoolean`'s, not `fmi2GetReal`'s.
+    Boolean(Variable),
 }
 
 const fn value_source(variable: Variable) -> ValueSource {
     match variable {
         Variable::Input(input) => ValueSource::Input(input_channel(input) as usize),
-        Variable::Output(output) => {
-            let (signal, shape) = output_signal(output);
-            match (signal.as_state(), signal.as_acceleration()) {
+        Variable::Output(output) => match output_source(output) {
+            OutputSource::Signal(signal, shape) => match (signal.as_state(), signal.as_acceleration()) {
                 (Some(state), _) => ValueSource::State(state as usize, shape),
                 (None, Some(i)) => ValueSource::Acceleration(i, shape),
                 (None, None) => ValueSource::Signal(signal, shape),
-            }
-        }
+            },
+            OutputSource::LoadTransfer => ValueSource::LoadTransfer,
+            OutputSource::Contact(_) => ValueSource::Boolean(variable),
+        },
+        Variable::Parameter(parameter) if parameter.is_boolean() => ValueSource::Boolean(variable),
         Variable::Parameter(parameter) => ValueSource::Parameter(parameter),
     }
 }
@@ -155,24 +187,21 @@ pub const fn input_channel(input: Input) -> InputChannel {
 }
 
 /// Where each FMU parameter lives, in the model's parameters or in the initial state: one table,
-/// from which a reading and a writing accessor are made.
+/// from which a reading and a writing accessor are made. A Boolean reads as 1 or 0, and any value
+/// but 0 writes true.
 macro_rules! parameter_places {
-    ($($parameter:ident => ($root:ident $($place:tt)+),)*) => {
+    ($($parameter:ident => ($kind:ident $root:ident $($place:tt)+),)*) => {
         /// The value of `parameter`.
         pub fn parameter_value(parameter: Parameter, parameters: &Parameters, initial: &StateVector) -> f64 {
             match parameter {
-                $(Parameter::$parameter => place!(parameters, initial, $root $($place)+),)*
+                $(Parameter::$parameter => as_number!($kind, place!(parameters, initial, $root $($place)+)),)*
             }
         }
 
-        /// Where to write `parameter`.
-        pub fn parameter_slot<'a>(
-            parameter: Parameter,
-            parameters: &'a mut Parameters,
-            initial: &'a mut StateVector,
-        ) -> &'a mut f64 {
+        /// Writes `value` to `parameter`.
+        pub fn set_parameter(parameter: Parameter, parameters: &mut Parameters, initial: &mut StateVector, value: f64) {
             match parameter {
-                $(Parameter::$parameter => &mut place!(parameters, initial, $root $($place)+),)*
+                $(Parameter::$parameter => place!(parameters, initial, $root $($place)+) = from_number!($kind, value),)*
             }
         }
     };
@@ -184,23 +213,46 @@ macro_rules! place {
     ($parameters:ident, $initial:ident, initial $($place:tt)+) => { $initial $($place)+ };
 }
 
+macro_rules! as_number {
+    (real, $place:expr) => {
+        $place
+    };
+    (boolean, $place:expr) => {
+        f64::from(u8::from($place))
+    };
+}
+
+macro_rules! from_number {
+    (real, $value:expr) => {
+        $value
+    };
+    (boolean, $value:expr) => {
+        $value != 0.0
+    };
+}
+
 parameter_places! {
-    m_v => (parameters.m_v),
-    I_vx => (parameters.i_vx),
-    m_a => (parameters.m_a),
-    I_ax => (parameters.i_ax),
-    k => (parameters.k),
-    c => (parameters.c),
-    k_t => (parameters.k_t),
-    c_t => (parameters.c_t),
-    d => (parameters.d),
-    b => (parameters.b),
-    zv_start => (initial[State::Zv as usize]),
-    theta_v_start => (initial[State::ThetaV as usize]),
-    za_start => (initial[State::Za as usize]),
-    theta_a_start => (initial[State::ThetaA as usize]),
-    zv_dot_start => (initial[State::ZvDot as usize]),
-    theta_v_dot_start => (initial[State::ThetaVDot as usize]),
-    za_dot_start => (initial[State::ZaDot as usize]),
-    theta_a_dot_start => (initial[State::ThetaADot as usize]),
+    m_v => (real parameters.m_v),
+    I_vx => (real parameters.i_vx),
+    m_a => (real parameters.m_a),
+    I_ax => (real parameters.i_ax),
+    k => (real parameters.k),
+    c => (real parameters.c),
+    k_t => (real parameters.k_t),
+    c_t => (real parameters.c_t),
+    d => (real parameters.d),
+    b => (real parameters.b),
+    g => (real parameters.g),
+    k_stop => (real parameters.k_stop),
+    clearance_jounce => (real parameters.clearance_jounce),
+    clearance_rebound => (real parameters.clearance_rebound),
+    tyre_lift_off => (boolean parameters.tyre_lift_off),
+    zv_start => (real initial[State::Zv as usize]),
+    theta_v_start => (real initial[State::ThetaV as usize]),
+    za_start => (real initial[State::Za as usize]),
+    theta_a_start => (real initial[State::ThetaA as usize]),
+    zv_dot_start => (real initial[State::ZvDot as usize]),
+    theta_v_dot_start => (real initial[State::ThetaVDot as usize]),
+    za_dot_start => (real initial[State::ZaDot as usize]),
+    theta_a_dot_start => (real initial[State::ThetaADot as usize]),
 }

@@ -3,8 +3,9 @@
 
 use super::state_space::{StateSpace, INPUTS, STATES};
 
-/// The size of the augmented matrix that is exponentiated: states, held inputs, input slopes.
-const AUGMENTED: usize = STATES + 2 * INPUTS;
+/// The size of the augmented matrix that is exponentiated: states, held inputs, input slopes and
+/// the constant term.
+pub(super) const AUGMENTED: usize = STATES + 2 * INPUTS + 1;
 
 /// The exact step matrices of the vehicle for one step size.
 pub type Discretization = exact_lti::Discretization<STATES, INPUTS>;
@@ -15,7 +16,7 @@ pub type DiscretizationCache = exact_lti::DiscretizationCache<STATES, INPUTS, AU
 impl StateSpace {
     /// The exact step matrices for step `h` (finite, > 0), or why there are none.
     pub fn discretize(&self, h: f64) -> Result<Discretization, exact_lti::ExactStepError> {
-        Discretization::new::<AUGMENTED>(&self.a, &self.b, h)
+        Discretization::new::<AUGMENTED>(&self.a, &self.b, &self.e, h)
     }
 }
 

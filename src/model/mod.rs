@@ -1,15 +1,21 @@
-//! The physics: the 4-DOF roll-plane half-vehicle as a linear system, integrated exactly.
-//! Pure Rust on nalgebra; it knows nothing of FMI.
+//! The physics: the 4-DOF roll-plane half-vehicle as a piecewise-linear system (linear in each mode
+//! of its tyres and bump stops), integrated exactly. Pure Rust on nalgebra; it knows nothing of FMI.
 
 mod discretize;
+mod events;
+mod mode;
 mod params;
 mod state_space;
+mod switching;
 
 use std::fmt;
 
 pub use discretize::{Discretization, DiscretizationCache};
+pub use events::{Change, Event, MAX_SWITCHES_PER_STEP};
+pub use mode::{Mode, Side, SideMode, Stop, Tyre};
 pub use params::{InvalidParameter, Parameters, Requirement};
 pub use state_space::{InputChannel, InputVector, Signal, State, StateSpace, StateVector, INPUTS, SIGNALS, STATES};
+pub use switching::FUNCTIONS as SWITCHING_FUNCTIONS;
 
 /// The largest rate (entry of A, in 1/s or 1/s²) a parameter set may give. The Defender's fastest
 /// is ~2500 s⁻²; far beyond that the parameters are off by orders of magnitude (a unit slip), and
@@ -75,6 +81,8 @@ pub enum StepError {
     Overflow,
     /// No exact step matrices for this step: see [`exact_lti::ExactStepError`].
     Exact(exact_lti::ExactStepError),
+    /// More mode switches in one step than [`MAX_SWITCHES_PER_STEP`]: the mode chatters.
+    TooManySwitches { at: f64 },
 }
 
 impl fmt::Display for StepError {
@@ -89,41 +97,69 @@ impl fmt::Display for StepError {
             }
             Self::Overflow => write!(f, "the step overflows: the inputs or the state are too large to compute with"),
             Self::Exact(error) => write!(f, "no exact step of this size: {error}"),
+            Self::TooManySwitches { at } => write!(
+                f,
+                "more than {MAX_SWITCHES_PER_STEP} switches of the tyre or stop modes in one step, the last {at:e} s into it: the mode chatters (check the tyre and stop parameters)"
+            ),
         }
     }
 }
 
 impl std::error::Error for StepError {}
 
-/// The half-vehicle: parameters, their state-space form, its exact discretisations and the state.
+/// The half-vehicle: parameters, the equations of its current mode, their exact discretisations,
+/// the state and what it has reported.
 #[derive(Clone, Debug)]
 pub struct HalfVehicle {
     parameters: Parameters,
+    mode: Mode,
+    /// The equations of `mode`.
     system: StateSpace,
-    /// The longest step the system allows ([`MAX_STIFFNESS_TIMES_STEP`] over its largest rate),
-    /// kept with it: every step compares with it.
+    switching: switching::SwitchingFunctions,
+    /// The functions whose sign change ends `mode`.
+    watched: switching::WatchList,
+    /// The longest sub-step over which a switch is looked for in `mode` (1/ω, ω a bound on its
+    /// fastest rate).
+    longest_substep: f64,
+    /// The longest step the stiffest mode allows ([`MAX_STIFFNESS_TIMES_STEP`] over its largest
+    /// rate), kept: every step compares with it.
     longest_step: f64,
     cache: DiscretizationCache,
     state: StateVector,
+    /// With the linear tyre: whether each side's load crossing below zero has been reported.
+    negative_load_reported: [bool; 2],
+    /// The mode switches of the last step, in order.
+    events: events::EventLog,
 }
 
 impl HalfVehicle {
-    /// At static equilibrium.
+    /// At static equilibrium, both wheels on the road.
     pub fn new(parameters: Parameters) -> Result<Self, ParameterError> {
-        let (system, largest_rate) = Self::system_of(&parameters)?;
+        let largest_rate = Self::check(&parameters)?;
+        let mode = Mode::STUDY;
+        let system = StateSpace::of_mode(&parameters, mode);
         Ok(Self {
             longest_step: MAX_STIFFNESS_TIMES_STEP / largest_rate,
+            longest_substep: events::longest_substep(&system),
+            watched: switching::WatchList::of(&mode, parameters.tyre_lift_off, parameters.has_bump_stops(), [false; 2]),
+            switching: switching::SwitchingFunctions::new(&parameters),
             system,
+            mode,
             parameters,
             cache: DiscretizationCache::default(),
             state: StateVector::zeros(),
+            negative_load_reported: [false; 2],
+            events: events::EventLog::default(),
         })
     }
 
-    /// The system of valid `parameters`, with its largest rate (an entry of A).
-    fn system_of(parameters: &Parameters) -> Result<(StateSpace, f64), ParameterError> {
+    /// Checks valid `parameters` in their stiffest mode (both wheels on the road, both
+    /// suspensions on a stop) and returns its largest rate (an entry of A).
+    fn check(parameters: &Parameters) -> Result<f64, ParameterError> {
         parameters.validate()?;
-        let system = StateSpace::new(parameters);
+        let stop = if parameters.has_bump_stops() { Stop::Jounce } else { Stop::Free };
+        let stiffest = Mode([SideMode { tyre: Tyre::Contact, stop }; 2]);
+        let system = StateSpace::of_mode(parameters, stiffest);
         if let Some((matrix, row, column, value)) = system.first_non_finite() {
             return Err(ParameterError::NotFinite { matrix, row, column, value, parameters: *parameters });
         }
@@ -133,7 +169,7 @@ impl HalfVehicle {
                 return Err(ParameterError::OutOfRange { matrix, largest, parameters: *parameters });
             }
         }
-        Ok((system, largest_rate))
+        Ok(largest_rate)
     }
 
     pub fn parameters(&self) -> &Parameters {
@@ -143,14 +179,39 @@ impl HalfVehicle {
     /// Takes effect from the next step; an invalid set is refused and nothing changes.
     pub fn set_parameters(&mut self, parameters: Parameters) -> Result<(), ParameterError> {
         if parameters != self.parameters {
-            // A new system, step limit and (empty) cache; the state stays.
-            *self = Self { state: self.state, ..Self::new(parameters)? };
+            // A new system, step limit and (empty) cache; the state, the mode and what was
+            // reported stay (the mode is brought up to date at the next step).
+            let mut changed = Self::new(parameters)?;
+            changed.state = self.state;
+            changed.negative_load_reported = self.negative_load_reported;
+            changed.enter_mode(self.mode_allowed(self.mode, &parameters));
+            *self = changed;
         }
         Ok(())
     }
 
+    /// `mode` as far as `parameters` allow it: without lift-off both wheels are on the road,
+    /// without stops both suspensions free.
+    fn mode_allowed(&self, mode: Mode, parameters: &Parameters) -> Mode {
+        let mut allowed = mode;
+        for side in &mut allowed.0 {
+            if !parameters.tyre_lift_off {
+                side.tyre = Tyre::Contact;
+            }
+            if !parameters.has_bump_stops() {
+                side.stop = Stop::Free;
+            }
+        }
+        allowed
+    }
+
+    /// The equations of the current mode.
     pub fn system(&self) -> &StateSpace {
         &self.system
+    }
+
+    pub fn mode(&self) -> Mode {
+        self.mode
     }
 
     pub fn state(&self) -> &StateVector {
@@ -161,8 +222,41 @@ impl HalfVehicle {
         self.state = state;
     }
 
+    /// With the linear tyre: whether each side's load has been reported below zero.
+    pub fn negative_load_reported(&self) -> [bool; 2] {
+        self.negative_load_reported
+    }
+
+    /// A stored mode and report (an FMU state read back), allowed by the parameters.
+    pub fn restore(&mut self, mode: Mode, negative_load_reported: [bool; 2]) {
+        self.negative_load_reported = negative_load_reported;
+        let parameters = self.parameters;
+        self.enter_mode(self.mode_allowed(mode, &parameters));
+    }
+
+    /// Switches the equations to `mode` (a no-op if it is the current one).
+    fn enter_mode(&mut self, mode: Mode) {
+        if mode != self.mode {
+            self.mode = mode;
+            self.system = StateSpace::of_mode(&self.parameters, mode);
+            self.longest_substep = events::longest_substep(&self.system);
+        }
+        self.watched = switching::WatchList::of(
+            &mode,
+            self.parameters.tyre_lift_off,
+            self.parameters.has_bump_stops(),
+            self.negative_load_reported,
+        );
+    }
+
+    /// The mode switches of the last step (or of the last [`HalfVehicle::settle`]), in order.
+    pub fn events(&self) -> &[Event] {
+        self.events.as_slice()
+    }
+
     /// Advances the state exactly over `h` with inputs `u` held over the step, or following the
-    /// ramp `u + slope·t` when a slope is given; on an error the state is unchanged.
+    /// ramp `u + slope·t` when a slope is given, switching modes where the tyres or stops do; on
+    /// an error the state is unchanged.
     #[inline]
     pub fn step(&mut self, h: f64, u: &InputVector, slope: Option<&InputVector>) -> Result<(), StepError> {
         if !(h.is_finite() && h > 0.0) {
@@ -171,17 +265,59 @@ impl HalfVehicle {
         if h > self.longest_step {
             return Err(StepError::TooLong { h, longest: self.longest_step });
         }
-        let exact = self.cache.get(&self.system.a, &self.system.b, h).map_err(StepError::Exact)?;
-        let next = match slope {
-            // Held inputs skip the ramp term: that is a third of the arithmetic of a step.
-            None => exact.step_held(&self.state, u),
-            Some(slope) => exact.step(&self.state, u, slope),
-        };
-        if !all_finite(next.as_slice()) {
-            return Err(StepError::Overflow);
+        self.events.clear();
+        if self.watched.is_empty() {
+            // Nothing can switch: the one exact step of a linear model.
+            let exact = self.cache.get(self.mode.dynamics(), (&self.system.a, &self.system.b, &self.system.e), h);
+            let exact = exact.map_err(StepError::Exact)?;
+            let next = match slope {
+                // Held inputs skip the ramp term: that is a third of the arithmetic of a step.
+                None => exact.step_held(&self.state, u),
+                Some(slope) => exact.step(&self.state, u, slope),
+            };
+            if !all_finite(next.as_slice()) {
+                return Err(StepError::Overflow);
+            }
+            self.state = next;
+            return Ok(());
         }
-        self.state = next;
-        Ok(())
+        let before = (self.state, self.mode, self.negative_load_reported);
+        let result = self.step_with_switches(h, u, slope.copied().unwrap_or_else(InputVector::zeros));
+        if result.is_err() {
+            self.state = before.0;
+            self.negative_load_reported = before.2;
+            self.enter_mode(before.1);
+            self.events.clear();
+        }
+        result
+    }
+
+    /// Brings the mode up to date at the current state and inputs `u` (rates `du`), as at the start
+    /// of a step: what Model Exchange's event update does. The switches are in [`HalfVehicle::events`].
+    pub fn settle(&mut self, u: &InputVector, du: &InputVector) {
+        self.events.clear();
+        let x = self.state;
+        self.settle_at(0.0, &x, u, du);
+    }
+
+    /// The event indicators of Model Exchange: each switching function, signed to be ≥ 0 while the
+    /// current mode holds, or 1 where the mode does not watch it.
+    pub fn event_indicators(&self, u: &InputVector, indicators: &mut [f64; SWITCHING_FUNCTIONS]) {
+        *indicators = [1.0; SWITCHING_FUNCTIONS];
+        for watched in self.watched.as_slice() {
+            indicators[watched.function] = watched.sign * self.switching.value(watched.function, &self.state, u);
+        }
+    }
+
+    /// Whether the wheel on `side` is on the road: its mode with lift-off; with the linear tyre,
+    /// whether its load is ≥ 0 (a negative one is outside the model's validity).
+    pub fn in_contact(&self, side: Side, u: &InputVector) -> bool {
+        if self.parameters.tyre_lift_off {
+            !self.mode.off_road(side)
+        } else {
+            let load = [Signal::TyreLoadLeft, Signal::TyreLoadRight][side as usize];
+            self.signal(load, u) >= 0.0
+        }
     }
 
     /// (z̈_v, θ̈_v, z̈_a, θ̈_a) at the current state with inputs `u`.
@@ -194,6 +330,21 @@ impl HalfVehicle {
     #[inline]
     pub fn signal(&self, signal: Signal, u: &InputVector) -> f64 {
         self.system.signal(signal, &self.state, u)
+    }
+
+    /// The load transfer ratio (F_z,l − F_z,r)/(F_z,l + F_z,r), 0 when no tyre carries a load, and
+    /// its variation for a variation (δF_z,l, δF_z,r) of the loads.
+    pub fn load_transfer(&self, u: &InputVector, variation: Option<(f64, f64)>) -> f64 {
+        let (left, right) = (self.signal(Signal::TyreLoadLeft, u), self.signal(Signal::TyreLoadRight, u));
+        let total = left + right;
+        if total == 0.0 {
+            return 0.0;
+        }
+        match variation {
+            None => (left - right) / total,
+            // d[(l − r)/(l + r)] = 2 (r δl − l δr)/(l + r)²
+            Some((dl, dr)) => 2.0 * (right * dl - left * dr) / (total * total),
+        }
     }
 }
 

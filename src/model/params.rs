@@ -29,6 +29,16 @@ pub struct Parameters {
     pub d: f64,
     /// Half track b [m]: half the Defender 110's 1.486 m track.
     pub b: f64,
+    /// Gravitational acceleration g [m/s²], for the static tyre loads.
+    pub g: f64,
+    /// Bump-stop stiffness k_stop, each side [N/m]; 0: no bump stops.
+    pub k_stop: f64,
+    /// Suspension compression from the static position at which the jounce stop is met, s_j [m].
+    pub clearance_jounce: f64,
+    /// Suspension extension from the static position at which the rebound stop is met, s_r [m].
+    pub clearance_rebound: f64,
+    /// Whether a tyre lifts off the road instead of pulling the wheel down (the study's tyre does).
+    pub tyre_lift_off: bool,
 }
 
 impl Default for Parameters {
@@ -44,6 +54,11 @@ impl Default for Parameters {
             c_t: 0.0,
             d: 0.47,
             b: 0.743,
+            g: 9.81,
+            k_stop: 0.0,
+            clearance_jounce: 0.1,
+            clearance_rebound: 0.1,
+            tyre_lift_off: false,
         }
     }
 }
@@ -79,8 +94,9 @@ impl fmt::Display for InvalidParameter {
 impl std::error::Error for InvalidParameter {}
 
 impl Parameters {
-    /// Each parameter with its name and rule, in the order of the study's table.
-    pub fn rules(&self) -> [(&'static str, f64, Requirement); 10] {
+    /// Each real parameter with its name and rule, in the order of the study's table, then the
+    /// contact parameters.
+    pub fn rules(&self) -> [(&'static str, f64, Requirement); 14] {
         use Requirement::{NonNegative, Positive};
         [
             ("m_v", self.m_v, Positive),
@@ -93,7 +109,21 @@ impl Parameters {
             ("c_t", self.c_t, NonNegative),
             ("d", self.d, Positive),
             ("b", self.b, Positive),
+            ("g", self.g, NonNegative),
+            ("k_stop", self.k_stop, NonNegative),
+            ("clearance_jounce", self.clearance_jounce, NonNegative),
+            ("clearance_rebound", self.clearance_rebound, NonNegative),
         ]
+    }
+
+    /// The static load on each tyre of the symmetric vehicle, F_s = (m_v + m_a)·g/2 [N].
+    pub fn static_tyre_load(&self) -> f64 {
+        (self.m_v + self.m_a) * self.g / 2.0
+    }
+
+    /// Whether the suspension has bump stops (k_stop > 0).
+    pub fn has_bump_stops(&self) -> bool {
+        self.k_stop > 0.0
     }
 
     /// The first parameter that breaks its rule, if any.
@@ -121,6 +151,9 @@ mod tests {
         let p = Parameters::default();
         assert_eq!((p.m_v, p.i_vx, p.m_a, p.i_ax), (2125.0, 744.0, 232.0, 45.08));
         assert_eq!((p.k, p.c, p.k_t, p.c_t, p.d, p.b), (55_000.0, 5_700.0, 200_000.0, 0.0, 0.47, 0.743));
+        assert_eq!((p.g, p.k_stop, p.tyre_lift_off), (9.81, 0.0, false), "the study's linear tyre, no stops");
+        // docs/model.md: 11.56 kN per tyre.
+        assert!((p.static_tyre_load() - 11_561.085).abs() < 1e-9);
         assert_eq!(p.validate(), Ok(()));
     }
 

@@ -1,21 +1,25 @@
-//! The linear state-space form ẋ = A x + B u, y = C x + D u of the roll-plane model.
+//! The state-space form ẋ = A x + B u + e, y = C x + D u + y₀ of the roll-plane model in one mode
+//! (the study's linear model is the mode with both wheels on the road and no stop touched, where
+//! e = 0 and y₀ is the static tyre loads alone).
 //!
 //! Built from the geometry of the four force elements rather than transcribed term by term: each
 //! spring/damper acts along a row vector G (its deflection is G·q) and each tyre along H, so the
 //! stiffness matrix is Σ k GᵀG, the damping matrix Σ c GᵀG and the road enters through k_t Hᵀ and
 //! c_t Hᵀ. This is the derivation of docs/model.md ("Equations of motion"), in matrix form; the tests
-//! check it against the scalar equations.
+//! check it against the scalar equations. A wheel off the road drops its tyre's terms and adds the
+//! constant −F_s Hᵀ; an engaged stop adds k_stop GᵀG and its constant ("The equations in a mode").
 
 use nalgebra::{Matrix4, RowVector4, SMatrix, SVector, Vector4};
 
+use super::mode::{Mode, Side, Stop};
 use super::params::Parameters;
 
 /// Number of states: four positions then their four rates.
 pub const STATES: usize = 8;
 /// Number of inputs: road heights, road rates, actuator forces.
 pub const INPUTS: usize = 6;
-/// Number of linear output signals.
-pub const SIGNALS: usize = 21;
+/// Number of affine output signals.
+pub const SIGNALS: usize = 25;
 
 pub type StateVector = SVector<f64, STATES>;
 pub type InputVector = SVector<f64, INPUTS>;
@@ -72,9 +76,15 @@ pub enum Signal {
     /// F_s,l: spring, damper and actuator force on the body at y = +d.
     SuspensionForceLeft,
     SuspensionForceRight,
-    /// F_t,l: dynamic tyre force on the axle at y = +b.
+    /// F_t,l: dynamic tyre force on the axle at y = +b (−F_s off the road).
     TyreForceLeft,
     TyreForceRight,
+    /// F_z,l = F_s + F_t,l: total vertical tyre load (0 off the road).
+    TyreLoadLeft,
+    TyreLoadRight,
+    /// F_stop,l: bump-stop force on the body at y = +d.
+    StopForceLeft,
+    StopForceRight,
 }
 
 impl Signal {
@@ -101,45 +111,90 @@ impl Signal {
     }
 }
 
-/// ẋ = A x + B u, y = C x + D u.
+/// ẋ = A x + B u + e, y = C x + D u + y₀.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StateSpace {
     pub a: SMatrix<f64, STATES, STATES>,
     pub b: SMatrix<f64, STATES, INPUTS>,
+    /// The mode's constant term: the static loads of wheels off the road, the stops' preloads.
+    pub e: StateVector,
+    /// The signals' constant terms y₀.
+    signal_offsets: SVector<f64, SIGNALS>,
     /// C and D, stored transposed (Cᵀ, Dᵀ): nalgebra stores matrices by column, so these hold each
     /// signal's row of C and D contiguously, which makes [`StateSpace::signal`] two short dense dot products (it is on the
     /// master's hot path: once per output read).
     c_rows: SMatrix<f64, STATES, SIGNALS>,
     d_rows: SMatrix<f64, INPUTS, SIGNALS>,
-    /// The lower halves of A and B (the accelerations' rows), owned so that their product is
+    /// The lower halves of A, B and e (the accelerations' rows), owned so that their product is
     /// nalgebra's unrolled fixed-size kernel rather than its generic one for views.
     a_accelerations: SMatrix<f64, 4, STATES>,
     b_accelerations: SMatrix<f64, 4, INPUTS>,
+    e_accelerations: Vector4<f64>,
+}
+
+/// Where each element acts on q = (z_v, θ_v, z_a, θ_a): the spring/damper units along G (their
+/// deflection is G·q), the tyres along H, left side at y = +d / +b.
+pub struct Geometry {
+    pub spring: [RowVector4<f64>; 2],
+    pub tyre: [RowVector4<f64>; 2],
+}
+
+impl Geometry {
+    pub fn new(p: &Parameters) -> Self {
+        Self {
+            spring: [RowVector4::new(1.0, p.d, -1.0, -p.d), RowVector4::new(1.0, -p.d, -1.0, p.d)],
+            tyre: [RowVector4::new(0.0, 0.0, 1.0, p.b), RowVector4::new(0.0, 0.0, 1.0, -p.b)],
+        }
+    }
 }
 
 impl StateSpace {
+    /// The study's linear model: both wheels on the road, no stop touched.
     pub fn new(p: &Parameters) -> Self {
-        // Where each element acts on q = (z_v, θ_v, z_a, θ_a), left side at y = +d / +b.
-        let spring_left = RowVector4::new(1.0, p.d, -1.0, -p.d);
-        let spring_right = RowVector4::new(1.0, -p.d, -1.0, p.d);
-        let tyre_left = RowVector4::new(0.0, 0.0, 1.0, p.b);
-        let tyre_right = RowVector4::new(0.0, 0.0, 1.0, -p.b);
+        Self::of_mode(p, Mode::STUDY)
+    }
+
+    /// The equations of `mode`.
+    pub fn of_mode(p: &Parameters, mode: Mode) -> Self {
+        let Geometry { spring: [spring_left, spring_right], tyre: [tyre_left, tyre_right] } = Geometry::new(p);
         let outer = |g: &RowVector4<f64>| g.transpose() * g;
+        // The road acts only through the wheels on it.
+        let on_road = |side: Side| if mode.off_road(side) { 0.0 } else { 1.0 };
+        let (road_left, road_right) = (on_road(Side::Left), on_road(Side::Right));
 
         let springs = outer(&spring_left) + outer(&spring_right);
-        let tyres = outer(&tyre_left) + outer(&tyre_right);
-        let stiffness = springs * p.k + tyres * p.k_t;
+        let tyres = outer(&tyre_left) * road_left + outer(&tyre_right) * road_right;
+        let mut stiffness = springs * p.k + tyres * p.k_t;
         let damping = springs * p.c + tyres * p.c_t;
         let inverse_mass =
             Matrix4::from_diagonal(&nalgebra::Vector4::new(1.0 / p.m_v, 1.0 / p.i_vx, 1.0 / p.m_a, 1.0 / p.i_ax));
         // Generalised force per unit input, columns in `InputChannel` order.
         let mut input_force = SMatrix::<f64, 4, INPUTS>::zeros();
-        input_force.set_column(InputChannel::RoadLeft as usize, &(tyre_left.transpose() * p.k_t));
-        input_force.set_column(InputChannel::RoadRight as usize, &(tyre_right.transpose() * p.k_t));
-        input_force.set_column(InputChannel::RoadRateLeft as usize, &(tyre_left.transpose() * p.c_t));
-        input_force.set_column(InputChannel::RoadRateRight as usize, &(tyre_right.transpose() * p.c_t));
+        input_force.set_column(InputChannel::RoadLeft as usize, &(tyre_left.transpose() * (p.k_t * road_left)));
+        input_force.set_column(InputChannel::RoadRight as usize, &(tyre_right.transpose() * (p.k_t * road_right)));
+        input_force.set_column(InputChannel::RoadRateLeft as usize, &(tyre_left.transpose() * (p.c_t * road_left)));
+        input_force.set_column(InputChannel::RoadRateRight as usize, &(tyre_right.transpose() * (p.c_t * road_right)));
         input_force.set_column(InputChannel::ActuatorLeft as usize, &spring_left.transpose());
         input_force.set_column(InputChannel::ActuatorRight as usize, &spring_right.transpose());
+
+        // The constant generalised force: the static load a wheel off the road no longer carries,
+        // and each engaged stop's force at zero deflection, −k_stop·(±clearance) along G.
+        let static_load = p.static_tyre_load();
+        let mut constant_force = Vector4::zeros();
+        let mut stop_force_at_rest = [0.0; 2];
+        for (i, side) in Side::BOTH.into_iter().enumerate() {
+            if mode.off_road(side) {
+                constant_force -= [tyre_left, tyre_right][i].transpose() * static_load;
+            }
+            let spring = [spring_left, spring_right][i];
+            stop_force_at_rest[i] = match mode.side(side).stop {
+                Stop::Free => continue,
+                Stop::Jounce => -p.k_stop * p.clearance_jounce,
+                Stop::Rebound => p.k_stop * p.clearance_rebound,
+            };
+            stiffness += outer(&spring) * p.k_stop;
+            constant_force += spring.transpose() * stop_force_at_rest[i];
+        }
 
         let mut a = SMatrix::<f64, STATES, STATES>::zeros();
         a.fixed_view_mut::<4, 4>(0, 4).fill_with_identity();
@@ -147,6 +202,10 @@ impl StateSpace {
         a.fixed_view_mut::<4, 4>(4, 4).copy_from(&(-inverse_mass * damping));
         let mut b = SMatrix::<f64, STATES, INPUTS>::zeros();
         b.fixed_view_mut::<4, INPUTS>(4, 0).copy_from(&(inverse_mass * input_force));
+        let mut e = StateVector::zeros();
+        e.fixed_view_mut::<4, 1>(4, 0).copy_from(&(inverse_mass * constant_force));
+        let mut signal_offsets = SVector::<f64, SIGNALS>::zeros();
+        signal_offsets.fixed_view_mut::<4, 1>(Signal::ZvDdot as usize, 0).copy_from(&e.fixed_view::<4, 1>(4, 0));
 
         let mut c = SMatrix::<f64, SIGNALS, STATES>::zeros();
         let mut d = SMatrix::<f64, SIGNALS, INPUTS>::zeros();
@@ -177,37 +236,68 @@ impl StateSpace {
             -spring_right * p.c,
             &[(InputChannel::ActuatorRight, 1.0)],
         );
-        row(
-            Signal::TyreForceLeft,
-            -tyre_left * p.k_t,
-            -tyre_left * p.c_t,
-            &[(InputChannel::RoadLeft, p.k_t), (InputChannel::RoadRateLeft, p.c_t)],
-        );
-        row(
-            Signal::TyreForceRight,
-            -tyre_right * p.k_t,
-            -tyre_right * p.c_t,
-            &[(InputChannel::RoadRight, p.k_t), (InputChannel::RoadRateRight, p.c_t)],
-        );
+        let tyre_rows = [
+            (
+                Signal::TyreForceLeft,
+                Signal::TyreLoadLeft,
+                tyre_left,
+                InputChannel::RoadLeft,
+                InputChannel::RoadRateLeft,
+            ),
+            (
+                Signal::TyreForceRight,
+                Signal::TyreLoadRight,
+                tyre_right,
+                InputChannel::RoadRight,
+                InputChannel::RoadRateRight,
+            ),
+        ];
+        for (i, (force, load, tyre, road, road_rate)) in tyre_rows.into_iter().enumerate() {
+            // Off the road the load is 0, so the force, its change from the static load, is −F_s.
+            let on = [road_left, road_right][i];
+            let inputs = [(road, p.k_t * on), (road_rate, p.c_t * on)];
+            for signal in [force, load] {
+                row(signal, -tyre * (p.k_t * on), -tyre * (p.c_t * on), &inputs);
+            }
+            signal_offsets[force as usize] = -static_load * (1.0 - on);
+            signal_offsets[load as usize] = static_load * on;
+        }
+        for (i, signal) in [Signal::StopForceLeft, Signal::StopForceRight].into_iter().enumerate() {
+            let engaged = if mode.0[i].stop == Stop::Free { 0.0 } else { 1.0 };
+            row(signal, -[spring_left, spring_right][i] * (p.k_stop * engaged), zero, &[]);
+            signal_offsets[signal as usize] = stop_force_at_rest[i];
+        }
         Self {
             a_accelerations: a.fixed_view::<4, STATES>(4, 0).into_owned(),
             b_accelerations: b.fixed_view::<4, INPUTS>(4, 0).into_owned(),
+            e_accelerations: e.fixed_view::<4, 1>(4, 0).into_owned(),
             c_rows: c.transpose(),
             d_rows: d.transpose(),
+            signal_offsets,
             a,
             b,
+            e,
         }
     }
 
-    /// One output signal, y_i = C_i x + D_i u. Being linear, the same gives its rate from (ẋ, u̇)
-    /// and its variation from (δx, δu).
+    /// One output signal, y_i = C_i x + D_i u + y₀_i.
     #[inline]
     pub fn signal(&self, signal: Signal, x: &StateVector, u: &InputVector) -> f64 {
         if let Some(state) = signal.as_state() {
             return x[state as usize];
         }
+        self.signal_variation(signal, x, u) + self.signal_offsets[signal as usize]
+    }
+
+    /// The linear part of a signal, C_i δx + D_i δu: its rate from (ẋ, u̇), its variation from
+    /// (δx, δu).
+    #[inline]
+    pub fn signal_variation(&self, signal: Signal, dx: &StateVector, du: &InputVector) -> f64 {
+        if let Some(state) = signal.as_state() {
+            return dx[state as usize];
+        }
         let i = signal as usize;
-        self.c_rows.column(i).dot(x) + self.d_rows.column(i).dot(u)
+        self.c_rows.column(i).dot(dx) + self.d_rows.column(i).dot(du)
     }
 
     /// The largest magnitude in A: how fast the fastest mode can be, in 1/s or 1/s².
@@ -235,11 +325,12 @@ impl StateSpace {
             .or_else(|| find("B", self.b.as_slice(), STATES, false))
             .or_else(|| find("C", self.c_rows.as_slice(), STATES, true))
             .or_else(|| find("D", self.d_rows.as_slice(), INPUTS, true))
+            .or_else(|| find("e", self.e.as_slice(), STATES, false))
     }
 
-    /// The state derivative ẋ = A x + B u.
+    /// The state derivative ẋ = A x + B u + e.
     pub fn derivative(&self, x: &StateVector, u: &InputVector) -> StateVector {
-        self.a * x + self.b * u
+        self.a * x + self.b * u + self.e
     }
 
     /// (z̈_v, θ̈_v, z̈_a, θ̈_a): the lower half of ẋ, one 4×14 product where the four acceleration
@@ -256,7 +347,7 @@ impl StateSpace {
                 }
             }
         }
-        let mut sum = [0.0; 4];
+        let mut sum = self.e_accelerations.data.0[0];
         sweep(&mut sum, &self.a_accelerations.data.0, &x.data.0[0]);
         sweep(&mut sum, &self.b_accelerations.data.0, &u.data.0[0]);
         Vector4::from(sum)

@@ -280,7 +280,8 @@ impl Run {
                 let (vr_ptr, value_ptr) = (array(vrs, null.is(0)), array_mut(&mut values, null.is(1)));
                 let status = unsafe { fmi2GetReal(c, vr_ptr, vrs.len(), value_ptr) };
                 let nulls = !vrs.is_empty() && (null.is(0) || null.is(1));
-                let expect = ok_unless(nulls || vrs.iter().any(|&v| kind(v) == Kind::Unknown));
+                let not_real = |v| matches!(kind(v), Kind::Unknown | Kind::BooleanOutput | Kind::BooleanParameter(_));
+                let expect = ok_unless(nulls || vrs.iter().any(|&v| not_real(v)));
                 if self.strict && status == OK {
                     prop_assert!(
                         values.iter().all(|v| v.is_finite()),
@@ -297,7 +298,7 @@ impl Run {
                 let (mut error, mut extreme) = (!vrs.is_empty() && (null.is(0) || null.is(1)), false);
                 for &(vr, v) in entries {
                     match kind(vr) {
-                        Kind::Unknown | Kind::Output => error = true,
+                        Kind::Unknown | Kind::Output | Kind::BooleanOutput | Kind::BooleanParameter(_) => error = true,
                         _ if !v.is_finite() => error = true,
                         Kind::Input => extreme |= extreme_input(v),
                         Kind::Parameter(i) => {
@@ -321,6 +322,20 @@ impl Run {
                 let n = vrs.len();
                 let vr_ptr = array(vrs, null.is(0));
                 let value_null = null.is(1);
+                // The vehicle's Booleans are the contact outputs and tyre_lift_off (a fixed
+                // parameter): reading them is fine; setting tyre_lift_off, to fmi2False here, is
+                // before the first step, and changes nothing.
+                let booleans_ok = !(null.is(0) || value_null)
+                    && match function {
+                        Function::GetBoolean => {
+                            vrs.iter().all(|&v| matches!(kind(v), Kind::BooleanOutput | Kind::BooleanParameter(_)))
+                        }
+                        Function::SetBoolean => {
+                            let before_steps = matches!(state, Some(State::Instantiated | State::InitializationMode));
+                            before_steps && vrs.iter().all(|&v| matches!(kind(v), Kind::BooleanParameter(_)))
+                        }
+                        _ => false,
+                    };
                 let status = unsafe {
                     let (mut integers, mut strings) = (vec![0 as fmi2Integer; n], vec![std::ptr::null::<c_char>(); n]);
                     let (ints, strs) = (array_mut(&mut integers, value_null), array_mut(&mut strings, value_null));
@@ -333,7 +348,7 @@ impl Run {
                         _ => fmi2SetString(c, vr_ptr, n, strs.cast_const()),
                     }
                 };
-                (*function, status, ok_unless(n > 0), nothing)
+                (*function, status, ok_unless(n > 0 && !booleans_ok), nothing)
             }
             Op::SetInputDerivatives { entries, null } => {
                 let vrs: Vec<u32> = entries.iter().map(|e| e.0).collect();

@@ -9,16 +9,28 @@ pub enum Kind {
     Input,
     Output,
     Parameter(usize),
+    /// A Boolean output (contact_l, contact_r): fmi2GetBoolean's, not a Real.
+    BooleanOutput,
+    /// A Boolean parameter (tyre_lift_off), by its index in Parameter::ALL.
+    BooleanParameter(usize),
     Unknown,
 }
 
 pub fn kind(vr: u32) -> Kind {
     if Input::ALL.iter().any(|v| v.value_reference() == vr) {
         Kind::Input
-    } else if Output::ALL.iter().any(|v| v.value_reference() == vr) {
-        Kind::Output
+    } else if let Some(output) = Output::ALL.iter().find(|v| v.value_reference() == vr) {
+        if output.is_boolean() {
+            Kind::BooleanOutput
+        } else {
+            Kind::Output
+        }
     } else if let Some(i) = Parameter::ALL.iter().position(|p| p.value_reference() == vr) {
-        Kind::Parameter(i)
+        if Parameter::ALL[i].is_boolean() {
+            Kind::BooleanParameter(i)
+        } else {
+            Kind::Parameter(i)
+        }
     } else {
         Kind::Unknown
     }
@@ -30,11 +42,12 @@ pub fn is_state_output(vr: u32) -> bool {
     [zv, zv_dot, theta_v, theta_v_dot, za, za_dot, theta_a, theta_a_dot].iter().any(|o| o.value_reference() == vr)
 }
 
-/// README: masses, inertias, stiffnesses, d and b must be > 0, dampings >= 0; the initial state
-/// may be any finite value.
+/// README: masses, inertias, stiffnesses, d and b must be > 0, dampings, g, k_stop and the
+/// clearances >= 0; the initial state may be any finite value (and a Boolean either value).
 pub fn parameters_valid(values: &[f64; Parameter::COUNT]) -> bool {
     let each_valid = Parameter::ALL.iter().zip(values).all(|(p, &v)| match p.name() {
-        "c" | "c_t" => v >= 0.0,
+        "c" | "c_t" | "g" | "k_stop" | "clearance_jounce" | "clearance_rebound" => v >= 0.0,
+        "tyre_lift_off" => true,
         name if name.ends_with("_start") => true,
         _ => v > 0.0,
     });
@@ -57,6 +70,11 @@ pub fn model_parameters(values: &[f64; Parameter::COUNT]) -> Parameters {
         c_t: value("c_t"),
         d: value("d"),
         b: value("b"),
+        g: value("g"),
+        k_stop: value("k_stop"),
+        clearance_jounce: value("clearance_jounce"),
+        clearance_rebound: value("clearance_rebound"),
+        tyre_lift_off: value("tyre_lift_off") != 0.0,
     }
 }
 

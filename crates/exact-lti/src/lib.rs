@@ -1,19 +1,22 @@
-//! Exact discretisation of ẋ = A x + B u over a step of length h, for inputs that are constant
-//! (zero-order hold) or a ramp (first-order hold) over the step.
+//! Exact discretisation of ẋ = A x + B u + e over a step of length h, for inputs that are constant
+//! (zero-order hold) or a ramp (first-order hold) over the step, and a constant term e (a
+//! piecewise-linear model's mode: a force that is constant in that mode).
 //!
-//! One matrix exponential of the augmented system (Van Loan) gives all three matrices:
+//! One matrix exponential of the augmented system (Van Loan) gives all of them, the constant term
+//! being one more input held at 1:
 //!
 //! ```text
-//!       ⎡A B 0⎤       ⎡Φ Γ₀ Γ₁⎤
-//!   exp(⎢0 0 I⎥ h)  = ⎢0 I  hI⎥ ,   x(h) = Φ x(0) + Γ₀ u(0) + Γ₁ u̇
-//!       ⎣0 0 0⎦       ⎣0 0  I ⎦
+//!       ⎡A B 0 e⎤       ⎡Φ Γ₀ Γ₁ γ⎤
+//!   exp(⎢0 0 I 0⎥ h)  = ⎢0 I  hI 0⎥ ,   x(h) = Φ x(0) + Γ₀ u(0) + Γ₁ u̇ + γ
+//!       ⎢0 0 0 0⎥       ⎢0 0  I  0⎥
+//!       ⎣0 0 0 0⎦       ⎣0 0  0  1⎦
 //! ```
 //!
 //! for u(t) = u(0) + u̇ t. The exponential costs microseconds, so it is computed once per step size
 //! and parameter set and kept in a small cache; a step is then a few matrix-vector products whatever h.
 //!
 //! Generic over the numbers of states `N` and inputs `M`, with fixed-size matrices so that a step
-//! never allocates; the augmented size `AUGMENTED` = N + 2M is a parameter of its own (stable Rust
+//! never allocates; the augmented size `AUGMENTED` = N + 2M + 1 is a parameter of its own (stable Rust
 //! cannot compute it in a type), checked at compile time.
 //!
 //! The exponential scales its matrix down by 2^s before its Padé approximant and squares s times,
@@ -61,24 +64,28 @@ pub struct Discretization<const N: usize, const M: usize> {
     pub gamma_hold: SMatrix<f64, N, M>,
     /// Response to a unit input slope over the step, Γ₁ = ∫₀ʰ e^{A(h−s)} s ds B.
     pub gamma_ramp: SMatrix<f64, N, M>,
+    /// Response to the constant term over the step, γ = ∫₀ʰ e^{A(h−s)} ds e.
+    pub offset: SVector<f64, N>,
 }
 
 impl<const N: usize, const M: usize> Discretization<N, M> {
-    /// The step matrices of ẋ = A x + B u for step `h` (finite and > 0: the caller checks), or why
-    /// they cannot be had: every entry of the result is finite.
+    /// The step matrices of ẋ = A x + B u + e for step `h` (finite and > 0: the caller checks), or
+    /// why they cannot be had: every entry of the result is finite.
     pub fn new<const AUGMENTED: usize>(
         a: &SMatrix<f64, N, N>,
         b: &SMatrix<f64, N, M>,
+        e: &SVector<f64, N>,
         h: f64,
     ) -> Result<Self, ExactStepError>
     where
         Const<AUGMENTED>: DimMin<Const<AUGMENTED>, Output = Const<AUGMENTED>>,
     {
-        const { assert!(AUGMENTED == N + 2 * M, "AUGMENTED must be N + 2M") };
+        const { assert!(AUGMENTED == N + 2 * M + 1, "AUGMENTED must be N + 2M + 1") };
         let mut m = SMatrix::<f64, AUGMENTED, AUGMENTED>::zeros();
         m.fixed_view_mut::<N, N>(0, 0).copy_from(&(a * h));
         m.fixed_view_mut::<N, M>(0, N).copy_from(&(b * h));
         m.fixed_view_mut::<M, M>(N, N + M).fill_diagonal(h);
+        m.fixed_view_mut::<N, 1>(0, N + 2 * M).copy_from(&(e * h));
         // The sum of |entries|, NaN included (a NaN entry makes it NaN, which fails the test).
         let norm = m.iter().map(|x| x.abs()).sum::<f64>();
         if norm.is_nan() || norm > MAX_EXPONENT_NORM {
@@ -92,31 +99,35 @@ impl<const N: usize, const M: usize> Discretization<N, M> {
             phi: e.fixed_view::<N, N>(0, 0).into_owned(),
             gamma_hold: e.fixed_view::<N, M>(0, N).into_owned(),
             gamma_ramp: e.fixed_view::<N, M>(0, N + M).into_owned(),
+            offset: e.fixed_view::<N, 1>(0, N + 2 * M).into_owned(),
         })
     }
 
-    /// The state after one step from `x` with inputs `u` held over the step: x ← Φx + Γ₀u.
+    /// The state after one step from `x` with inputs `u` held over the step: x ← Φx + Γ₀u + γ.
     #[inline]
     pub fn step_held(&self, x: &SVector<f64, N>, u: &SVector<f64, M>) -> SVector<f64, N> {
-        self.phi * x + self.gamma_hold * u
+        self.phi * x + self.gamma_hold * u + self.offset
     }
 
     /// The state after one step from `x` with inputs `u + u_slope·t` over the step.
     #[inline]
     pub fn step(&self, x: &SVector<f64, N>, u: &SVector<f64, M>, u_slope: &SVector<f64, M>) -> SVector<f64, N> {
-        self.phi * x + self.gamma_hold * u + self.gamma_ramp * u_slope
+        self.phi * x + self.gamma_hold * u + self.gamma_ramp * u_slope + self.offset
     }
 }
 
-/// How many step sizes are kept: masters alternate between a few (a regular step and a last,
-/// shorter one), rarely more.
-const CACHED_STEP_SIZES: usize = 4;
+/// How many (system, step size) pairs are kept: masters alternate between a few step sizes (a
+/// regular step and a last, shorter one), a piecewise-linear model between a few modes.
+const CACHED_STEP_SIZES: usize = 8;
 
-/// Discretisations by exact step size, for one parameter set; replaced by a new one when the parameters change.
-/// A fixed array, so that stepping never allocates.
+/// Which of a model's systems (a piecewise-linear model's mode), and the step size's bits.
+type Key = (u32, u64);
+
+/// Discretisations by system and exact step size, for one parameter set; replaced by a new one when
+/// the parameters change. A fixed array, so that stepping never allocates.
 #[derive(Clone, Debug, Default)]
 pub struct DiscretizationCache<const N: usize, const M: usize, const AUGMENTED: usize> {
-    entries: [Option<(u64, Discretization<N, M>)>; CACHED_STEP_SIZES],
+    entries: [Option<(Key, Discretization<N, M>)>; CACHED_STEP_SIZES],
     oldest: usize,
     /// Where the last hit was: masters mostly repeat one step size, so look there first.
     last: usize,
@@ -126,20 +137,20 @@ impl<const N: usize, const M: usize, const AUGMENTED: usize> DiscretizationCache
 where
     Const<AUGMENTED>: DimMin<Const<AUGMENTED>, Output = Const<AUGMENTED>>,
 {
-    /// The discretisation of ẋ = A x + B u for step size `h`, computed on a miss (replacing the
-    /// oldest entry). A and B must be those the cache has served so far: a new system needs a new
-    /// cache.
+    /// The discretisation of ẋ = A x + B u + e for step size `h`, computed on a miss (replacing
+    /// the oldest entry). `system` names (A, B, e): the same number must always come with the same
+    /// matrices, and a new parameter set needs a new cache.
     #[inline]
     pub fn get(
         &mut self,
-        a: &SMatrix<f64, N, N>,
-        b: &SMatrix<f64, N, M>,
+        system: u32,
+        (a, b, e): (&SMatrix<f64, N, N>, &SMatrix<f64, N, M>, &SVector<f64, N>),
         h: f64,
     ) -> Result<&Discretization<N, M>, ExactStepError> {
-        let key = h.to_bits();
+        let key = (system, h.to_bits());
         // Masters mostly repeat one step size: one comparison with the last hit, the rest out of line.
         if !self.holds(self.last, key) {
-            self.last = self.find_or_fill(a, b, h)?;
+            self.last = self.find_or_fill(key, (a, b, e), h)?;
         }
         match &self.entries[self.last] {
             Some((_, discretization)) => Ok(discretization),
@@ -147,7 +158,7 @@ where
         }
     }
 
-    fn holds(&self, slot: usize, key: u64) -> bool {
+    fn holds(&self, slot: usize, key: Key) -> bool {
         self.entries[slot].as_ref().is_some_and(|(k, _)| *k == key)
     }
 
@@ -155,15 +166,14 @@ where
     #[inline(never)]
     fn find_or_fill(
         &mut self,
-        a: &SMatrix<f64, N, N>,
-        b: &SMatrix<f64, N, M>,
+        key: Key,
+        (a, b, e): (&SMatrix<f64, N, N>, &SMatrix<f64, N, M>, &SVector<f64, N>),
         h: f64,
     ) -> Result<usize, ExactStepError> {
-        let key = h.to_bits();
         if let Some(slot) = (0..CACHED_STEP_SIZES).find(|&slot| self.holds(slot, key)) {
             return Ok(slot);
         }
-        let discretization = Discretization::new::<AUGMENTED>(a, b, h)?;
+        let discretization = Discretization::new::<AUGMENTED>(a, b, e, h)?;
         let slot = self.oldest;
         self.entries[slot] = Some((key, discretization));
         self.oldest = (slot + 1) % CACHED_STEP_SIZES;

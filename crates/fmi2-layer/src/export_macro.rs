@@ -1,14 +1,16 @@
 //! [`crate::export_fmi2!`]: the C functions of one FMU library, as thin shims over [`crate::exports`].
 
-/// Whether `declared` (the generated LOG_CATEGORIES of an FMU) are exactly the layer's categories,
-/// in order: [`crate::export_fmi2!`] checks it at compile time.
-pub const fn declares_log_categories(declared: &[&str]) -> bool {
+/// Whether `declared` (the generated LOG_CATEGORIES of an FMU) are the layer's categories, in
+/// order: the first three, then `logEvents` exactly when the model logs events
+/// ([`crate::Model::LOGS_EVENTS`]). [`crate::export_fmi2!`] checks it at compile time.
+pub const fn declares_log_categories(declared: &[&str], logs_events: bool) -> bool {
     let ours = crate::logger::CATEGORY_NAMES;
-    if declared.len() != ours.len() {
+    let expected = if logs_events { ours.len() } else { ours.len() - 1 };
+    if declared.len() != expected {
         return false;
     }
     let mut i = 0;
-    while i < ours.len() {
+    while i < expected {
         let (a, b) = (declared[i].as_bytes(), ours[i].as_bytes());
         if a.len() != b.len() {
             return false;
@@ -30,16 +32,16 @@ pub const fn declares_log_categories(declared: &[&str]) -> bool {
 /// each a thin `extern "C"` shim over [`crate::exports`], with its signature checked against the
 /// standard's header at compile time. Invoke it once per FMU library, in the module its tests
 /// import the functions from, with the FMU's generated `LOG_CATEGORIES` (the LogCategories of its
-/// modelDescription.xml, which must be the layer's three) and its generated Model Exchange
-/// declaration (whether a `<ModelExchange>` is there, and how many continuous states), which must be
-/// what the `Model` serves; both are checked at compile time:
+/// modelDescription.xml, which must be the layer's) and its generated Model Exchange declaration
+/// (whether a `<ModelExchange>` is there, how many continuous states and event indicators), which
+/// must be what the `Model` serves; both are checked at compile time:
 ///
 /// ```ignore
 /// use crate::variables::{CONTINUOUS_STATES, LOG_CATEGORIES, MODEL_EXCHANGE};
 /// fmi2_layer::export_fmi2!(
 ///     HalfVehicleFmu,
 ///     log_categories = LOG_CATEGORIES,
-///     model_exchange = (MODEL_EXCHANGE, CONTINUOUS_STATES.len())
+///     model_exchange = (MODEL_EXCHANGE, CONTINUOUS_STATES.len(), NUMBER_OF_EVENT_INDICATORS)
 /// );
 /// ```
 ///
@@ -49,15 +51,16 @@ pub const fn declares_log_categories(declared: &[&str]) -> bool {
 macro_rules! export_fmi2 {
     ($model:ty, log_categories = $categories:expr, model_exchange = $model_exchange:expr) => {
         const _: () = assert!(
-            $crate::declares_log_categories($categories),
-            "LogCategories in modelDescription.xml must be the FMI layer's: logStatusError, logStatusWarning, logCalls"
+            $crate::declares_log_categories($categories, <$model as $crate::Model>::LOGS_EVENTS),
+            "LogCategories in modelDescription.xml must be the FMI layer's: logStatusError, logStatusWarning, logCalls, and logEvents if the model logs events"
         );
         const _: () = {
-            let (declared, states) = $model_exchange;
+            let (declared, states, indicators) = $model_exchange;
             assert!(
                 declared == <$model as $crate::Model>::MODEL_EXCHANGE
-                    && states == <$model as $crate::Model>::CONTINUOUS_STATES,
-                "the Model must serve the Model Exchange that modelDescription.xml declares, with as many continuous states"
+                    && states == <$model as $crate::Model>::CONTINUOUS_STATES
+                    && indicators == <$model as $crate::Model>::EVENT_INDICATORS,
+                "the Model must serve the Model Exchange that modelDescription.xml declares, with as many continuous states and event indicators"
             );
         };
         #[allow(unused_imports)]

@@ -4,7 +4,7 @@
 use crate::error::{CallError, CallResult};
 use crate::fail;
 use crate::logger::{Category, Logger, Status};
-use crate::model::Model;
+use crate::model::{Model, Notes};
 use crate::state_machine::{Call, Interface, Phase};
 
 /// A master's rounding of its time points, in units of the last place: FMPy sums t + h or
@@ -194,11 +194,14 @@ impl<M: Model> Instance<M> {
     }
 
     /// Co-Simulation steps from here; Model Exchange starts with an event.
-    pub fn exit_initialization_mode(&mut self) {
+    pub fn exit_initialization_mode(&mut self) -> CallResult {
+        let time = self.simulation.time;
+        self.simulation.model.exit_initialization_mode(time, &mut Notes::new(&self.logger, &mut self.status))?;
         self.simulation.phase = match self.interface() {
             Interface::CoSimulation => Phase::StepComplete,
             Interface::ModelExchange => Phase::EventMode,
         };
+        Ok(())
     }
 
     pub fn terminate(&mut self) {
@@ -275,6 +278,14 @@ impl<M: Model> Instance<M> {
         self.simulation.model.set_integer(self.simulation.phase, references, values)
     }
 
+    pub fn get_boolean(&self, references: &[u32], values: &mut [i32]) -> CallResult {
+        self.simulation.model.get_boolean(references, values)
+    }
+
+    pub fn set_boolean(&mut self, references: &[u32], values: &[i32]) -> CallResult {
+        self.simulation.model.set_boolean(self.simulation.phase, references, values)
+    }
+
     pub fn set_input_derivatives(&mut self, references: &[u32], orders: &[i32], values: &[f64]) -> CallResult {
         self.simulation.model.set_input_derivatives(references, orders, values)
     }
@@ -322,7 +333,7 @@ impl<M: Model> Instance<M> {
                 fail!("a step to {end} passes the stopTime {stop} given to fmi2SetupExperiment");
             }
         }
-        sim.model.step(sim.time, step_size)?;
+        sim.model.step(sim.time, step_size, &mut Notes::new(&self.logger, &mut self.status))?;
         sim.step_start = sim.time;
         sim.time = end;
         Ok(())
@@ -376,12 +387,20 @@ impl<M: Model> Instance<M> {
         self.simulation.model.nominals_of_continuous_states(nominals)
     }
 
-    /// The layer's models have no event indicators (numberOfEventIndicators is 0).
     pub fn event_indicators(&self, indicators: &mut [f64]) -> CallResult {
-        if !indicators.is_empty() {
-            fail!("ni = {}, but this FMU has no event indicators", indicators.len());
+        if indicators.len() != M::EVENT_INDICATORS {
+            fail!("ni = {}, but this FMU has {} event indicators", indicators.len(), M::EVENT_INDICATORS);
         }
-        Ok(())
+        if indicators.is_empty() {
+            return Ok(());
+        }
+        self.simulation.model.event_indicators(self.simulation.time, indicators)
+    }
+
+    /// `fmi2NewDiscreteStates`: the model's event update.
+    pub fn new_discrete_states(&mut self) -> CallResult {
+        let time = self.simulation.time;
+        self.simulation.model.update_discrete_states(time, &mut Notes::new(&self.logger, &mut self.status))
     }
 
     fn check_state_count(&self, n: usize, what: &str) -> CallResult {
@@ -418,7 +437,7 @@ mod tests {
             crate::model::no_variables_of_type("Real", references)
         }
 
-        fn step(&mut self, _: f64, _: f64) -> CallResult {
+        fn step(&mut self, _: f64, _: f64, _: &mut Notes) -> CallResult {
             self.0 += 1;
             Ok(())
         }
@@ -437,7 +456,7 @@ mod tests {
         let mut instance = Instance::<Steps>::new(logger, Interface::CoSimulation).unwrap();
         instance.setup_experiment(0.0, Some(2.0)).unwrap();
         instance.enter_initialization_mode();
-        instance.exit_initialization_mode();
+        instance.exit_initialization_mode().unwrap();
         instance
     }
 

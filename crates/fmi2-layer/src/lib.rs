@@ -29,7 +29,7 @@ pub use export_macro::declares_log_categories;
 pub use instance::{Experiment, Instance, Simulation};
 pub use model::{
     check_finite_seed, check_finite_setting, check_settable, first_output_derivative, no_variables_of_type,
-    output_not_settable, resolve, Model,
+    output_not_settable, resolve, Model, Notes,
 };
 pub use state_machine::{Interface, Phase};
 

@@ -8,8 +8,9 @@ use fmi_sys::fmi2::{
     fmi2Status_fmi2OK, fmi2Status_fmi2Warning,
 };
 
-/// The names of the categories, in order: every FMU's LogCategories must declare exactly these.
-pub const CATEGORY_NAMES: [&str; 3] = ["logStatusError", "logStatusWarning", "logCalls"];
+/// The names of the categories, in order: every FMU's LogCategories declares the first three, and
+/// `logEvents` too if its model has events to report.
+pub const CATEGORY_NAMES: [&str; 4] = ["logStatusError", "logStatusWarning", "logCalls", "logEvents"];
 
 /// The categories of LogCategories, in its order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -23,16 +24,19 @@ pub enum Category {
     /// Every FMI call with its arguments, for tracing a master's call sequence (a call refused by
     /// the state table, or for an array it cannot read, is reported as an error instead).
     Calls,
+    /// The model's events (a piecewise model's mode switches), with their exact times.
+    Events,
 }
 
 impl Category {
-    const ALL: [Self; 3] = [Self::StatusError, Self::StatusWarning, Self::Calls];
+    const ALL: [Self; 4] = [Self::StatusError, Self::StatusWarning, Self::Calls, Self::Events];
 
     fn name(self) -> &'static CStr {
         match self {
             Self::StatusError => c"logStatusError",
             Self::StatusWarning => c"logStatusWarning",
             Self::Calls => c"logCalls",
+            Self::Events => c"logEvents",
         }
     }
 
@@ -68,7 +72,7 @@ pub struct Logger {
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     /// Debug logging per category, in `Category::ALL` order.
-    enabled: [bool; 3],
+    enabled: [bool; 4],
 }
 
 impl Logger {
@@ -78,14 +82,14 @@ impl Logger {
         instance_name: &str,
         logging_on: bool,
     ) -> Self {
-        Self { callback, environment, instance_name: c_string(instance_name), enabled: [logging_on; 3] }
+        Self { callback, environment, instance_name: c_string(instance_name), enabled: [logging_on; 4] }
     }
 
     /// `fmi2SetDebugLogging`: no categories means all of them. Unknown names are returned so the
     /// caller can warn about them; the known ones still take effect.
     pub fn set_debug_logging<'a>(&mut self, on: bool, categories: &[&'a str]) -> Vec<&'a str> {
         if categories.is_empty() {
-            self.enabled = [on; 3];
+            self.enabled = [on; 4];
             return Vec::new();
         }
         let mut unknown = Vec::new();
@@ -98,8 +102,9 @@ impl Logger {
         unknown
     }
 
+    /// Errors and warnings always; calls and events as debug logging has them.
     pub fn is_enabled(&self, category: Category) -> bool {
-        category != Category::Calls || self.enabled[category as usize]
+        matches!(category, Category::StatusError | Category::StatusWarning) || self.enabled[category as usize]
     }
 
     pub fn log(&self, status: Status, category: Category, message: &str) {
@@ -150,18 +155,23 @@ mod tests {
     fn category_names_are_the_categories_names() {
         let names: Vec<&str> = Category::ALL.iter().map(|c| c.name().to_str().unwrap()).collect();
         assert_eq!(names, CATEGORY_NAMES);
-        assert!(crate::declares_log_categories(&CATEGORY_NAMES));
-        assert!(!crate::declares_log_categories(&["logStatusError", "logStatusWarning"]));
-        assert!(!crate::declares_log_categories(&["logStatusError", "logStatusWarning", "logCall_"]));
+        assert!(crate::declares_log_categories(&CATEGORY_NAMES, true));
+        assert!(crate::declares_log_categories(&CATEGORY_NAMES[..3], false));
+        assert!(!crate::declares_log_categories(&CATEGORY_NAMES[..3], true), "a model's events need their category");
+        assert!(!crate::declares_log_categories(&CATEGORY_NAMES, false));
+        assert!(!crate::declares_log_categories(&["logStatusError", "logStatusWarning"], false));
+        assert!(!crate::declares_log_categories(&["logStatusError", "logStatusWarning", "logCall_"], false));
     }
 
     #[test]
     fn errors_are_always_reported_and_debug_categories_follow_the_settings() {
         let mut logger = Logger::new(None, std::ptr::null_mut(), "x", false);
         assert!(logger.is_enabled(Category::StatusError) && logger.is_enabled(Category::StatusWarning));
-        assert!(!logger.is_enabled(Category::Calls));
+        assert!(!logger.is_enabled(Category::Calls) && !logger.is_enabled(Category::Events));
         assert_eq!(logger.set_debug_logging(true, &["logCalls", "nonsense"]), vec!["nonsense"]);
-        assert!(logger.is_enabled(Category::Calls));
+        assert!(logger.is_enabled(Category::Calls) && !logger.is_enabled(Category::Events));
+        logger.set_debug_logging(true, &["logEvents"]);
+        assert!(logger.is_enabled(Category::Events));
         logger.set_debug_logging(false, &[]);
         assert!(!logger.is_enabled(Category::Calls));
         assert!(logger.is_enabled(Category::StatusError) && logger.is_enabled(Category::StatusWarning));

@@ -3,7 +3,45 @@
 
 use crate::error::{CallError, CallResult};
 use crate::fail;
+use crate::logger::{Category, Logger, Status};
 use crate::state_machine::Phase;
+
+/// What a model tells the importer besides a call's result, through the layer's logger: a
+/// warning (the call then returns at least `fmi2Warning`) or an event (category `logEvents`).
+pub struct Notes<'a> {
+    logger: &'a Logger,
+    status: &'a mut Status,
+}
+
+impl<'a> Notes<'a> {
+    pub(crate) fn new(logger: &'a Logger, status: &'a mut Status) -> Self {
+        Self { logger, status }
+    }
+
+    /// Runs `f` with notes that go nowhere: for a model's own tests, outside an instance.
+    pub fn discarded<R>(f: impl FnOnce(&mut Notes) -> R) -> R {
+        let logger = Logger::new(None, std::ptr::null_mut(), "", false);
+        let mut status = Status::Ok;
+        f(&mut Notes::new(&logger, &mut status))
+    }
+
+    /// A warning, always logged (category `logStatusWarning`).
+    #[cold]
+    pub fn warning(&mut self, message: &str) {
+        *self.status = (*self.status).max(Status::Warning);
+        self.logger.log(Status::Warning, Category::StatusWarning, message);
+    }
+
+    /// Whether events are logged: a model builds their messages only then.
+    pub fn logs_events(&self) -> bool {
+        self.logger.is_enabled(Category::Events)
+    }
+
+    /// An event, logged if `logEvents` is on.
+    pub fn event(&mut self, message: &str) {
+        self.logger.log(Status::Ok, Category::Events, message);
+    }
+}
 
 /// An FMU's model as the FMI layer drives it: its variables by value reference, a step, and its
 /// part of a serialized FMU state. The layer owns the phase, the experiment and the time, checks
@@ -42,6 +80,16 @@ pub trait Model: Clone + Sized + 'static {
         no_variables_of_type("Integer", references)
     }
 
+    /// `fmi2GetBoolean`: fmi2True (1) or fmi2False (0) each.
+    fn get_boolean(&self, references: &[u32], _values: &mut [i32]) -> CallResult {
+        no_variables_of_type("Boolean", references)
+    }
+
+    /// `fmi2SetBoolean`, all or none, as [`Model::set_real`]; any value but 0 is true.
+    fn set_boolean(&mut self, _phase: Phase, references: &[u32], _values: &[i32]) -> CallResult {
+        no_variables_of_type("Boolean", references)
+    }
+
     /// `fmi2SetRealInputDerivatives` (canInterpolateInputs).
     fn set_input_derivatives(&mut self, _references: &[u32], _orders: &[i32], _values: &[f64]) -> CallResult {
         fail!("this FMU does not interpolate inputs (canInterpolateInputs is false)")
@@ -74,8 +122,13 @@ pub trait Model: Clone + Sized + 'static {
     /// `fmi2Instantiate` refuses that fmuType otherwise.
     const MODEL_EXCHANGE: bool = false;
     /// The number of continuous states (ModelStructure/Derivatives): the layer refuses any other
-    /// `nx`. (The layer's models have no event indicators: `ni` must be 0.)
+    /// `nx`.
     const CONTINUOUS_STATES: usize = 0;
+    /// The number of event indicators (numberOfEventIndicators): the layer refuses any other `ni`.
+    const EVENT_INDICATORS: usize = 0;
+    /// Whether the model logs events through [`Notes::event`]: its LogCategories then declare
+    /// `logEvents`.
+    const LOGS_EVENTS: bool = false;
 
     /// `fmi2GetContinuousStates` (Model Exchange): exactly [`Model::CONTINUOUS_STATES`] values, in
     /// the order of ModelStructure/Derivatives.
@@ -98,9 +151,27 @@ pub trait Model: Clone + Sized + 'static {
         fail!("this FMU offers no Model Exchange")
     }
 
+    /// `fmi2GetEventIndicators` at `time`: exactly [`Model::EVENT_INDICATORS`] values.
+    fn event_indicators(&self, _time: f64, _indicators: &mut [f64]) -> CallResult {
+        fail!("this FMU has no event indicators")
+    }
+
+    /// `fmi2NewDiscreteStates` at `time` (Model Exchange's event iteration): the model brings its
+    /// discrete state up to date with the continuous states and inputs. One pass settles it: the
+    /// layer reports no further iteration, no state jumps and no time events.
+    fn update_discrete_states(&mut self, _time: f64, _notes: &mut Notes) -> CallResult {
+        Ok(())
+    }
+
+    /// `fmi2ExitInitializationMode` at `time`: the model starts from its initial values (a
+    /// piecewise model finds its first mode).
+    fn exit_initialization_mode(&mut self, _time: f64, _notes: &mut Notes) -> CallResult {
+        Ok(())
+    }
+
     /// Advances the model from `time` by `step_size`, both already checked: finite, the step > 0,
     /// the time the instance's own, the end within the experiment's stop time.
-    fn step(&mut self, time: f64, step_size: f64) -> CallResult;
+    fn step(&mut self, time: f64, step_size: f64, notes: &mut Notes) -> CallResult;
 
     /// Appends exactly [`Model::STATE_LENGTH`] bytes that [`Model::decode`] reads back bit for bit.
     fn encode(&self, bytes: &mut Vec<u8>);

@@ -17,8 +17,9 @@ use crate::instance::{stop_slack, Experiment, Simulation};
 use crate::model::Model;
 use crate::state_machine::{Interface, Phase};
 
-/// Version 2 added the last step's start, version 3 the interface (and Model Exchange's phases).
-const FORMAT_VERSION: u16 = 3;
+/// Version 2 added the last step's start, version 3 the interface (and Model Exchange's phases),
+/// version 4 the models' discrete states (HalfVehicleRoll's mode of its tyres and stops).
+const FORMAT_VERSION: u16 = 4;
 /// The codes of the interfaces and phases in the bytes: written down here, so that a phase added to
 /// the enum cannot change the meaning of a stored code.
 const INTERFACES: [Interface; 2] = [Interface::CoSimulation, Interface::ModelExchange];
@@ -80,7 +81,9 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
     let mut reader = Reader { bytes, at: magic.len() };
     let version = reader.u16()?;
     if version != FORMAT_VERSION {
-        return Err(format!("format version {version}; this FMU reads version {FORMAT_VERSION}"));
+        return Err(format!(
+            "format version {version}; this FMU reads version {FORMAT_VERSION} (serialized by another build of the FMU: serialize it again with this one)"
+        ));
     }
     let guid_length = usize::from(reader.u16()?);
     let guid = reader.take(guid_length)?;
@@ -236,7 +239,7 @@ mod tests {
     use super::{INTERFACES, PHASES};
     use crate::state_machine::{Interface, Phase};
 
-    /// The codes format version 3 writes: a state stored today must read back the same tomorrow.
+    /// The codes format versions 3 and 4 write: a state stored today must read back the same tomorrow.
     #[test]
     fn the_stored_codes_of_interfaces_and_phases_stay_put() {
         assert_eq!(INTERFACES, [Interface::CoSimulation, Interface::ModelExchange]);

@@ -3,7 +3,7 @@
 //! Rust over the generated variable table.
 
 use fmi2_layer::state_codec::Reader as StateReader;
-use fmi2_layer::{fail, CallError, CallResult, Model, Phase};
+use fmi2_layer::{fail, CallError, CallResult, Model, Notes, Phase};
 use roads::RoadSample;
 
 use super::mapping::{output_profile, output_value, setting, slot, Setting, Slot};
@@ -158,7 +158,7 @@ impl Model for RoadProfileFmu {
     }
 
     /// The road is a function of time alone: there is nothing to integrate.
-    fn step(&mut self, _time: f64, _step_size: f64) -> CallResult {
+    fn step(&mut self, _time: f64, _step_size: f64, _notes: &mut Notes) -> CallResult {
         Ok(())
     }
 

@@ -3,7 +3,7 @@
 //! Safe Rust over the generated variable table.
 
 use fmi2_layer::state_codec::Reader as StateReader;
-use fmi2_layer::{fail, CallError, CallResult, Model, Phase};
+use fmi2_layer::{fail, CallError, CallResult, Model, Notes, Phase};
 
 use super::mapping::{input_slot, input_value, output_value, parameter_slot, parameter_value};
 use crate::model::{BodyRates, Skyhook};
@@ -104,7 +104,7 @@ impl Model for SkyhookFmu {
     }
 
     /// The law is static: there is nothing to integrate, and the outputs follow the inputs.
-    fn step(&mut self, _time: f64, _step_size: f64) -> CallResult {
+    fn step(&mut self, _time: f64, _step_size: f64, _notes: &mut Notes) -> CallResult {
         Ok(())
     }
 

@@ -117,8 +117,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Statu
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, Call::ExitInitializationMode, |instance| {
         instance.trace(Call::ExitInitializationMode.name(), String::new);
-        instance.exit_initialization_mode();
-        Ok(())
+        instance.exit_initialization_mode()
     })
 }
 

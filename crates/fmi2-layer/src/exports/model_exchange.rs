@@ -1,6 +1,6 @@
 //! The bodies of the Model Exchange functions: the master's solver sets the time and the
-//! continuous states and asks for their derivatives; the event functions answer that nothing
-//! happens (the layer's models have no events of their own). Each checks its pointers and makes one
+//! continuous states and asks for their derivatives and event indicators; at an event the model
+//! updates its discrete state in one pass. Each checks its pointers and makes one
 //! call into [`Instance`], like the other bodies of [`crate::exports`].
 
 use fmi_sys::fmi2::*;
@@ -19,10 +19,14 @@ pub unsafe fn enter_event_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     })
 }
 
-/// No discrete states, no state events, no time events: an event iteration ends at once.
+/// The model updates its discrete state in one pass; no state jumps, no time events: an event
+/// iteration ends at once.
 pub unsafe fn new_discrete_states<M: Model>(c: fmi2Component, fmi2eventInfo: *mut fmi2EventInfo) -> fmi2Status {
     with_instance::<M>(c, Call::NewDiscreteStates, |instance| {
         instance.trace(Call::NewDiscreteStates.name(), String::new);
+        // The master's struct is checked before the model moves.
+        super::check_array(fmi2eventInfo.cast_const(), 1, "fmi2eventInfo")?;
+        instance.new_discrete_states()?;
         let nothing = fmi2EventInfo {
             newDiscreteStatesNeeded: 0,
             terminateSimulation: 0,

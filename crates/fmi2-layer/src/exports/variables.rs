@@ -1,4 +1,4 @@
-//! Getting and setting variables: Real and Integer through the model, Boolean and String refused.
+//! Getting and setting variables: Real, Integer and Boolean through the model, String refused.
 
 use fmi_sys::fmi2::*;
 
@@ -86,8 +86,8 @@ pub unsafe fn set_integer<M: Model>(
     unsafe { set_values(c, Call::SetInteger, (vr, nvr, value), Instance::<M>::set_integer) }
 }
 
-/// The Boolean and String getters and setters: no FMU here has such variables, so any value
-/// reference is unknown; the value array is still checked as the standard's contract requires.
+/// The String getters and setters: no FMU here has such variables, so any value reference is
+/// unknown; the value array is still checked as the standard's contract requires.
 fn no_variables<M: Model, T>(
     c: fmi2Component,
     call: Call,
@@ -111,7 +111,8 @@ pub unsafe fn get_boolean<M: Model>(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    no_variables::<M, _>(c, Call::GetBoolean, "Boolean", vr, nvr, value.cast_const())
+    // SAFETY: the caller keeps the standard's contract.
+    unsafe { get_values(c, Call::GetBoolean, (vr, nvr, value), Instance::<M>::get_boolean) }
 }
 
 pub unsafe fn get_string<M: Model>(
@@ -129,7 +130,8 @@ pub unsafe fn set_boolean<M: Model>(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    no_variables::<M, _>(c, Call::SetBoolean, "Boolean", vr, nvr, value)
+    // SAFETY: the caller keeps the standard's contract.
+    unsafe { set_values(c, Call::SetBoolean, (vr, nvr, value), Instance::<M>::set_boolean) }
 }
 
 pub unsafe fn set_string<M: Model>(

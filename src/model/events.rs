@@ -1,0 +1,313 @@
+//! A step of the piecewise-linear model: exact in each mode, split where a switching function
+//! changes sign, located on the exact solution (docs/model.md, "Where the mode changes").
+
+use super::discretize::AUGMENTED;
+use super::mode::{settle_stop, settle_tyre, Mode, Side, Stop, Tyre};
+use super::state_space::{InputVector, StateSpace, StateVector};
+use super::switching::{hermite_dip, Watched};
+use super::{all_finite, Discretization, HalfVehicle, StepError};
+
+/// How many switches one step may take: far more than any road gives (a wheel bouncing at 10 Hz
+/// switches twice per 0.1 s), few enough that a chattering mode fails at once.
+pub const MAX_SWITCHES_PER_STEP: usize = 64;
+
+/// How closely a switch is located: the bracket around the sign change is shorter than this [s].
+const LOCATED_WITHIN: f64 = 1e-13;
+
+/// What changed at an event.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Change {
+    Tyre(Tyre, Tyre),
+    Stop(Stop, Stop),
+    /// The linear tyre's load crossed below zero (reported once per side).
+    NegativeLoad,
+}
+
+/// A switch, `at` seconds into the step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Event {
+    pub at: f64,
+    pub side: Side,
+    pub change: Change,
+}
+
+/// The events of one step, in a fixed array: stepping never allocates.
+#[derive(Clone, Debug)]
+pub struct EventLog {
+    events: [Event; MAX_EVENTS],
+    len: usize,
+}
+
+/// Each switch changes at most a tyre and a stop on each side, plus the two reports.
+const MAX_EVENTS: usize = 4 * (MAX_SWITCHES_PER_STEP + 1) + 2;
+
+impl Default for EventLog {
+    fn default() -> Self {
+        Self { events: [Event { at: 0.0, side: Side::Left, change: Change::NegativeLoad }; MAX_EVENTS], len: 0 }
+    }
+}
+
+impl EventLog {
+    pub fn clear(&mut self) {
+        self.len = 0;
+    }
+
+    fn push(&mut self, event: Event) {
+        if self.len < MAX_EVENTS {
+            self.events[self.len] = event;
+            self.len += 1;
+        }
+    }
+
+    pub fn as_slice(&self) -> &[Event] {
+        &self.events[..self.len]
+    }
+}
+
+/// 1/ω with ω ≥ |λ| for every eigenvalue λ of the mode: ‖M⁻¹C_d‖∞ + √‖M⁻¹K‖∞ from A's lower
+/// blocks. Over such a sub-step a switching function turns at most about once, so its values and
+/// rates at both ends show a sign change.
+pub fn longest_substep(system: &StateSpace) -> f64 {
+    let row_sums = |columns: std::ops::Range<usize>| {
+        (4..8).map(|row| columns.clone().map(|column| system.a[(row, column)].abs()).sum::<f64>()).fold(0.0, f64::max)
+    };
+    let omega = row_sums(4..8) + row_sums(0..4).sqrt();
+    if omega > 0.0 {
+        1.0 / omega
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// A point of the trajectory inside a step: time since the step's start, and the state.
+struct Point {
+    t: f64,
+    x: StateVector,
+}
+
+/// The watched functions' signed (value, rate) at one point, in the order of the watch list.
+type Levels = [(f64, f64); 8];
+
+/// Whether a signed function has left its mode's side of zero (at exactly zero, by its rate).
+fn any_below(levels: &Levels, count: usize) -> bool {
+    levels[..count].iter().any(|&(value, rate)| value < 0.0 || (value == 0.0 && rate < 0.0))
+}
+
+impl HalfVehicle {
+    /// The step of [`HalfVehicle::step`] when the mode watches something: sub-steps no longer than
+    /// the mode's longest, each checked for a sign change of a watched function.
+    pub(super) fn step_with_switches(&mut self, h: f64, u: &InputVector, du: InputVector) -> Result<(), StepError> {
+        let input_at = |t: f64| u + du * t;
+        let mut point = Point { t: 0.0, x: self.state };
+        let mut levels = self.watched_levels(&point.x, u, &du);
+        // The inputs may have jumped since the last step: the mode's rules decide only if one of
+        // the functions it watches has left its side (the rules then look at all of them).
+        if any_below(&levels, self.watched.as_slice().len()) {
+            self.settle_at(0.0, &point.x, u, &du);
+            levels = self.watched_levels(&point.x, u, &du);
+        }
+        let mut switches = 0;
+        'mode: while point.t < h && !self.watched.is_empty() {
+            let remaining = h - point.t;
+            let pieces = (remaining / self.longest_substep).ceil().clamp(1.0, 1e9);
+            let dt = remaining / pieces;
+            let mut piece = 0.0;
+            while piece < pieces {
+                piece += 1.0;
+                let end_time = if piece == pieces { h } else { point.t + dt };
+                let exact = self.cache.get(self.mode.dynamics(), (&self.system.a, &self.system.b, &self.system.e), dt);
+                let end = exact.map_err(StepError::Exact)?.step(&point.x, &input_at(point.t), &du);
+                if !all_finite(end.as_slice()) {
+                    return Err(StepError::Overflow);
+                }
+                let end_levels = self.watched_levels(&end, &input_at(end_time), &du);
+                if let Some((tau, x)) = self.first_switch(&point, dt, &levels, &end_levels, &end, u, &du)? {
+                    point = Point { t: (point.t + tau).min(h), x };
+                    switches += 1;
+                    if switches > MAX_SWITCHES_PER_STEP {
+                        return Err(StepError::TooManySwitches { at: point.t });
+                    }
+                    self.settle_at(point.t, &point.x, &input_at(point.t), &du);
+                    levels = self.watched_levels(&point.x, &input_at(point.t), &du);
+                    continue 'mode;
+                }
+                point = Point { t: end_time, x: end };
+                levels = end_levels;
+            }
+        }
+        if point.t < h {
+            // Nothing is watched any more (the linear tyre's loads reported): the rest in one step.
+            let exact =
+                self.cache.get(self.mode.dynamics(), (&self.system.a, &self.system.b, &self.system.e), h - point.t);
+            point.x = exact.map_err(StepError::Exact)?.step(&point.x, &input_at(point.t), &du);
+            if !all_finite(point.x.as_slice()) {
+                return Err(StepError::Overflow);
+            }
+        }
+        self.state = point.x;
+        Ok(())
+    }
+
+    /// The watched functions' signed (value, rate) at one point.
+    fn watched_levels(&self, x: &StateVector, u: &InputVector, du: &InputVector) -> Levels {
+        let mut levels = [(0.0, 0.0); 8];
+        for (level, watched) in levels.iter_mut().zip(self.watched.as_slice()) {
+            let l = self.switching.level(watched.function, &self.system, x, u, du);
+            *level = (watched.sign * l.value, watched.sign * l.rate);
+        }
+        levels
+    }
+
+    /// The earliest instant in (0, dt] after `start` at which a watched function becomes negative,
+    /// with the state there, or None: a sign change between the ends, or a dip of the functions'
+    /// Hermite cubic that the exact solution confirms.
+    #[allow(clippy::too_many_arguments)]
+    fn first_switch(
+        &self,
+        start: &Point,
+        dt: f64,
+        levels: &Levels,
+        end_levels: &Levels,
+        end: &StateVector,
+        u: &InputVector,
+        du: &InputVector,
+    ) -> Result<Option<(f64, StateVector)>, StepError> {
+        let mut first: Option<(f64, StateVector)> = None;
+        for (i, watched) in self.watched.as_slice().iter().enumerate() {
+            let ((g0, r0), (g1, r1)) = (levels[i], end_levels[i]);
+            let bracket = if g1 < 0.0 {
+                Some((dt, *end))
+            } else if let Some(s) = hermite_dip(g0.max(0.0), g1, r0 * dt, r1 * dt) {
+                // A dip in between: a sign change there if the exact solution confirms it.
+                let tau = s * dt;
+                let x = self.exact_from(start, tau, u, du)?;
+                (self.signed(watched, &x, &(u + du * (start.t + tau))) < 0.0).then_some((tau, x))
+            } else {
+                None
+            };
+            if let Some((b, xb)) = bracket {
+                let located = self.locate(start, watched, b, xb, u, du)?;
+                if first.as_ref().is_none_or(|(tau, _)| located.0 < *tau) {
+                    first = Some(located);
+                }
+            }
+        }
+        Ok(first)
+    }
+
+    /// The state `tau` after `start`, exactly (a discretisation of its own: not cached).
+    fn exact_from(&self, start: &Point, tau: f64, u: &InputVector, du: &InputVector) -> Result<StateVector, StepError> {
+        let exact = Discretization::new::<AUGMENTED>(&self.system.a, &self.system.b, &self.system.e, tau)
+            .map_err(StepError::Exact)?;
+        let x = exact.step(&start.x, &(u + du * start.t), du);
+        if !all_finite(x.as_slice()) {
+            return Err(StepError::Overflow);
+        }
+        Ok(x)
+    }
+
+    fn signed(&self, watched: &Watched, x: &StateVector, u: &InputVector) -> f64 {
+        watched.sign * self.switching.value(watched.function, x, u)
+    }
+
+    /// Where in (0, b] the watched function, ≥ 0 at `start` and < 0 at b, first crosses zero:
+    /// safeguarded Newton iteration on the exact solution until the bracket is shorter than
+    /// [`LOCATED_WITHIN`]. Returns the bracket's end (the function just below zero) and the state
+    /// there.
+    fn locate(
+        &self,
+        start: &Point,
+        watched: &Watched,
+        b: f64,
+        xb: StateVector,
+        u: &InputVector,
+        du: &InputVector,
+    ) -> Result<(f64, StateVector), StepError> {
+        let (mut low, mut high, mut x_high) = (0.0, b, xb);
+        let level = |x: &StateVector, tau: f64| {
+            let l = self.switching.level(watched.function, &self.system, x, &(u + du * (start.t + tau)), du);
+            (watched.sign * l.value, watched.sign * l.rate)
+        };
+        // The first guess: where the line through the bracket's ends crosses.
+        let (g_high, _) = level(&xb, b);
+        let g_low = level(&start.x, 0.0).0.max(0.0);
+        let mut tau = high * g_low / (g_low - g_high);
+        for _ in 0..200 {
+            if high - low <= LOCATED_WITHIN {
+                break;
+            }
+            if !(tau > low && tau < high) {
+                tau = 0.5 * (low + high);
+            }
+            let x = self.exact_from(start, tau, u, du)?;
+            let (g, rate) = level(&x, tau);
+            if g < 0.0 {
+                (high, x_high) = (tau, x);
+            } else {
+                low = tau;
+            }
+            let newton = tau - g / rate;
+            // Newton converges from one side: once its step is below the tolerance, probe just
+            // beyond the root so that the bracket closes from the other side too.
+            let probe = 0.25 * LOCATED_WITHIN;
+            tau = if !newton.is_finite() {
+                0.5 * (low + high)
+            } else if (newton - tau).abs() < probe {
+                if g < 0.0 {
+                    newton - probe
+                } else {
+                    newton + probe
+                }
+            } else {
+                newton
+            };
+        }
+        Ok((high, x_high))
+    }
+
+    /// Brings the mode up to date at the point `at` seconds into the step (state `x`, inputs `u`,
+    /// their rates `du`) by the rules of docs/model.md, recording each change.
+    pub(super) fn settle_at(&mut self, at: f64, x: &StateVector, u: &InputVector, du: &InputVector) {
+        let (lift_off, stops) = (self.parameters.tyre_lift_off, self.parameters.has_bump_stops());
+        // A change on one side changes the rates on the other: settle until nothing changes.
+        for _ in 0..4 {
+            let mut next = self.mode;
+            for side in Side::BOTH {
+                let levels = self.switching.side_levels(side, &self.system, x, u, du);
+                let current = self.mode.side(side);
+                let i = side as usize;
+                if lift_off {
+                    next.0[i].tyre = settle_tyre(current.tyre, &levels);
+                } else if !self.negative_load_reported[i] && levels.load.below() {
+                    self.negative_load_reported[i] = true;
+                    self.events.push(Event { at, side, change: Change::NegativeLoad });
+                }
+                next.0[i].stop = settle_stop(current.stop, &levels, stops);
+            }
+            self.record_changes(at, next);
+            let reported = self.negative_load_reported;
+            let unchanged =
+                next == self.mode && self.watched == super::switching::WatchList::of(&next, lift_off, stops, reported);
+            self.enter_mode(next);
+            if unchanged {
+                break;
+            }
+        }
+    }
+
+    fn record_changes(&mut self, at: f64, next: Mode) {
+        for side in Side::BOTH {
+            let (from, to) = (self.mode.side(side), next.side(side));
+            if from.tyre != to.tyre {
+                self.events.push(Event { at, side, change: Change::Tyre(from.tyre, to.tyre) });
+            }
+            if from.stop != to.stop {
+                self.events.push(Event { at, side, change: Change::Stop(from.stop, to.stop) });
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+#[path = "events_tests.rs"]
+mod tests;

@@ -1,0 +1,113 @@
+//! The event-locating step against what docs/model.md says must hold: energy conserved without
+//! damping, switches where the switching functions cross zero, one step the same as many.
+
+use super::*;
+use crate::model::{Parameters, Signal};
+
+/// docs/model.md, "Energy": kinetic, springs, tyres (only while compressed), stops, gravity.
+pub(crate) fn energy(p: &Parameters, x: &StateVector) -> f64 {
+    let (zv, tv, za, ta, dzv, dtv, dza, dta) = (x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]);
+    let kinetic = 0.5 * (p.m_v * dzv * dzv + p.i_vx * dtv * dtv + p.m_a * dza * dza + p.i_ax * dta * dta);
+    let fs = (p.m_v + p.m_a) * p.g / 2.0;
+    let mut potential = (p.m_v + p.m_a) * p.g * za;
+    for sign in [1.0, -1.0] {
+        let deflection = zv + sign * p.d * tv - za - sign * p.d * ta;
+        potential += 0.5 * p.k * deflection * deflection;
+        let compression = fs / p.k_t - za - sign * p.b * ta;
+        potential += 0.5 * p.k_t * compression.max(0.0).powi(2);
+        let beyond = (-deflection - p.clearance_jounce).max(0.0) + (deflection - p.clearance_rebound).max(0.0);
+        potential += 0.5 * p.k_stop * beyond * beyond;
+    }
+    kinetic + potential
+}
+
+fn undamped() -> Parameters {
+    Parameters {
+        c: 0.0,
+        c_t: 0.0,
+        tyre_lift_off: true,
+        k_stop: 3e5,
+        clearance_jounce: 0.03,
+        clearance_rebound: 0.03,
+        ..Parameters::default()
+    }
+}
+
+fn dropped(p: Parameters) -> HalfVehicle {
+    let mut vehicle = HalfVehicle::new(p).unwrap();
+    // Raised 12 cm with the body 5 cm further up and tilted: both wheels in the air, the
+    // suspensions on their rebound stops.
+    vehicle.set_state(StateVector::from_column_slice(&[0.17, 0.03, 0.12, -0.02, 0.0, 0.0, 0.0, 0.0]));
+    vehicle
+}
+
+#[test]
+fn a_dropped_vehicle_without_damping_keeps_its_energy_through_lift_offs_and_stops() {
+    let p = undamped();
+    let mut vehicle = dropped(p);
+    let e0 = energy(&p, vehicle.state());
+    let zero = InputVector::zeros();
+    let (mut lift_offs, mut touch_downs, mut stops) = (0, 0, 0);
+    for _ in 0..1000 {
+        vehicle.step(5e-3, &zero, None).unwrap();
+        for event in vehicle.events() {
+            match event.change {
+                Change::Tyre(Tyre::Contact, _) => lift_offs += 1,
+                Change::Tyre(_, Tyre::Contact) => touch_downs += 1,
+                Change::Stop(..) => stops += 1,
+                _ => {}
+            }
+        }
+        let e = energy(&p, vehicle.state());
+        assert!((e - e0).abs() <= 1e-9 * e0.abs(), "energy {e} against {e0}");
+    }
+    assert!(
+        lift_offs > 10 && touch_downs > 10 && stops > 10,
+        "{lift_offs} lift-offs, {touch_downs} touch-downs, {stops} stops"
+    );
+}
+
+#[test]
+fn a_switch_is_where_its_function_crosses_zero() {
+    let p = undamped();
+    let mut vehicle = dropped(p);
+    let zero = InputVector::zeros();
+    let mut checked = 0;
+    for _ in 0..400 {
+        let before = vehicle.clone();
+        vehicle.step(5e-3, &zero, None).unwrap();
+        for event in vehicle.events().to_vec() {
+            if let Change::Tyre(Tyre::Air, Tyre::Contact) = event.change {
+                // Step a copy exactly to the event: the compression there is zero to the time's precision.
+                let mut copy = before.clone();
+                copy.step(event.at, &zero, None).unwrap();
+                let side = event.side as usize;
+                let compression = copy.switching.value(
+                    super::super::switching::Function::Compression(event.side).index(),
+                    copy.state(),
+                    &zero,
+                );
+                let rate = copy.state()[6] + [1.0, -1.0][side] * p.b * copy.state()[7];
+                assert!(compression.abs() <= 1e-12 * rate.abs() + 1e-15, "compression {compression} at {event:?}");
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 3, "{checked} touch-downs checked");
+    let _ = Signal::TyreLoadLeft;
+}
+
+#[test]
+fn one_long_step_gives_what_many_short_ones_give() {
+    let p = Parameters { c_t: 500.0, ..undamped() };
+    let zero = InputVector::zeros();
+    let mut one = dropped(p);
+    let mut many = dropped(p);
+    one.step(0.8, &zero, None).unwrap();
+    for _ in 0..800 {
+        many.step(1e-3, &zero, None).unwrap();
+    }
+    let difference = (one.state() - many.state()).amax();
+    assert!(difference <= 1e-9, "{difference}: {} against {}", one.state(), many.state());
+    assert_eq!(one.mode(), many.mode());
+}
