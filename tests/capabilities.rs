@@ -255,7 +255,7 @@ fn output_derivatives_match_finite_differences() {
     fmu.restore(saved);
     fmu.step(2.0 * delta);
     let further = fmu.get(&outputs);
-    for (i, name) in Output::ALL.iter().map(|o| o.name()).enumerate() {
+    for (i, name) in common::real_outputs().iter().map(|o| o.name()).enumerate() {
         let estimate = (-3.0 * here[i] + 4.0 * ahead[i] - further[i]) / (2.0 * delta);
         let scale = derivatives[i].abs().max(1e-3);
         assert!((estimate - derivatives[i]).abs() <= 1e-4 * scale, "{name}: {} vs {estimate}", derivatives[i]);
@@ -294,7 +294,7 @@ fn directional_derivatives_match_finite_differences() {
         fmu.set(&[input.value_reference()], &[current + eps]);
         let moved = fmu.get(&outputs);
         fmu.set(&[input.value_reference()], &[current]);
-        for (i, o) in Output::ALL.iter().enumerate() {
+        for (i, o) in common::real_outputs().iter().enumerate() {
             let estimate = (moved[i] - base[i]) / eps;
             assert!(
                 (estimate - derivative[i]).abs() <= 1e-5 * derivative[i].abs().max(1.0),
@@ -322,7 +322,7 @@ fn directional_derivatives_match_finite_differences() {
         let base = at(0.002);
         let derivative = directional(&base, state.value_reference());
         let (y0, y1) = (base.get(&outputs), at(0.002 + 1e-7).get(&outputs));
-        for (i, o) in Output::ALL.iter().enumerate() {
+        for (i, o) in common::real_outputs().iter().enumerate() {
             let estimate = (y1[i] - y0[i]) / 1e-7;
             assert!(
                 (estimate - derivative[i]).abs() <= 1e-5 * derivative[i].abs().max(1.0),

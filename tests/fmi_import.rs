@@ -100,7 +100,7 @@ fn model_exchange_gives_a_rust_solver_the_equations_derivatives() {
     let import = import();
     let md = import.model_description();
     assert_eq!(md.model_exchange.as_ref().map(|me| me.model_identifier.as_str()), Some("HalfVehicleRoll"));
-    assert_eq!((md.num_states(), md.num_event_indicators()), (8, 0));
+    assert_eq!((md.num_states(), md.num_event_indicators()), (8, 8));
     let vr = value_references(&import);
     // The state vector is in ModelStructure/Derivatives' order: the states whose derivatives it
     // lists, which must be docs/model.md's x for the oracle's A x + B u to apply as it is.

@@ -30,7 +30,7 @@ fn declared_direct_dependencies_are_the_feedthrough_of_the_model() {
     let damped = Parameters { c_t: 300.0, ..Parameters::default() };
     fmu.vehicle.set_parameters(damped).unwrap();
     fmu.vehicle.set_state(StateVector::from_column_slice(&[0.01, -0.02, 0.03, 0.01, 0.1, 0.2, -0.3, 0.4]));
-    for output in Output::ALL {
+    for output in Output::ALL.into_iter().filter(|o| !o.is_boolean()) {
         let base = output_value(&fmu, output);
         let mut found = Vec::new();
         for input in Input::ALL {
@@ -123,12 +123,13 @@ fn damaged_states_are_refused_with_a_reason() {
         state_codec::decode::<HalfVehicleFmu>(&copy).unwrap_err()
     };
     assert!(damaged(bytes.len() - 20, 0x40).contains("checksum"));
-    assert!(damaged(8, 3).contains("version 3"));
+    assert!(damaged(8, 3).contains("version 7"));
     assert!(damaged(13, 1).contains("GUID"));
     assert!(state_codec::decode::<HalfVehicleFmu>(b"definitely not a state").unwrap_err().contains("magic"));
     // A parameter the model refuses (k < 0), behind a good checksum.
     let mut negative_k = bytes.clone();
-    let k_at = bytes.len() - 8 - 8 * (STATES + Parameter::COUNT - Parameter::k as usize);
+    // The model's part ends with the mode and the reports, a byte each, before the checksum.
+    let k_at = bytes.len() - 8 - 2 - 8 * (STATES + Parameter::COUNT - Parameter::k as usize);
     negative_k[k_at..k_at + 8].copy_from_slice(&(-1.0f64).to_le_bytes());
     state_codec::reseal(&mut negative_k);
     let refused = state_codec::decode::<HalfVehicleFmu>(&negative_k).unwrap_err();

@@ -277,7 +277,7 @@ impl HalfVehicle {
                 let current = self.mode.side(side);
                 let i = side as usize;
                 if lift_off {
-                    next.0[i].tyre = settle_tyre(current.tyre, &levels);
+                    next.0[i].tyre = settle_tyre(current.tyre, &levels, self.parameters.c_t > 0.0);
                 } else if !self.negative_load_reported[i] && levels.load.below() {
                     self.negative_load_reported[i] = true;
                     self.events.push(Event { at, side, change: Change::NegativeLoad });

@@ -2,7 +2,7 @@
 //! damping, switches where the switching functions cross zero, one step the same as many.
 
 use super::*;
-use crate::model::{Parameters, Signal};
+use crate::model::{Parameters, Side, Signal};
 
 /// docs/model.md, "Energy": kinetic, springs, tyres (only while compressed), stops, gravity.
 pub(crate) fn energy(p: &Parameters, x: &StateVector) -> f64 {
@@ -110,4 +110,30 @@ fn one_long_step_gives_what_many_short_ones_give() {
     let difference = (one.state() - many.state()).amax();
     assert!(difference <= 1e-9, "{difference}: {} against {}", one.state(), many.state());
     assert_eq!(one.mode(), many.mode());
+}
+
+/// Triangles 0.1 m high over 40 ms, ramped at 1 ms steps: each wheel is thrown off and lands
+/// twice, with no chattering at a switch.
+#[test]
+fn wheels_thrown_off_ramped_triangles_leave_and_land_without_chattering() {
+    let p = Parameters { tyre_lift_off: true, ..Parameters::default() };
+    let mut vehicle = HalfVehicle::new(p).unwrap();
+    let triangle = |t: f64, peak: f64| 0.1 * (1.0 - ((t - peak) / 0.02).abs()).max(0.0);
+    let road = |t: f64| [triangle(t, 0.32) + triangle(t, 1.02), triangle(t, 0.36) + triangle(t, 0.98)];
+    let h = 1e-3;
+    let mut events = Vec::new();
+    for k in 0..1600 {
+        let t = k as f64 * h;
+        let (now, next) = (road(t), road(t + h));
+        let slopes = [(next[0] - now[0]) / h, (next[1] - now[1]) / h];
+        let u = InputVector::from_column_slice(&[now[0], now[1], slopes[0], slopes[1], 0.0, 0.0]);
+        let du = InputVector::from_column_slice(&[slopes[0], slopes[1], 0.0, 0.0, 0.0, 0.0]);
+        vehicle.step(h, &u, Some(&du)).unwrap();
+        events.extend(vehicle.events().iter().map(|e| (t + e.at, e.side, e.change)));
+    }
+    for side in Side::BOTH {
+        let changes: Vec<Change> = events.iter().filter(|e| e.1 == side).map(|e| e.2).collect();
+        let (off, on) = (Change::Tyre(Tyre::Contact, Tyre::Air), Change::Tyre(Tyre::Air, Tyre::Contact));
+        assert!(changes.len() >= 2 && changes.chunks(2).all(|pair| pair == [off, on]), "{side:?}: {events:?}");
+    }
 }

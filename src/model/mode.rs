@@ -143,22 +143,24 @@ pub struct SideLevels {
     pub rebound_margin: Level,
 }
 
-/// The wheel's state after the rules of docs/model.md at this instant.
-pub fn settle_tyre(tyre: Tyre, levels: &SideLevels) -> Tyre {
+/// The wheel's state after the rules of docs/model.md at this instant. Without tyre damping
+/// (`damped` false) the load is k_t·δ_t and a wheel is on the road or in the air: separating would
+/// come only from the two functions' roundings disagreeing in the last digits at a switch.
+pub fn settle_tyre(tyre: Tyre, levels: &SideLevels, damped: bool) -> Tyre {
     let (load, compression) = (levels.load, levels.compression);
     let mut tyre = tyre;
     // Each rule leads to a state whose own rule holds at the same levels: two passes at most.
     for _ in 0..3 {
         let next = match tyre {
             Tyre::Contact if load.below() => {
-                if compression.value > 0.0 {
+                if damped && compression.value > 0.0 {
                     Tyre::Separating
                 } else {
                     Tyre::Air
                 }
             }
             Tyre::Air if compression.above() => {
-                if load.below() {
+                if damped && load.below() {
                     Tyre::Separating
                 } else {
                     Tyre::Contact
@@ -216,26 +218,30 @@ mod tests {
     fn the_tyre_follows_the_table_of_the_documentation() {
         use Tyre::*;
         // Contact leaves when its load is negative: to air, or to separating while still compressed.
-        assert_eq!(settle_tyre(Contact, &levels((5.0, -1.0), (1e-3, 0.0))), Contact);
-        assert_eq!(settle_tyre(Contact, &levels((-1e-9, -1.0), (-5e-15, -1.0))), Air);
-        assert_eq!(settle_tyre(Contact, &levels((-1.0, -1.0), (2e-3, -1.0))), Separating);
+        assert_eq!(settle_tyre(Contact, &levels((5.0, -1.0), (1e-3, 0.0)), true), Contact);
+        assert_eq!(settle_tyre(Contact, &levels((-1e-9, -1.0), (-5e-15, -1.0)), true), Air);
+        assert_eq!(settle_tyre(Contact, &levels((-1.0, -1.0), (2e-3, -1.0)), true), Separating);
         // Air touches down when compressed, unless the load by the linear law is negative.
-        assert_eq!(settle_tyre(Air, &levels((-1.0, 1.0), (-1e-3, 1.0))), Air);
-        assert_eq!(settle_tyre(Air, &levels((2.0, 1.0), (1e-12, 1.0))), Contact);
-        assert_eq!(settle_tyre(Air, &levels((-2.0, 1.0), (1e-3, 1.0))), Separating);
+        assert_eq!(settle_tyre(Air, &levels((-1.0, 1.0), (-1e-3, 1.0)), true), Air);
+        assert_eq!(settle_tyre(Air, &levels((2.0, 1.0), (1e-12, 1.0)), true), Contact);
+        assert_eq!(settle_tyre(Air, &levels((-2.0, 1.0), (1e-3, 1.0)), true), Separating);
         // Separating ends with a positive load or a clear tyre.
-        assert_eq!(settle_tyre(Separating, &levels((1.0, 1.0), (1e-3, 1.0))), Contact);
-        assert_eq!(settle_tyre(Separating, &levels((-1.0, 1.0), (-1e-9, -1.0))), Air);
-        assert_eq!(settle_tyre(Separating, &levels((-1.0, 1.0), (1e-3, -1.0))), Separating);
+        assert_eq!(settle_tyre(Separating, &levels((1.0, 1.0), (1e-3, 1.0)), true), Contact);
+        assert_eq!(settle_tyre(Separating, &levels((-1.0, 1.0), (-1e-9, -1.0)), true), Air);
+        assert_eq!(settle_tyre(Separating, &levels((-1.0, 1.0), (1e-3, -1.0)), true), Separating);
+        // Without tyre damping the load's and the compression's roundings may disagree at a
+        // switch (δ_t = +4e-15 m where F_lin = −1e-9 N): the wheel is in the air, never separating.
+        assert_eq!(settle_tyre(Contact, &levels((-1e-9, -1.0), (4e-15, -5.8)), false), Air);
+        assert_eq!(settle_tyre(Air, &levels((-1e-9, 1.0), (4e-15, 5.8)), false), Contact);
     }
 
     #[test]
     fn at_exactly_zero_the_rate_decides_and_rest_at_zero_keeps_the_state() {
         use Tyre::*;
-        assert_eq!(settle_tyre(Contact, &levels((0.0, 0.0), (0.0, 0.0))), Contact, "resting at zero load");
-        assert_eq!(settle_tyre(Air, &levels((0.0, 0.0), (0.0, 0.0))), Air, "resting at zero compression");
-        assert_eq!(settle_tyre(Contact, &levels((0.0, -3.0), (0.0, -1.0))), Air, "leaving at zero load");
-        assert_eq!(settle_tyre(Air, &levels((0.0, 3.0), (0.0, 1.0))), Contact, "touching down at a point");
+        assert_eq!(settle_tyre(Contact, &levels((0.0, 0.0), (0.0, 0.0)), true), Contact, "resting at zero load");
+        assert_eq!(settle_tyre(Air, &levels((0.0, 0.0), (0.0, 0.0)), true), Air, "resting at zero compression");
+        assert_eq!(settle_tyre(Contact, &levels((0.0, -3.0), (0.0, -1.0)), true), Air, "leaving at zero load");
+        assert_eq!(settle_tyre(Air, &levels((0.0, 3.0), (0.0, 1.0)), true), Contact, "touching down at a point");
     }
 
     #[test]

@@ -42,6 +42,9 @@ pub struct SwitchingFunctions {
     /// Whether a function depends on the rates in x (only the load, with c_t > 0): its own rate
     /// then needs the accelerations.
     on_rates: [bool; FUNCTIONS],
+    /// Without tyre damping the load is k_t·δ_t: the compression is then computed as the load over
+    /// k_t, so that the two never disagree in sign by rounding (a wheel would chatter at a switch).
+    compression_as_load: Option<f64>,
 }
 
 impl SwitchingFunctions {
@@ -52,6 +55,7 @@ impl SwitchingFunctions {
             inputs: SMatrix::zeros(),
             constants: [0.0; FUNCTIONS],
             on_rates: [false; FUNCTIONS],
+            compression_as_load: (p.c_t == 0.0).then_some(p.k_t),
         };
         let static_load = p.static_tyre_load();
         for side in Side::BOTH {
@@ -92,7 +96,16 @@ impl SwitchingFunctions {
     /// The value of `function` at state `x` and inputs `u`.
     #[inline]
     pub fn value(&self, function: usize, x: &StateVector, u: &InputVector) -> f64 {
+        if let Some((load, k_t)) = self.as_load(function) {
+            return self.value(load, x, u) / k_t;
+        }
         self.states.column(function).dot(x) + self.inputs.column(function).dot(u) + self.constants[function]
+    }
+
+    /// The load function of the same side, and k_t, when a compression is computed from it.
+    fn as_load(&self, function: usize) -> Option<(usize, f64)> {
+        let is_compression = (2..4).contains(&function);
+        self.compression_as_load.filter(|_| is_compression).map(|k_t| (function - 2, k_t))
     }
 
     /// Its value and rate at (x, u) with input rates `du`, the mode's `system` giving ẋ.
@@ -105,6 +118,10 @@ impl SwitchingFunctions {
         u: &InputVector,
         du: &InputVector,
     ) -> Level {
+        if let Some((load, k_t)) = self.as_load(function) {
+            let Level { value, rate } = self.level(load, system, x, u, du);
+            return Level { value: value / k_t, rate: rate / k_t };
+        }
         let c = self.states.column(function);
         // ẋ's first half is the velocities; the accelerations only when the function needs them.
         let mut rate = c.fixed_rows::<4>(0).dot(&x.fixed_rows::<4>(4)) + self.inputs.column(function).dot(du);

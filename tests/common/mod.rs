@@ -46,16 +46,21 @@ pub fn packaged_fmu() -> PathBuf {
     path
 }
 
-/// The value references of every output, in declaration order.
+/// Every Real output (not the contact Booleans), in declaration order.
+pub fn real_outputs() -> Vec<Output> {
+    Output::ALL.into_iter().filter(|o| !o.is_boolean()).collect()
+}
+
+/// The value references of every Real output, in declaration order.
 pub fn output_vrs() -> Vec<u32> {
-    Output::ALL.iter().map(|o| o.value_reference()).collect()
+    real_outputs().iter().map(|o| o.value_reference()).collect()
 }
 
 /// The value references of every Real variable: inputs, outputs, then parameters.
 pub fn all_real_vrs() -> Vec<u32> {
     let inputs = Input::ALL.iter().map(|v| v.value_reference());
-    let outputs = Output::ALL.iter().map(|v| v.value_reference());
-    inputs.chain(outputs).chain(Parameter::ALL.iter().map(|v| v.value_reference())).collect()
+    let parameters = Parameter::ALL.into_iter().filter(|p| !p.is_boolean()).map(|v| v.value_reference());
+    inputs.chain(output_vrs()).chain(parameters).collect()
 }
 
 /// One message that reached the FMI logger: (level, text).

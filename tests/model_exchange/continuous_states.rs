@@ -1,5 +1,5 @@
 //! (e) States and nominals: the continuous states round-trip, the nominals are the XML's, and the
-//! model has no events.
+//! event indicators are the switching functions of docs/model.md.
 
 use halfvehicleroll::fmi2::exports::*;
 
@@ -39,15 +39,39 @@ fn continuous_states_round_trip_and_nominals_are_the_xmls() {
     assert_eq!(fmu.nominals().map(|v| bits(&v)), Ok(bits(&nominals)), "terminated");
 }
 
+/// docs/model.md: the event indicators are the switching functions, signed to be >= 0 while the
+/// mode holds; with the study's linear tyre only the tyres' total loads F_s + F_t are watched
+/// (for the warning), the stops' margins not at all (k_stop = 0): those report 1.
 #[test]
-fn the_model_has_no_events() {
-    assert_eq!(described().event_indicators, 0, "numberOfEventIndicators");
+fn the_event_indicators_are_the_tyre_loads_of_the_linear_model() {
+    assert_eq!(described().event_indicators, 8, "numberOfEventIndicators");
+    let mut case = Case::random(&mut Random::new(12));
+    case.x = case.x.map(|x| x * 0.1); // small enough that both tyres stay loaded
+    let fmu = Instance::me_at(&case, 0.0, "events");
+    let mut indicators = [f64::NAN; 8];
+    assert_eq!(unsafe { fmi2GetEventIndicators(fmu.c, indicators.as_mut_ptr(), 8) }, OK);
+    let p = &case.physics;
+    let static_load = (p.m_v + p.m_a) * 9.81 / 2.0;
+    let tyre_forces = fmu.get(&["Ft_l", "Ft_r"]).unwrap();
+    for (side, force) in tyre_forces.iter().enumerate() {
+        let load = static_load + force;
+        assert!(load > 0.0, "case too large: {load}");
+        assert!((indicators[side] - load).abs() <= 1e-9 * load, "{indicators:?} against {load}");
+    }
+    assert_eq!(indicators[2..], [1.0; 6], "nothing else is watched");
+    assert_eq!(
+        unsafe { fmi2GetEventIndicators(fmu.c, indicators.as_mut_ptr(), 1) },
+        fmi_sys::fmi2::fmi2Status_fmi2Error,
+        "ni = 1"
+    );
+}
+
+#[test]
+fn an_event_iteration_ends_at_once() {
     let fmu = Instance::me_at(&Case::random(&mut Random::new(12)), 0.0, "events");
-    let mut indicators = [f64::NAN; 1];
-    assert_eq!(unsafe { fmi2GetEventIndicators(fmu.c, indicators.as_mut_ptr(), 0) }, OK);
     solve(&fmu, 0.0, 20, 1e-2);
     assert_eq!(unsafe { fmi2EnterEventMode(fmu.c) }, OK);
-    // An event iteration ends at once: no discrete states, no next time event, nothing changed.
+    // No discrete states to iterate on, no next time event, no state changed.
     assert_eq!(fmu.new_discrete_states(), Ok([0; 5]));
     fmu.enter_continuous_time_mode();
     assert!(fmu.errors().is_empty(), "{:?}", fmu.errors());

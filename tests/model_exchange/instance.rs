@@ -53,17 +53,18 @@ impl Instance {
             assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 0, 0.0), OK);
             assert_eq!(fmi2EnterInitializationMode(fmu.c), OK);
             assert_eq!(fmu.set(&INPUTS, &case.u), OK);
-            assert_eq!(fmi2ExitInitializationMode(fmu.c), OK);
+            assert!(matches!(fmi2ExitInitializationMode(fmu.c), OK | fmi2Status_fmi2Warning));
         }
         fmu
     }
 
-    /// From instantiated to event mode, with the event iteration done.
+    /// From instantiated to event mode, with the event iteration done. A random case may start
+    /// with a tyre's load below zero: the linear tyre's warning then comes with the first mode.
     pub fn initialize(&self, start: f64) {
         unsafe {
             assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, start, 0, 0.0), OK);
             assert_eq!(fmi2EnterInitializationMode(self.c), OK);
-            assert_eq!(fmi2ExitInitializationMode(self.c), OK);
+            assert!(matches!(fmi2ExitInitializationMode(self.c), OK | fmi2Status_fmi2Warning));
         }
         assert_eq!(self.new_discrete_states(), Ok([0; 5]), "no events: {:?}", self.errors());
     }

@@ -111,21 +111,42 @@ fn model_structure_dependencies_are_the_equations_nonzero_pattern() {
     let described = described();
 
     let declared: BTreeSet<&str> = described.output_dependencies.iter().map(|(n, _)| n.as_str()).collect();
-    assert_eq!(declared, OUTPUTS.into_iter().collect(), "ModelStructure/Outputs lists every output once");
-    for (output, dependencies) in &described.output_dependencies {
-        let expected = pattern(&|p: &Physics| p.output(output).row);
+    let mut expected: BTreeSet<&str> = OUTPUTS.into_iter().collect();
+    expected.extend(CONTACT_OUTPUTS);
+    assert_eq!(declared, expected, "ModelStructure/Outputs lists every output once");
+    for (output, dependencies) in described.output_dependencies.iter().filter(|(o, _)| OUTPUTS.contains(&o.as_str())) {
+        let linear = pattern(&|p: &Physics| p.output(output).row);
         let declared: BTreeSet<String> = dependencies.iter().cloned().collect();
-        assert_eq!(declared, expected, "the dependencies of {output}");
+        check_dependencies(output, &declared, &linear);
     }
-
     // The derivatives: of each state once, named as the equations name them, in an order that is
     // Model Exchange's state vector.
     assert_eq!(described.me_states.iter().collect::<BTreeSet<_>>().len(), 8, "{:?}", described.me_states);
     for ((derivative, dependencies), state) in described.derivative_dependencies.iter().zip(&described.me_states) {
         let i = physics::state_index(state);
         assert_eq!(derivative, DERIVATIVES[i], "the derivative of {state}");
-        let expected = pattern(&|p: &Physics| p.derivative_row(i));
+        let linear = pattern(&|p: &Physics| p.derivative_row(i));
         let declared: BTreeSet<String> = dependencies.iter().cloned().collect();
-        assert_eq!(declared, expected, "the dependencies of {derivative}");
+        check_dependencies(derivative, &declared, &linear);
     }
+}
+
+/// The outputs of the tyre contact and bump stops, beyond the linear equations' (docs/model.md).
+const CONTACT_OUTPUTS: [&str; 7] = ["Fz_l", "Fz_r", "LTR", "Fstop_l", "Fstop_r", "contact_l", "contact_r"];
+
+/// The study's equations give `linear`; a wheel off the road or one suspension on its stop
+/// (docs/model.md, "The equations in a mode") couples heave and roll, so an acceleration (and f1)
+/// may also depend on the other plane's positions, and the axle's on its own rates: the declared
+/// dependencies are the union over the modes, which holds the linear ones and exactly those.
+fn check_dependencies(output: &str, declared: &BTreeSet<String>, linear: &BTreeSet<String>) {
+    let coupling: &[&str] = match output {
+        "zv_ddot" | "f1" => &["theta_v", "theta_a"],
+        "theta_v_ddot" => &["zv", "za"],
+        "za_ddot" => &["theta_v", "theta_a", "theta_a_dot"],
+        "theta_a_ddot" => &["zv", "za", "za_dot"],
+        _ => &[],
+    };
+    let mut expected = linear.clone();
+    expected.extend(coupling.iter().map(|s| s.to_string()));
+    assert_eq!(declared, &expected, "the dependencies of {output}");
 }
