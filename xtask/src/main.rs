@@ -83,7 +83,8 @@ fn usage() -> String {
              the Windows DLLs), then Python (FMPy) on them
   bench      the native and Python benchmarks, in one report (target/bench/report.md)
   scenarios  package the FMU, then run the study's roads through it: ROAD.csv, ROAD.png and
-             report.md in target/scenarios or --out DIR; `cargo xtask scenarios --help` for more
+             report.md in target/scenarios (target/scenarios/NAME=VALUE,... with --set) or --out DIR;
+             `cargo xtask scenarios --help` for more
   sweep      package the FMU, then a full-factorial design of experiments over FMU parameters, e.g.
              --road sinusoidal --vary k=40000:80000:9 --vary c=2000:10000:9: sweep.csv and sweep.png
              (the comfort/road-holding Pareto front) in target/sweep or --out DIR; --help for more

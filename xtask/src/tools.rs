@@ -14,11 +14,15 @@ pub struct Tool {
     pub package: &'static str,
     pub binary: &'static str,
     pub out: Option<&'static str>,
+    /// A run with `--set` writes into a subfolder of `out` named after its settings, so that it
+    /// keeps the study's own run (and any other) beside it rather than replacing it.
+    pub out_by_settings: bool,
 }
 
-pub const SCENARIOS: Tool = Tool { package: "scenarios", binary: "scenarios", out: Some("target/scenarios") };
-pub const SWEEP: Tool = Tool { package: "sweep", binary: "sweep", out: Some("target/sweep") };
-pub const OPTIMIZE: Tool = Tool { package: "sweep", binary: "optimize", out: None };
+pub const SCENARIOS: Tool =
+    Tool { package: "scenarios", binary: "scenarios", out: Some("target/scenarios"), out_by_settings: true };
+pub const SWEEP: Tool = Tool { package: "sweep", binary: "sweep", out: Some("target/sweep"), out_by_settings: false };
+pub const OPTIMIZE: Tool = Tool { package: "sweep", binary: "optimize", out: None, out_by_settings: false };
 
 /// Packages the FMU, then runs the tool's release build on it with `args`.
 pub fn run(tool: &Tool, args: &[String]) -> Result {
@@ -30,7 +34,9 @@ pub fn run(tool: &Tool, args: &[String]) -> Result {
     command.arg(workspace_root().join("Cargo.toml")).args(["--package", tool.package, "--bin", tool.binary, "--"]);
     command.arg("--fmu").arg(&fmu);
     if let Some(out) = tool.out.filter(|_| !gives_out(args)) {
-        command.arg("--out").arg(workspace_root().join(out));
+        let mut folder = workspace_root().join(out);
+        folder.extend(settings_folder(args).filter(|_| tool.out_by_settings));
+        command.arg("--out").arg(folder);
     }
     execute(command.args(args), &format!("the {} tool", tool.binary))
 }
@@ -38,4 +44,36 @@ pub fn run(tool: &Tool, args: &[String]) -> Result {
 /// Whether the arguments choose the output folder (`--out DIR` or `--out=DIR`).
 fn gives_out(args: &[String]) -> bool {
     args.iter().any(|arg| arg == "--out" || arg.starts_with("--out="))
+}
+
+/// The `--set` values joined by commas (`tyre_lift_off=true,c=4000`), as a folder name: anything
+/// but a letter, digit or one of `=.,_+-` becomes `_`. None without `--set`.
+fn settings_folder(args: &[String]) -> Option<String> {
+    let mut settings = Vec::new();
+    let mut rest = args.iter();
+    while let Some(arg) = rest.next() {
+        match arg.as_str() {
+            "--set" => settings.extend(rest.next().cloned()),
+            other => settings.extend(other.strip_prefix("--set=").map(String::from)),
+        }
+    }
+    let safe = |c: char| if c.is_ascii_alphanumeric() || "=.,_+-".contains(c) { c } else { '_' };
+    (!settings.is_empty()).then(|| settings.join(",").chars().map(safe).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::settings_folder;
+
+    fn folder(words: &str) -> Option<String> {
+        settings_folder(&words.split_whitespace().map(String::from).collect::<Vec<_>>())
+    }
+
+    #[test]
+    fn a_run_with_settings_gets_a_folder_named_after_them() {
+        assert_eq!(folder("obstacle --set tyre_lift_off=true"), Some("tyre_lift_off=true".into()));
+        assert_eq!(folder("--set=c=4000 --hold --set obstacle.V=10"), Some("c=4000,obstacle.V=10".into()));
+        assert_eq!(folder("--set a/b=../x"), Some("a_b=.._x".into()), "no folder separators");
+        assert_eq!(folder("double_bump --settings --step 0.002"), None);
+    }
 }

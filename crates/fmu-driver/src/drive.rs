@@ -5,7 +5,8 @@
 use fmi::fmi2::schema::Causality;
 use roads::{Road, RoadSample};
 
-use crate::import::{Fmu, Instance};
+use crate::import::{Fmu, Instance, Variable};
+use crate::values::{self, Readout};
 
 /// An input's value at an instant of the road.
 type InputValue = fn(&RoadSample) -> f64;
@@ -103,31 +104,32 @@ pub enum StartError {
 
 /// fmi2SetupExperiment from 0 to `stop_time`, the parameters set while every one of them, fixed ones
 /// included, may still be, then the initialisation: a fresh or reset instance ready to step.
-pub fn start(instance: &mut Instance, stop_time: f64, references: &[u32], values: &[f64]) -> Result<(), StartError> {
+pub fn start(instance: &mut Instance, stop_time: f64, parameters: &[(&Variable, f64)]) -> Result<(), StartError> {
     instance.setup_experiment(0.0, stop_time).map_err(StartError::Call)?;
-    instance.set_real(references, values).map_err(StartError::Parameters)?;
+    values::set(instance, parameters).map_err(StartError::Parameters)?;
     instance.enter_initialization_mode().map_err(StartError::Call)?;
     instance.exit_initialization_mode().map_err(StartError::Call)
 }
 
 /// Steps a started instance through the road. At each point n the road's value there is set and
-/// the outputs `output_references` are read into `outputs` and handed to `at_point(n, inputs,
-/// outputs)`; then, with [`InputMode::Interpolate`], the chord to the next point is set as the
+/// the `outputs` (Real or Boolean) are read into `values` and handed to `at_point(n, inputs,
+/// values)`; then, with [`InputMode::Interpolate`], the chord to the next point is set as the
 /// inputs' slope, and the FMU steps to it. Ends with fmi2Terminate.
 pub fn drive(
     instance: &mut Instance,
     table: &RoadTable,
     input_references: &[u32; 4],
     mode: InputMode,
-    output_references: &[u32],
-    outputs: &mut [f64],
+    outputs: &[&Variable],
+    values: &mut [f64],
     mut at_point: impl FnMut(usize, &[f64; 4], &[f64]),
 ) -> Result<(), String> {
+    let mut readout = Readout::new(outputs);
     let last = table.times.len() - 1;
     for (n, (&t, inputs)) in table.times.iter().zip(&table.values).enumerate() {
         instance.set_real(input_references, inputs)?;
-        instance.get_real(output_references, outputs)?;
-        at_point(n, inputs, outputs);
+        readout.read(instance, values)?;
+        at_point(n, inputs, values);
         if n == last {
             break;
         }

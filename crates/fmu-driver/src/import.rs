@@ -21,17 +21,38 @@ use fmi::traits::{FmiImport, FmiStatus};
 use quick_xml::events::Event;
 use quick_xml::{Reader, XmlVersion};
 
-/// A Real variable of the model description.
+/// The types of variable the tools read and write; Integer, String and Enumeration variables are
+/// not loaded (the vehicle has none).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    /// Carried as an f64 like every value, 1 for true and 0 for false, so that a run is one table
+    /// of numbers.
+    Boolean,
+}
+
+/// A Real or Boolean variable of the model description.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Variable {
     pub name: String,
     pub value_reference: u32,
     pub causality: Causality,
-    /// Empty for a variable without a unit.
+    pub kind: Kind,
+    /// Empty for a variable without a unit (every Boolean).
     pub unit: String,
     pub description: String,
     /// The start value, for a variable that has one.
     pub start: Option<f64>,
+}
+
+impl Variable {
+    /// A value of this variable as a reader writes it: a Boolean as true or false.
+    pub fn show(&self, value: f64) -> String {
+        match self.kind {
+            Kind::Real => value.to_string(),
+            Kind::Boolean => (value != 0.0).to_string(),
+        }
+    }
 }
 
 pub struct Fmu {
@@ -40,7 +61,7 @@ pub struct Fmu {
     /// Declared before `import` so that the library is unloaded before its unpacked folder goes.
     binding: binding::Fmi2Binding,
     import: Fmi2Import,
-    /// Every Real variable, in modelDescription.xml order.
+    /// Every Real and Boolean variable, in modelDescription.xml order.
     pub variables: Vec<Variable>,
     /// `canInterpolateInputs`: the FMU takes input derivatives and ramps its inputs over a step.
     pub can_interpolate_inputs: bool,
@@ -61,16 +82,21 @@ impl Fmu {
         let units = units_by_name(&import.archive_path().join("modelDescription.xml")).map_err(|e| fail(&e))?;
         let variables = description
             .get_model_variables()
-            .filter_map(|v| match &v.elem {
-                ScalarVariableElement::Real(real) => Some(Variable {
+            .filter_map(|v| {
+                let (kind, start) = match &v.elem {
+                    ScalarVariableElement::Real(real) => (Kind::Real, real.start),
+                    ScalarVariableElement::Boolean(boolean) => (Kind::Boolean, boolean.start.map(f64::from)),
+                    _ => return None,
+                };
+                Some(Variable {
                     name: v.name.clone(),
                     value_reference: v.value_reference,
                     causality: v.causality.clone(),
+                    kind,
                     unit: units.get(&v.name).cloned().unwrap_or_default(),
                     description: v.description.clone().unwrap_or_default(),
-                    start: real.start,
-                }),
-                _ => None,
+                    start,
+                })
             })
             .collect();
         let (model_name, guid) = (description.model_name.clone(), description.guid.clone());
@@ -157,6 +183,25 @@ impl Instance<'_> {
             self.binding().fmi2GetReal(self.component, references.as_ptr(), references.len(), values.as_mut_ptr())
         };
         check("fmi2GetReal", status)
+    }
+
+    /// `values`: fmi2True or fmi2False each.
+    pub fn set_boolean(&mut self, references: &[u32], values: &[binding::fmi2Boolean]) -> Result<(), String> {
+        assert_eq!(references.len(), values.len());
+        // SAFETY: both arrays hold `references.len()` elements and live for the call.
+        let status = unsafe {
+            self.binding().fmi2SetBoolean(self.component, references.as_ptr(), references.len(), values.as_ptr())
+        };
+        check("fmi2SetBoolean", status)
+    }
+
+    pub fn get_boolean(&mut self, references: &[u32], values: &mut [binding::fmi2Boolean]) -> Result<(), String> {
+        assert_eq!(references.len(), values.len());
+        // SAFETY: both arrays hold `references.len()` elements; `values` is writable for the call.
+        let status = unsafe {
+            self.binding().fmi2GetBoolean(self.component, references.as_ptr(), references.len(), values.as_mut_ptr())
+        };
+        check("fmi2GetBoolean", status)
     }
 
     /// `fmi2SetRealInputDerivatives` with the same order for every input: the inputs' `order`-th

@@ -1,6 +1,7 @@
 //! What the tools around the packaged HalfVehicleRoll FMU share: loading it through its C
 //! interface as any importer does ([`import`]), driving a road through an instance ([`drive`]),
-//! resolving `--set NAME=VALUE` ([`settings`]) and writing results all or nothing ([`output`]).
+//! setting and reading Real and Boolean variables alike ([`values`]), resolving `--set NAME=VALUE`
+//! ([`settings`]) and writing results all or nothing ([`output`]).
 
 pub mod cli;
 pub mod drive;
@@ -8,10 +9,11 @@ pub mod import;
 pub mod output;
 pub mod settings;
 pub mod testing;
+pub mod values;
 
 use std::path::PathBuf;
 
-pub use import::{Fmu, Instance, Variable};
+pub use import::{Fmu, Instance, Kind, Variable};
 
 /// The variable that points the tests, Rust and Python, at the packaged FMU.
 pub const FMU_VARIABLE: &str = "HALFVEHICLEROLL_FMU";

@@ -4,7 +4,7 @@
 use fmi::fmi2::schema::Causality;
 use roads::{Road, RoadName};
 
-use crate::import::{Fmu, Variable};
+use crate::import::{Fmu, Kind, Variable};
 
 /// Where `fmu.NAME` points, should an FMU parameter and a road setting ever share a name.
 pub const FMU_QUALIFIER: &str = "fmu";
@@ -94,20 +94,29 @@ fn not_a_parameter(flag: &str, given: &str, variable: &Variable) -> String {
     format!("{flag} {given}: {name} is not a parameter of the FMU (its causality is {})", variable.causality)
 }
 
-/// The value of an FMU parameter's `--set`: a finite number (the FMU judges the rest).
-pub fn parse_parameter(assignment: &Assignment) -> Result<f64, String> {
-    match assignment.value.parse::<f64>() {
+/// The value of `--set` for the FMU parameter `variable`: a finite number for a Real (the FMU judges
+/// the rest), true, false, 1 or 0 for a Boolean (1 or 0 as [`crate::Kind::Boolean`] carries it).
+pub fn parse_parameter(assignment: &Assignment, variable: &Variable) -> Result<f64, String> {
+    let (name, text) = (&assignment.name, &assignment.value);
+    if variable.kind == Kind::Boolean {
+        return match text.as_str() {
+            "true" | "1" => Ok(1.0),
+            "false" | "0" => Ok(0.0),
+            _ => {
+                Err(format!("--set {name}={text}: {} is a Boolean parameter: give true, false, 1 or 0", variable.name))
+            }
+        };
+    }
+    match text.parse::<f64>() {
         Ok(value) if value.is_finite() => Ok(value),
-        Ok(value) => Err(format!("--set {}={value}: not a finite number", assignment.name)),
-        Err(_) => {
-            Err(format!("--set {}={}: \"{}\" is not a number", assignment.name, assignment.value, assignment.value))
-        }
+        Ok(value) => Err(format!("--set {name}={value}: not a finite number")),
+        Err(_) => Err(format!("--set {name}={text}: \"{text}\" is not a number")),
     }
 }
 
 /// The message for an FMU that refuses the `parameters` given with `--set`, for the reason `error`.
 pub fn refused_parameters(parameters: &[(&Variable, f64)], error: impl std::fmt::Display) -> String {
-    let given: Vec<String> = parameters.iter().map(|(v, x)| format!("{} = {x}", v.name)).collect();
+    let given: Vec<String> = parameters.iter().map(|(v, x)| format!("{} = {}", v.name, v.show(*x))).collect();
     format!("the FMU refuses the parameters given with --set ({}): {error}", given.join(", "))
 }
 
@@ -130,7 +139,7 @@ pub fn apply<'fmu>(
     for assignment in assignments {
         match resolve(&assignment.name, roads, fmu)? {
             Target::Parameter(variable) => {
-                let value = parse_parameter(assignment)?;
+                let value = parse_parameter(assignment, variable)?;
                 parameters.retain(|(earlier, _)| earlier.name != variable.name);
                 parameters.push((variable, value));
             }
@@ -156,11 +165,46 @@ mod tests {
         assert!(parse_assignment("c").unwrap_err().contains("expected NAME=VALUE"));
     }
 
+    fn parameter(name: &str, kind: Kind) -> Variable {
+        let (unit, description) = (String::new(), String::new());
+        Variable {
+            name: name.into(),
+            value_reference: 1,
+            causality: Causality::Parameter,
+            kind,
+            unit,
+            description,
+            start: None,
+        }
+    }
+
     #[test]
-    fn a_parameter_value_is_a_finite_number() {
-        let value = |text: &str| parse_parameter(&Assignment { name: "c".into(), value: text.into() });
+    fn a_real_parameter_value_is_a_finite_number() {
+        let c = parameter("c", Kind::Real);
+        let value = |text: &str| parse_parameter(&Assignment { name: "c".into(), value: text.into() }, &c);
         assert_eq!(value("4e3"), Ok(4000.0));
+        assert_eq!(value("1"), Ok(1.0));
         assert_eq!(value("inf"), Err("--set c=inf: not a finite number".into()));
         assert_eq!(value("abc"), Err("--set c=abc: \"abc\" is not a number".into()));
+        assert_eq!(value("true"), Err("--set c=true: \"true\" is not a number".into()));
+    }
+
+    #[test]
+    fn a_boolean_parameter_value_is_true_false_1_or_0() {
+        let flag = parameter("tyre_lift_off", Kind::Boolean);
+        let value =
+            |name: &str, text: &str| parse_parameter(&Assignment { name: name.into(), value: text.into() }, &flag);
+        for (text, expected) in [("true", 1.0), ("1", 1.0), ("false", 0.0), ("0", 0.0)] {
+            assert_eq!(value("tyre_lift_off", text), Ok(expected), "{text}");
+        }
+        let refused = "--set fmu.tyre_lift_off=yes: tyre_lift_off is a Boolean parameter: give true, false, 1 or 0";
+        assert_eq!(value("fmu.tyre_lift_off", "yes"), Err(refused.into()));
+        for text in ["True", "2", "0.5", ""] {
+            assert!(value("tyre_lift_off", text).is_err(), "{text:?} is refused");
+        }
+        assert_eq!(
+            (flag.show(1.0), flag.show(0.0), parameter("c", Kind::Real).show(1.0)),
+            ("true".into(), "false".into(), "1".into())
+        );
     }
 }

@@ -99,17 +99,19 @@ Names in --set:
                   or a road setting: set on every selected road that has it, e.g. --set V=10
   ROAD.NAME       that road's setting only, e.g. --set obstacle.V=10 (the road must be selected)
   fmu.NAME        the FMU parameter, should a road setting ever have the same name
-  A name that is both an FMU parameter and a road setting must be qualified. Values are numbers;
-  the roads refuse a speed or length <= 0, a start time < 0 and anything not finite, the FMU
-  refuses what its model cannot take (e.g. a mass <= 0). Nothing is written unless every setting is
-  accepted and every run succeeds.
+  A name that is both an FMU parameter and a road setting must be qualified. Values are numbers,
+  and true, false, 1 or 0 for a Boolean parameter (--set tyre_lift_off=true); the roads refuse a
+  speed or length <= 0, a start time < 0 and anything not finite, the FMU refuses what its model
+  cannot take (e.g. a mass <= 0). Nothing is written unless every setting is accepted and every run
+  succeeds.
 
 Each run starts at t = 0 from static equilibrium. ROAD.csv has the columns time, z0l, z0r, dz0l,
-dz0r, then every output of the FMU by its modelDescription.xml name, in that file's order; row t holds
-the inputs set for t and the outputs read right after, each number in the shortest form that reads
-back to the same double (e.g. 1.5e-3). Where the FMU declares canInterpolateInputs, each step starts with the
-road's slope (fmi2SetRealInputDerivatives, order 1), so the FMU follows the road over the step
-rather than holding it; --hold turns that off.
+dz0r, then every output of the FMU by its modelDescription.xml name, in that file's order (a Boolean
+as 1 or 0); row t holds the inputs set for t and the outputs read right after, each number in the
+shortest form that reads back to the same double (e.g. 1.5e-3). Where the FMU declares
+canInterpolateInputs, each step starts with the road's slope (fmi2SetRealInputDerivatives, order 1),
+so the FMU follows the road over the step rather than holding it; --hold turns that off. report.md
+gives the study's maxima against ADAMS/CAR, and each wheel's smallest tyre load and loss of contact.
 ";
 
 #[cfg(test)]

@@ -1,7 +1,8 @@
 //! `scenarios`: the study's test roads through the packaged HalfVehicleRoll FMU, loaded through its
 //! C interface as any importer loads it. Writes, for each road, ROAD.csv (every road input and FMU
-//! output at each communication point) and ROAD.png (the study's figure), and report.md (the
-//! study's maxima against its published ADAMS/CAR values). `scenarios --help` tells the options.
+//! output at each communication point) and ROAD.png (the study's figure, and the tyre loads), and
+//! report.md (the study's maxima against its published ADAMS/CAR values, and the tyres' smallest
+//! loads and losses of contact). `scenarios --help` tells the options.
 
 mod cli;
 mod csv;
@@ -9,6 +10,7 @@ mod plan;
 mod plot;
 mod report;
 mod simulate;
+mod tyres;
 
 use std::process::ExitCode;
 

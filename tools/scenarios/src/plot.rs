@@ -1,5 +1,6 @@
 //! ROAD.png: the figure a reader of the study knows, the road under each wheel and the body's heave
-//! and roll over time, drawn into memory and encoded as PNG.
+//! and roll over time, then across the foot the tyre loads, which show where a wheel leaves the
+//! road; drawn into memory and encoded as PNG.
 
 use figure::plotters::prelude::*;
 use figure::plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -11,7 +12,9 @@ use fmu_driver::Fmu;
 use crate::simulate::Run;
 
 const WIDTH: u32 = 1800;
-const HEIGHT: u32 = 1500;
+const HEIGHT: u32 = 1960;
+/// The title's height; below it three rows of two panels, then the full-width one.
+const HEADER: u32 = 100;
 
 const LEFT: RGBColor = RGBColor(31, 119, 180);
 const RIGHT: RGBColor = RGBColor(214, 39, 40);
@@ -31,6 +34,8 @@ struct Panel {
     curves: &'static [Curve],
     /// Shows only the time around the bumps, which take a few hundredths of the run.
     zoom_to_bumps: bool,
+    /// Draws y = 0 (and keeps it in view): a tyre load below it is a wheel pulled down.
+    zero_line: bool,
 }
 
 /// A panel of one body output over the whole run, in black, with the variable's name as its legend.
@@ -41,12 +46,13 @@ macro_rules! body_panel {
             quantity: $quantity,
             curves: &[Curve { variable: $variable, legend: $variable, colour: BODY }],
             zoom_to_bumps: false,
+            zero_line: false,
         }
     };
 }
 
-/// Row by row, two panels a row.
-const PANELS: [Panel; 6] = [
+/// Row by row, two panels a row, and the last one across the whole width.
+const PANELS: [Panel; 7] = [
     Panel {
         title: "Road under each wheel",
         quantity: "road height z_0",
@@ -55,12 +61,23 @@ const PANELS: [Panel; 6] = [
             Curve { variable: "z0r", legend: "z0r, right wheel", colour: RIGHT },
         ],
         zoom_to_bumps: true,
+        zero_line: false,
     },
     body_panel!("Body heave displacement", "z_v", "zv"),
     body_panel!("Body heave velocity", "dz_v/dt", "zv_dot"),
     body_panel!("Body heave acceleration", "d²z_v/dt²", "zv_ddot"),
     body_panel!("Body roll angle", "θ_v", "theta_v"),
     body_panel!("Body roll rate", "dθ_v/dt", "theta_v_dot"),
+    Panel {
+        title: "Total tyre load on each wheel",
+        quantity: "tyre load F_z",
+        curves: &[
+            Curve { variable: "Fz_l", legend: "Fz_l, left wheel", colour: LEFT },
+            Curve { variable: "Fz_r", legend: "Fz_r, right wheel", colour: RIGHT },
+        ],
+        zoom_to_bumps: true,
+        zero_line: true,
+    },
 ];
 
 pub fn render(run: &Run, fmu: &Fmu) -> Result<Vec<u8>, String> {
@@ -77,7 +94,7 @@ pub fn render(run: &Run, fmu: &Fmu) -> Result<Vec<u8>, String> {
     }
 
     render_png(WIDTH, HEIGHT, |root| {
-        let (header, body) = root.split_vertically(100);
+        let (header, body) = root.split_vertically(HEADER);
         let centre = |size: f64, style: FontStyle| {
             TextStyle::from((FONT, size, style).into_font()).pos(Pos::new(HPos::Center, VPos::Top))
         };
@@ -85,20 +102,27 @@ pub fn render(run: &Run, fmu: &Fmu) -> Result<Vec<u8>, String> {
         header.draw_text(&title, &centre(32.0, FontStyle::Bold), (WIDTH as i32 / 2, 14)).map_err(drawing)?;
         header.draw_text(&subtitle(run), &centre(22.0, FontStyle::Normal), (WIDTH as i32 / 2, 60)).map_err(drawing)?;
         let whole_run = (0.0, run.road.duration());
-        for (area, (panel, axis, curves)) in body.split_evenly((3, 2)).iter().zip(&panels) {
+        let (grid, foot) = body.split_vertically((HEIGHT - HEADER) * 3 / 4);
+        let mut areas = grid.split_evenly((3, 2));
+        areas.push(foot);
+        for (area, (panel, axis, curves)) in areas.iter().zip(&panels) {
             let (title, window) = match (panel.zoom_to_bumps, bumps_window(run)) {
                 (true, Some(detail)) => (format!("{} (detail)", panel.title), detail),
                 _ => (panel.title.to_string(), whole_run),
             };
-            draw_panel(area, &title, axis, window, &time, curves)?;
+            draw_panel(area, &title, axis, window, &time, curves, panel.zero_line)?;
         }
         Ok(())
     })
 }
 
-/// The road's settings and how it was driven, in one line.
+/// The road's settings, the parameters changed from their start values, and how it was driven,
+/// in one line.
 fn subtitle(run: &Run) -> String {
-    let settings: Vec<String> = run.road.settings().map(|s| format!("{} = {} {}", s.name, s.value, s.unit)).collect();
+    let mut settings: Vec<String> =
+        run.road.settings().map(|s| format!("{} = {} {}", s.name, s.value, s.unit)).collect();
+    let changed = run.parameters.iter().filter(|(v, x)| v.start != Some(*x));
+    settings.extend(changed.map(|(v, x)| format!("{} = {}", v.name, v.show(*x))));
     let inputs = match run.input_mode {
         InputMode::Interpolate => "inputs interpolated over each step",
         InputMode::Hold => "inputs held over each step",
@@ -121,12 +145,13 @@ fn draw_panel<DB: DrawingBackend>(
     (start, end): (f64, f64),
     time: &[f64],
     curves: &[(&Curve, Vec<f64>)],
+    zero_line: bool,
 ) -> Result<(), String> {
     let shown = |i: &usize| (start..=end).contains(&time[*i]);
     // A margin below, so that no curve runs along the frame, and room above for the legend in the
     // upper right corner.
     let values = curves.iter().flat_map(|(_, values)| (0..values.len()).filter(shown).map(|i| values[i]));
-    let (low, high) = padded_range(values, 0.06, 0.3);
+    let (low, high) = padded_range(values.chain(zero_line.then_some(0.0)), 0.06, 0.3);
     let mut chart = ChartBuilder::on(area)
         .caption(title, (FONT, 26))
         .margin(18)
@@ -141,6 +166,10 @@ fn draw_panel<DB: DrawingBackend>(
         .y_label_formatter(&tick)
         .draw()
         .map_err(drawing)?;
+    if zero_line {
+        let grey = RGBColor(110, 110, 110).stroke_width(2);
+        chart.draw_series(DashedLineSeries::new([(start, 0.0), (end, 0.0)], 10, 6, grey)).map_err(drawing)?;
+    }
     for (curve, values) in curves {
         let colour = curve.colour;
         let points = (0..time.len()).filter(shown).map(|i| (time[i], values[i]));

@@ -1,5 +1,6 @@
 //! report.md: the study's five maxima per road from the runs, next to the published ADAMS/CAR
-//! values, with the parameters and road settings they were computed with.
+//! values, each wheel's smallest load and loss of contact, with the parameters and road settings
+//! they were computed with.
 
 use std::fmt::Write;
 
@@ -10,6 +11,7 @@ use fmu_driver::output::significant;
 use fmu_driver::{Fmu, Variable};
 
 use crate::simulate::Run;
+use crate::tyres;
 
 /// The study's performance characteristics as it tabulates them: the FMU output whose maximum is
 /// taken, and how the study writes it (as Markdown, where a bare | would end a table cell).
@@ -88,6 +90,9 @@ pub fn render(runs: &[Run], fmu: &Fmu, fmu_file: &str) -> Result<String, String>
         }
     }
 
+    let lift_off = first.parameters.iter().any(|(v, x)| v.name == "tyre_lift_off" && *x != 0.0);
+    text += &tyres::section(runs, lift_off)?;
+    let mut line = |s: String| writeln!(text, "{s}").expect("writing to a String cannot fail");
     line("\n## Road settings\n".into());
     line("| road | setting | value | unit | meaning |".into());
     line("|---|---|---:|---|---|".into());
@@ -105,7 +110,8 @@ pub fn render(runs: &[Run], fmu: &Fmu, fmu_file: &str) -> Result<String, String>
     line("|---|---:|---|---|".into());
     for (variable, value) in &first.parameters {
         let mark = if is_changed(variable, *value) { " *" } else { "" };
-        line(format!("| {} | {value}{mark} | {} | {} |", variable.name, variable.unit, variable.description));
+        let (name, value) = (&variable.name, variable.show(*value));
+        line(format!("| {name} | {value}{mark} | {} | {} |", variable.unit, variable.description));
     }
     Ok(text)
 }
@@ -120,7 +126,8 @@ fn changes_from_the_study(runs: &[Run]) -> Vec<String> {
     }
     for (variable, value) in runs.first().map_or(&[][..], |run| &run.parameters) {
         if is_changed(variable, *value) {
-            changes.push(format!("{} = {value} instead of {}", variable.name, variable.start.unwrap_or(f64::NAN)));
+            let start = variable.show(variable.start.unwrap_or(f64::NAN));
+            changes.push(format!("{} = {} instead of {start}", variable.name, variable.show(*value)));
         }
     }
     changes

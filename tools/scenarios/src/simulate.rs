@@ -2,6 +2,7 @@
 
 use fmi::fmi2::schema::Causality;
 use fmu_driver::drive::{self, InputMode, RoadTable, StartError, ROAD_INPUTS};
+use fmu_driver::values::Readout;
 use fmu_driver::{settings, Fmu, Variable};
 use roads::Road;
 
@@ -11,7 +12,8 @@ use crate::plan::Plan;
 #[derive(Debug)]
 pub struct Run<'fmu> {
     pub road: Road,
-    /// `time`, then the road inputs, then every output of the FMU, by their FMU names.
+    /// `time`, then the road inputs, then every output of the FMU, by their FMU names (a Boolean
+    /// output as 1 or 0).
     pub columns: Vec<String>,
     pub rows: Vec<Vec<f64>>,
     /// Every parameter of the FMU with the value it reported after initialisation.
@@ -32,18 +34,16 @@ pub fn run<'fmu>(fmu: &'fmu Fmu, road: &Road, plan: &Plan) -> Result<Run<'fmu>, 
     let input_references = drive::road_input_references(fmu)?;
     let outputs: Vec<&Variable> = fmu.of_causality(Causality::Output).collect();
     let parameters: Vec<&Variable> = fmu.of_causality(Causality::Parameter).collect();
-    let references = |variables: &[&Variable]| variables.iter().map(|v| v.value_reference).collect::<Vec<u32>>();
 
     let fail = |e: String| format!("the {} road: {e}", road.name());
     let mut instance = fmu.instantiate(road.name().as_str()).map_err(fail)?;
     let table = RoadTable::sample(road, plan.step);
-    let (given, values): (Vec<u32>, Vec<f64>) = plan.parameters.iter().map(|(v, x)| (v.value_reference, *x)).unzip();
-    drive::start(&mut instance, road.duration(), &given, &values).map_err(|e| match e {
+    drive::start(&mut instance, road.duration(), &plan.parameters).map_err(|e| match e {
         StartError::Parameters(e) => settings::refused_parameters(&plan.parameters, e),
         StartError::Call(e) => fail(e),
     })?;
     let mut parameter_values = vec![0.0; parameters.len()];
-    instance.get_real(&references(&parameters), &mut parameter_values).map_err(fail)?;
+    Readout::new(&parameters).read(&mut instance, &mut parameter_values).map_err(fail)?;
 
     let mut rows = Vec::with_capacity(table.times.len());
     let mut output_values = vec![0.0; outputs.len()];
@@ -52,7 +52,7 @@ pub fn run<'fmu>(fmu: &'fmu Fmu, road: &Road, plan: &Plan) -> Result<Run<'fmu>, 
         &table,
         &input_references,
         plan.input_mode,
-        &references(&outputs),
+        &outputs,
         &mut output_values,
         |n, inputs, outputs| rows.push([&[table.times[n]][..], inputs, outputs].concat()),
     )

@@ -1,6 +1,6 @@
 //! What the runner writes, on short runs: the three kinds of file with their documented contents,
-//! a report whose maxima are the CSV's, the same bytes for the same command, and nothing at all
-//! for a bad command.
+//! a report whose maxima and tyre loads are the CSV's (with the linear tyre and with lift-off), the
+//! same bytes for the same command, and nothing at all for a bad command.
 
 mod common;
 
@@ -71,13 +71,22 @@ fn a_short_run_writes_csv_png_and_report_with_the_documented_contents() {
             let sample = study.at(t);
             assert_eq!(row[1..5], [sample.left.height, sample.right.height, sample.left.rate, sample.right.rate]);
         }
-        assert!(table.rows[0][5..].iter().all(|&y| y == 0.0), "{road}: static equilibrium at t = 0");
+        // Every output is a change from static equilibrium but the tyres' total loads and contact.
+        let static_load = (2125.0 + 232.0) * 9.81 / 2.0;
+        for (name, &y) in table.columns.iter().zip(&table.rows[0]).skip(5) {
+            let expected = match name.as_str() {
+                "Fz_l" | "Fz_r" => static_load,
+                "contact_l" | "contact_r" => 1.0,
+                _ => 0.0,
+            };
+            assert!((y - expected).abs() <= 1e-12 * static_load, "{road}: {name} = {y} at t = 0, not {expected}");
+        }
 
         let png = std::fs::read(out.path().join(format!("{road}.png"))).unwrap();
         assert_eq!(png[..8], *b"\x89PNG\r\n\x1a\n", "{road}.png is a PNG");
         let (width, height) =
             (u32::from_be_bytes(png[16..20].try_into().unwrap()), u32::from_be_bytes(png[20..24].try_into().unwrap()));
-        assert_eq!((width, height), (1800, 1500));
+        assert_eq!((width, height), (1800, 1960));
     }
 }
 
@@ -108,6 +117,68 @@ fn the_reports_maxima_are_those_of_the_csv() {
     assert!(report.contains("duration = 1.3 instead of"), "a changed road is flagged:\n{report}");
 }
 
+/// The report's tyre table: (road, min Fz_l, min Fz_r in kN, left and right contact cells).
+fn report_tyres(report: &str) -> Vec<(String, f64, f64, String, String)> {
+    let section = report.split("## Tyre loads and contact").nth(1).expect("a tyre section");
+    let section = section.split("\n## ").next().unwrap();
+    let rows = section.lines().filter(|line| ROADS.iter().any(|road| line.starts_with(&format!("| {road} |"))));
+    rows.map(|line| {
+        let cells: Vec<&str> = line.trim_matches('|').split(" | ").map(str::trim).collect();
+        assert_eq!(cells[3], "kN", "{line}");
+        let number = |cell: &str| cell.parse::<f64>().unwrap_or_else(|_| panic!("{line}"));
+        (cells[0].into(), number(cells[1]), number(cells[2]), cells[4].into(), cells[5].into())
+    })
+    .collect()
+}
+
+/// What a wheel's contact cell must say, from the CSV's `contact` column (1 or 0) over `time`.
+fn contact_cell(time: &[f64], contact: &[f64]) -> String {
+    let lost: Vec<usize> = (0..contact.len()).filter(|&n| contact[n] == 0.0).collect();
+    let Some(&first) = lost.first() else { return "no".into() };
+    let total: f64 = lost.iter().map(|&n| time[n] - time[n - 1]).sum();
+    format!("yes, from t = {:.3} s, {:.2} ms in total", time[first], total * 1e3)
+}
+
+#[test]
+fn the_reports_tyre_loads_and_contact_are_those_of_the_csv() {
+    // The double bump lifts both wheels (docs/model.md, "Tyre lift-off"), the others none.
+    for lift_off in ["false", "1"] {
+        let out = tempfile::tempdir().unwrap();
+        let setting = format!("tyre_lift_off={lift_off}");
+        scenarios_ok(&["--out", out.path().to_str().unwrap(), "--set", "duration=1.3", "--set", &setting]);
+        let report = std::fs::read_to_string(out.path().join("report.md")).unwrap();
+        let tyres = report_tyres(&report);
+        assert_eq!(tyres.len(), 3, "one row per road:\n{report}");
+        for (road, min_l, min_r, left, right) in tyres {
+            let table = Table::read(&out.path().join(format!("{road}.csv")));
+            let (time, load) = (table.column("time"), [table.column("Fz_l"), table.column("Fz_r")]);
+            let contact = [table.column("contact_l"), table.column("contact_r")];
+            for ((shown, load), contact) in [min_l, min_r].into_iter().zip(&load).zip(&contact) {
+                let minimum = load.iter().copied().fold(f64::INFINITY, f64::min) / 1e3;
+                assert!((shown - minimum).abs() <= 5e-4 * minimum.abs(), "{road}: report {shown} kN, CSV {minimum}");
+                // A Boolean read as 1 or 0; false exactly where the load is negative, or zero in the air.
+                for (n, (&c, &f)) in contact.iter().zip(load).enumerate() {
+                    let off = if lift_off == "1" { f == 0.0 } else { f < 0.0 };
+                    assert!(c == f64::from(u8::from(!off)), "{road} at {}: contact {c}, load {f}", time[n]);
+                }
+            }
+            assert_eq!([left, right], [contact_cell(&time, &contact[0]), contact_cell(&time, &contact[1])], "{road}");
+            if road == "double_bump" {
+                assert!(min_l.min(min_r) < 0.0 || lift_off == "1", "the linear tyre pulls on the double bump");
+                assert!(min_l.min(min_r) == 0.0 || lift_off == "false", "a wheel in the air carries nothing");
+            }
+        }
+        let (mode, changed) = if lift_off == "1" {
+            ("the wheel was off the road", "tyre_lift_off = true instead of false")
+        } else {
+            ("the load went negative", "duration = 1.3 instead of")
+        };
+        assert!(report.contains(mode) && report.contains(changed), "{lift_off}:\n{report}");
+        let row = if lift_off == "1" { "| tyre_lift_off | true * |" } else { "| tyre_lift_off | false |" };
+        assert!(report.contains(row), "the Boolean parameter as read back from the FMU:\n{report}");
+    }
+}
+
 #[test]
 fn the_same_command_writes_the_same_bytes() {
     let (first, second) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
@@ -125,7 +196,7 @@ fn the_same_command_writes_the_same_bytes() {
 
 #[test]
 fn bad_settings_fail_with_a_message_and_write_nothing() {
-    let cases: [(&[&str], &str); 14] = [
+    let cases: [(&[&str], &str); 16] = [
         (&["gravel"], "unknown road \"gravel\"; the roads are sinusoidal, obstacle, double_bump"),
         (&["--set", "foo=1"], "--set foo: unknown name. FMU parameters: m_v, I_vx"),
         (&["--set", "V=-1"], "sinusoidal.V = -1 is refused: a speed must be a finite number > 0 and at most 1000 m/s"),
@@ -136,6 +207,11 @@ fn bad_settings_fail_with_a_message_and_write_nothing() {
         (&["--set", "V=fast"], "sinusoidal.V = \"fast\" is not a number"),
         (&["--set", "c=abc"], "--set c=abc: \"abc\" is not a number"),
         (&["--set", "c=inf"], "--set c=inf: not a finite number"),
+        (
+            &["--set", "tyre_lift_off=yes"],
+            "--set tyre_lift_off=yes: tyre_lift_off is a Boolean parameter: give true, false, 1 or 0",
+        ),
+        (&["--set", "c=true"], "--set c=true: \"true\" is not a number"),
         (&["--set", "k=-1"], "the FMU says"),
         (&["sinusoidal", "--set", "obstacle.V=3"], "the obstacle road is not among the roads run"),
         (&["--set", "sinusoidal.t1=2"], "the sinusoidal road has no setting \"t1\""),

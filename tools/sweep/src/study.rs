@@ -9,7 +9,8 @@ use std::sync::Mutex;
 use fmu_driver::cli::check_communication_points;
 use fmu_driver::drive::{self, InputMode, RoadTable, StartError};
 use fmu_driver::settings::{self, Assignment};
-use fmu_driver::{Fmu, Instance, Variable};
+use fmu_driver::values;
+use fmu_driver::{Fmu, Instance, Kind, Variable};
 use indicatif::ProgressBar;
 use roads::{Road, RoadName};
 
@@ -101,7 +102,7 @@ pub struct Study<'fmu> {
     table: RoadTable,
     inputs: [u32; 4],
     /// f1, f2l, f2r, f3, f4.
-    outputs: [u32; 5],
+    outputs: [&'fmu Variable; 5],
     /// The FMU parameters given with `--set`.
     pub fixed: Vec<(&'fmu Variable, f64)>,
     /// The parameters varied, in the order of a point's values.
@@ -132,6 +133,11 @@ impl<'fmu> Study<'fmu> {
                     ));
                 }
                 let variable = settings::fmu_parameter("--vary", text, name, fmu)?;
+                if variable.kind != Kind::Real {
+                    return Err(format!(
+                        "--vary {text}: {name} is not a Real parameter; set it with --set {name}=VALUE"
+                    ));
+                }
                 if let Some((_, value)) = fixed.iter().find(|(v, _)| v.name == name) {
                     return Err(format!(
                         "--vary {text}: {name} is also fixed with --set {name}={value}: vary it or set it, not both"
@@ -142,13 +148,14 @@ impl<'fmu> Study<'fmu> {
             .collect::<Result<Vec<_>, String>>()?;
         // `step` is a parsed `--step` (fmu_driver::cli::parse_step): finite and > 0.
         check_communication_points(&road, step)?;
-        let mut outputs = [0; 5];
-        for (reference, characteristic) in outputs.iter_mut().zip(&CHARACTERISTICS) {
-            *reference = match fmu.variable(characteristic.output) {
-                Some(v) if v.causality == fmi::fmi2::schema::Causality::Output => v.value_reference,
+        let mut outputs = Vec::with_capacity(5);
+        for characteristic in &CHARACTERISTICS[..5] {
+            outputs.push(match fmu.variable(characteristic.output) {
+                Some(v) if v.causality == fmi::fmi2::schema::Causality::Output => v,
                 _ => return Err(format!("the FMU has no output {}", characteristic.output)),
-            };
+            });
         }
+        let outputs = outputs.try_into().expect("five characteristics");
         Ok(Self {
             fmu,
             table: RoadTable::sample(&road, step),
@@ -167,10 +174,10 @@ impl<'fmu> Study<'fmu> {
         self.varied.iter().map(|v| v.start.ok_or_else(|| format!("the FMU gives {} no start value", v.name))).collect()
     }
 
-    /// The value references and values a run at `point` sets: the fixed ones, then the varied.
-    fn parameters(&self, point: &[f64]) -> (Vec<u32>, Vec<f64>) {
-        let fixed = self.fixed.iter().map(|(v, x)| (v.value_reference, *x));
-        fixed.chain(self.varied.iter().zip(point).map(|(v, &x)| (v.value_reference, x))).unzip()
+    /// The parameters and values a run at `point` sets: the fixed ones, then the varied.
+    fn parameters(&self, point: &[f64]) -> Vec<(&'fmu Variable, f64)> {
+        let varied = self.varied.iter().zip(point).map(|(v, &x)| (*v, x));
+        self.fixed.iter().copied().chain(varied).collect()
     }
 
     /// `name = value, ...` of a point, for messages.
@@ -186,8 +193,8 @@ impl<'fmu> Study<'fmu> {
     pub fn validate(&self, axes: &[(&str, &[f64])], points: impl Iterator<Item = Vec<f64>>) -> Result<(), String> {
         let mut instance = self.fmu.instantiate("validation")?;
         // The fixed parameters alone, then with one varied value after them at a time.
-        let (mut references, mut values) = self.parameters(&[]);
-        if let Err(e) = instance.set_real(&references, &values) {
+        let mut parameters = self.parameters(&[]);
+        if let Err(e) = values::set(&mut instance, &parameters) {
             return Err(settings::refused_parameters(&self.fixed, e));
         }
         let mut refused = Vec::new();
@@ -195,23 +202,20 @@ impl<'fmu> Study<'fmu> {
             let mut distinct: Vec<f64> = axis.to_vec();
             distinct.sort_by(f64::total_cmp);
             distinct.dedup();
-            references.push(variable.value_reference);
             for value in distinct {
-                values.push(value);
-                if let Err(e) = instance.set_real(&references, &values) {
+                parameters.push((variable, value));
+                if let Err(e) = values::set(&mut instance, &parameters) {
                     refused.push(format!("--vary {text}: the FMU refuses {} = {value}: {e}", variable.name));
                     instance.reset()?;
                 }
-                values.pop();
+                parameters.pop();
             }
-            references.pop();
         }
         if !refused.is_empty() {
             return Err(format!("{}\nnothing was run", refused.join("\n")));
         }
         for (index, point) in points.enumerate() {
-            let (references, values) = self.parameters(&point);
-            if let Err(e) = instance.set_real(&references, &values) {
+            if let Err(e) = values::set(&mut instance, &self.parameters(&point)) {
                 return Err(format!("the FMU refuses run {index} ({}): {e}\nnothing was run", self.describe(&point)));
             }
         }
@@ -223,8 +227,7 @@ impl<'fmu> Study<'fmu> {
         if reset {
             instance.reset()?;
         }
-        let (references, values) = self.parameters(point);
-        drive::start(instance, self.table.duration(), &references, &values).map_err(|e| match e {
+        drive::start(instance, self.table.duration(), &self.parameters(point)).map_err(|e| match e {
             StartError::Parameters(e) | StartError::Call(e) => e,
         })?;
         let mut reduction = Reduction::new();

@@ -81,8 +81,23 @@ fn the_csv_has_a_row_per_run_in_grid_order_and_a_pareto_front() {
 }
 
 #[test]
+fn a_boolean_parameter_set_with_set_reaches_the_fmu() {
+    // Both wheels leave the road on the double bump (docs/model.md, "Tyre lift-off"), which lets
+    // the suspension extend further: f3 grows from 0.02724 m to 0.02865 m.
+    let max_f3 = |set: &[&str]| {
+        let out = tempfile::tempdir().unwrap();
+        let road = ["--road", "double_bump", "--vary", "c=5700", "--set", "duration=1.5"];
+        run_ok(SWEEP, &[&road[..], set, &["--out", out.path().to_str().unwrap()]].concat());
+        Csv::read(&out.path().join("sweep.csv")).column("max_f3")[0]
+    };
+    let (linear, lift_off) = (max_f3(&[]), max_f3(&["--set", "tyre_lift_off=true"]));
+    assert!((linear - 0.02724).abs() < 5e-6 && (lift_off - 0.02865).abs() < 5e-6, "{linear} {lift_off}");
+    assert_eq!(max_f3(&["--set", "tyre_lift_off=0"]), linear);
+}
+
+#[test]
 fn bad_grids_are_refused_before_any_run_and_nothing_is_written() {
-    let cases: [(&[&str], &str); 16] = [
+    let cases: [(&[&str], &str); 18] = [
         (&["--vary", "k=-1:5:3"], "--vary k=-1:5:3: the FMU refuses k = -1"),
         (&["--vary", "m_v=0:2000:3", "--vary", "c=-5,100"], "the FMU refuses m_v = 0"),
         (&["--vary", "c=-5,100"], "the FMU refuses c = -5"),
@@ -100,6 +115,8 @@ fn bad_grids_are_refused_before_any_run_and_nothing_is_written() {
         (&["--vary", "c=1:2:2", "--set", "c=3"], "c is also fixed with --set c=3"),
         (&["--vary", "c=1:2:2", "--set", "k=-3"], "the FMU refuses the parameters given with --set (k = -3)"),
         (&["--set", "k=1"], "nothing to sweep"),
+        (&["--vary", "tyre_lift_off=0:1:2"], "tyre_lift_off is not a Real parameter; set it with --set"),
+        (&["--vary", "c=1:2:2", "--set", "tyre_lift_off=on"], "tyre_lift_off is a Boolean parameter: give true, false"),
         (&["--vary", "c=1:2:2", "--comfort", "best"], "--comfort best: expected rms"),
         (&["--vary", "c=1:2:2", "--bogus"], "unknown option --bogus"),
     ];
