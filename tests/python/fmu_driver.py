@@ -116,26 +116,46 @@ class Slave:
 
     # -- variable access by name ------------------------------------------------------------------
     def set(self, **values):
-        """Sets Real variables with fmi2SetReal and Integer ones with fmi2SetInteger."""
+        """Sets Real variables with fmi2SetReal, Integer ones with fmi2SetInteger and Boolean ones
+        with fmi2SetBoolean (the FMU refuses a Boolean through fmi2SetReal, as FMI 2.0 says)."""
         reals = [n for n in values if self.type[n] == "Real"]
         integers = [n for n in values if self.type[n] == "Integer"]
+        booleans = [n for n in values if self.type[n] == "Boolean"]
         if reals:
             self.fmu.setReal([self.vr[n] for n in reals], [float(values[n]) for n in reals])
         if integers:
             self.fmu.setInteger([self.vr[n] for n in integers], [int(values[n]) for n in integers])
+        if booleans:
+            self.fmu.setBoolean([self.vr[n] for n in booleans], [bool(values[n]) for n in booleans])
 
     def set_inputs(self, u):
         self.fmu.setReal([self.vr[n] for n in ref.INPUT_NAMES], [float(v) for v in u])
 
     def get(self, *names):
-        return self.fmu.getReal([self.vr[n] for n in names])
+        """The values of `names`, in their order, each read with its type's getter: fmi2GetReal
+        (float), fmi2GetInteger (int), fmi2GetBoolean (bool)."""
+        getters = {"Real": self.fmu.getReal, "Integer": self.fmu.getInteger,
+                   "Boolean": lambda vrs: [bool(v) for v in self.fmu.getBoolean(vrs)]}  # fmi2Boolean is an int
+        if all(self.type[n] == "Real" for n in names):
+            return self.fmu.getReal([self.vr[n] for n in names])
+        values = [None] * len(names)
+        for kind, getter in getters.items():
+            indices = [i for i, n in enumerate(names) if self.type[n] == kind]
+            if indices:
+                for i, value in zip(indices, getter([self.vr[names[i]] for i in indices])):
+                    values[i] = value
+        unread = [n for n, v in zip(names, values) if v is None]
+        if unread:
+            raise TypeError(f"no getter for {unread} of types {[self.type[n] for n in unread]}")
+        return values
 
     def get_dict(self, names=ref.OUTPUT_NAMES):
         return dict(zip(names, self.get(*names)))
 
     def snapshot(self):
-        """Every Real variable of the FMU (inputs, outputs, parameters), by name."""
-        return self.get_dict(tuple(n for n in self.vr if self.type[n] == "Real"))
+        """Every Real, Integer and Boolean variable of the FMU (inputs, outputs, parameters), by
+        name, each read with its own type's getter."""
+        return self.get_dict(tuple(n for n in self.vr if self.type[n] in ("Real", "Integer", "Boolean")))
 
     # -- life cycle -------------------------------------------------------------------------------
     def initialize(self, start_values=None, inputs=None, start_time=0.0):

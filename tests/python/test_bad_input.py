@@ -78,8 +78,18 @@ def assert_error_state_then_reset_works(slave, expected_values, t):
     slave.step(0.0, H)  # must not raise
 
 
+def start_value(variable):
+    """A variable's declared start value as its type's Python value: xs:boolean is "true", "false",
+    "1" or "0" (tyre_lift_off's start="false" is no float), Integer an int, Real a float."""
+    if variable.type == "Boolean":
+        return {"true": True, "1": True, "false": False, "0": False}[variable.start.strip()]
+    if variable.type in ("Integer", "Enumeration"):
+        return int(variable.start)
+    return float(variable.start)
+
+
 def start_values(model_description):
-    return {v.name: float(v.start) for v in model_description.modelVariables if v.start is not None}
+    return {v.name: start_value(v) for v in model_description.modelVariables if v.start is not None}
 
 
 @pytest.mark.parametrize("case", NON_FINITE + PHYSICALLY_INVALID, ids=case_id)

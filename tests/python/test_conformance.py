@@ -226,7 +226,9 @@ def a_few_calls(m, t):
 
 def test_debug_logging_follows_the_declared_categories(master, model_description):
     categories = declared_categories(model_description)
-    assert categories == ["logStatusError", "logStatusWarning", "logCalls"]
+    # logEvents: the tyre contact and bump-stop switches (docs/model.md, "Tyre contact and bump
+    # stops"; test_tyre_contact checks what it logs). a_few_calls switches none of them.
+    assert categories == ["logStatusError", "logStatusWarning", "logCalls", "logEvents"]
     m = initialized(master())
     t = a_few_calls(m, 0.0)
     assert m.messages("logCalls") == [], "no call tracing with loggingOn=False"

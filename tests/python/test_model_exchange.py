@@ -4,7 +4,8 @@ derivatives and exact Jacobians, and that solver reproduces the independent refe
 - The interface: both <ModelExchange> and <CoSimulation> declared, FMPy's validator and `fmutool
   -check` content with them (and both catching a broken <Derivatives> list, so they did look), eight
   states in the order zv, theta_v, za, theta_a, then their rates, the ten ME functions exported, and
-  the ModelStructure dependencies those of the equations in reference.py.
+  the ModelStructure dependencies those of the equations, united over their modes (tyre lift-off,
+  bump stops: tyre_reference.py), eight event indicators.
 - The right-hand side: fmi2GetDerivatives and fmi2GetDirectionalDerivative against reference.rhs and
   the (A, B) read off the scalar equations, at non-default parameters.
 - FMPy's CVode on the study's three roads (and the double bump with tyre damping, where the road's
@@ -35,6 +36,7 @@ from __future__ import annotations
 
 import contextlib
 import ctypes
+import itertools
 import os
 import shutil
 import subprocess
@@ -53,6 +55,7 @@ from fmpy.fmi2 import FMU2Model
 from fmpy.validation import validate_fmu
 
 import reference as ref
+import tyre_reference as tr
 from fmu_driver import input_signals
 
 P = ref.params()
@@ -227,7 +230,9 @@ def test_both_interfaces_and_the_eight_states_in_order(model_description):
     assert md.modelExchange is not None and md.coSimulation is not None
     assert md.modelExchange.modelIdentifier == md.coSimulation.modelIdentifier == "HalfVehicleRoll"
     assert md.numberOfContinuousStates == 8
-    assert md.numberOfEventIndicators == 0
+    # The switching functions of the tyres and the bump stops, four a side (docs/model.md, "Where the
+    # mode changes"): F_lin, delta_t, delta + s_j, s_r - delta.
+    assert md.numberOfEventIndicators == 8 == len(tr.SWITCH_KEYS)
     assert [d.variable.name for d in md.derivatives] == list(DERIVATIVE_NAMES)
     assert [d.variable.derivative.name for d in md.derivatives] == list(ref.STATE_NAMES)
     # The states are outputs a master can read (no locals).
@@ -281,42 +286,81 @@ def test_validators_pass_with_both_interfaces_and_catch_a_broken_derivative_list
     assert code != 0 and "lists 'zv', which has no derivative attribute" in report, report
 
 
-def structural_dependencies(p):
-    """For each output and each state derivative, the inputs and states it depends on, found by
-    perturbing each of them alone in reference.outputs / reference.rhs at a generic point (every
-    parameter non-zero, no magnitude at its kink): name -> set of names. A change below 1e-9 of the
-    value is rounding (zv moves both springs alike, so their difference, the body's moment, only
-    by ~1e-13), a real dependency changes it by ~1e-2 and more."""
+# Every mode the equations can be in (docs/model.md, "The equations in a mode"): the linear tyre on
+# both sides, or each wheel in contact, in the air or separating (tyre_lift_off), and each
+# suspension free or on its jounce or rebound stop (k_stop > 0).
+ALL_MODES = [(*tyres, *stops)
+             for tyres in [(tr.LINEAR, tr.LINEAR), *itertools.product(tr.TYRE_STATES, repeat=2)]
+             for stops in itertools.product(tr.STOP_STATES, repeat=2)]
+
+
+def structural_dependencies(p, modes=ALL_MODES):
+    """For each output and each state derivative, the inputs and states it depends on in some mode,
+    found by perturbing each of them alone in tyre_reference.mode_outputs / mode_rhs at a generic
+    point (every parameter non-zero, no magnitude at its kink), united over `modes`: name -> set
+    of names. ModelStructure declares one set for the whole run, so it is the union: a stop engaged
+    on one side, or one wheel in the air, couples heave and roll. A Boolean contact flag depends on
+    what its switching functions read (the load F_lin and the compression delta_t of its side). A
+    change below 1e-9 of the value is rounding (zv moves both springs alike, so their difference,
+    the body's moment, only by ~1e-13), a real dependency changes it by ~1e-2 and more."""
     rng = np.random.default_rng(18)
     x0, u0 = rng.normal(size=8) * 0.05, rng.normal(size=6) * 0.05
     knowns = [("u", i, n) for i, n in enumerate(ref.INPUT_NAMES)] + [("x", i, n) for i, n in enumerate(ref.STATE_NAMES)]
-    base_y, base_dx = ref.outputs(x0, u0, p), ref.rhs(x0, u0, p)
-    deps = {name: set() for name in ref.OUTPUT_NAMES + tuple(f"der({s})" for s in ref.STATE_NAMES)}
+    derivatives = tuple(f"der({s})" for s in ref.STATE_NAMES)
+    deps = {name: set() for name in tr.REAL_OUTPUT_NAMES + tr.BOOLEAN_OUTPUT_NAMES + derivatives}
+
+    def values(x, u, mode):
+        y = tr.mode_outputs(x[:, None], u[:, None], p, [mode])
+        dx = tr.mode_rhs(x, u, p, mode)
+        switching = tr.switching_values(x, u, p)
+        out = {name: float(y[name][0]) for name in tr.REAL_OUTPUT_NAMES}
+        out.update({s: float(dx[j]) for j, s in enumerate(derivatives)})
+        for side, name in zip(tr.SIDES, tr.BOOLEAN_OUTPUT_NAMES):
+            out[name] = (float(switching[(side, "F")]), float(switching[(side, "delta")]))
+        return out
 
     def changed(new, old):
+        if isinstance(new, tuple):
+            return any(changed(a, b) for a, b in zip(new, old))
         return abs(new - old) > 1e-9 * (1 + abs(old))
 
-    for kind, i, name in knowns:
-        x, u = x0.copy(), u0.copy()
-        (x if kind == "x" else u)[i] += 0.01
-        y, dx = ref.outputs(x, u, p), ref.rhs(x, u, p)
-        for out in ref.OUTPUT_NAMES:
-            if changed(y[out], base_y[out]):
-                deps[out].add(name)
-        for j, s in enumerate(ref.STATE_NAMES):
-            if changed(dx[j], base_dx[j]):
-                deps[f"der({s})"].add(name)
+    for mode in modes:
+        base = values(x0, u0, mode)
+        for kind, i, name in knowns:
+            x, u = x0.copy(), u0.copy()
+            (x if kind == "x" else u)[i] += 0.01
+            perturbed = values(x, u, mode)
+            for out in deps:
+                if changed(perturbed[out], base[out]):
+                    deps[out].add(name)
     return deps
 
 
 def test_model_structure_dependencies_are_those_of_the_equations(model_description):
-    """Outputs and derivatives list exactly the inputs and states the reference's equations read."""
-    expected = structural_dependencies(ref.params(**OTHER_PARAMS))
+    """Outputs and derivatives list exactly the inputs and states the reference's equations read in
+    some mode: tyre_reference's modes with tyre damping, lift-off and bump stops (k_stop > 0), so no
+    term can hide behind a default."""
+    p = tr.tyre_params(**OTHER_PARAMS, k_stop=150000.0, clearance_jounce=0.05, clearance_rebound=0.07,
+                       g=9.7, tyre_lift_off=True)
+    expected = structural_dependencies(p)
     declared = {u.variable.name: {d.name for d in u.dependencies} for u in model_description.outputs}
     declared.update({f"der({u.variable.derivative.name})": {d.name for d in u.dependencies}
                      for u in model_description.derivatives})
+    assert set(declared) == set(expected), sorted(set(declared) ^ set(expected))
     wrong = {name: (sorted(declared[name]), sorted(deps)) for name, deps in expected.items() if declared[name] != deps}
     assert not wrong, "declared vs the equations':\n" + "\n".join(f"  {k}: {v[0]} vs {v[1]}" for k, v in wrong.items())
+
+
+def test_the_modes_add_the_heave_roll_coupling_to_the_accelerations():
+    """In the linear mode with the stops free (the study's equations) the body's heave and roll
+    accelerations do not read each other's states (a symmetric vehicle); the union the FMU declares
+    adds them only because other modes couple them, so the declared superset is explained."""
+    p = tr.tyre_params(**OTHER_PARAMS, k_stop=150000.0, tyre_lift_off=True)
+    linear = structural_dependencies(p, [(tr.LINEAR, tr.LINEAR, tr.FREE, tr.FREE)])
+    union = structural_dependencies(p)
+    assert linear["der(zv_dot)"] == {"Fa_l", "Fa_r", "za", "za_dot", "zv", "zv_dot"}
+    assert linear["der(theta_v_dot)"] == {"Fa_l", "Fa_r", "theta_a", "theta_a_dot", "theta_v", "theta_v_dot"}
+    assert {"theta_v", "theta_a"} <= union["der(zv_dot)"] and {"zv", "za"} <= union["der(theta_v_dot)"]
 
 
 def test_start_values_and_nominals_come_in_the_state_order(make_model, model_description):
@@ -391,13 +435,18 @@ def test_pinned_fmpy_cvode_holds_the_inputs_between_communication_points(fmu_pat
     """FMPy 0.3.32 as it is, on the obstacle road's table: CVode never sees the table between
     communication points (see the module docstring). At rtol 1e-9 it steps over most of the bump
     with the inputs of its start and misses the response by tens of percent; at 1e-10 the inputs'
-    jumps at the points fail its error test until it gives up. When a new FMPy sets the inputs in
+    jumps at the points make it give up (see below). When a new FMPy sets the inputs in
     its right-hand side, this fails: then drop cvode_sets_the_inputs."""
     road = ref.STUDY_ROADS["obstacle"]
     t, result = simulate_me(fmu_path, road, road.stop_time, rtol=1e-9)
     x = ref.study_road_continuous("obstacle", H)
     assert ref.peak_relative_error(result["zv"], x[:, 0]) > 0.1
-    with pytest.raises(RuntimeError, match="error test failed repeatedly"):
+    # How CVode gives up depends on its root finding: with the FMU's eight event indicators FMPy
+    # has it watch them, and it runs out of steps (mxstep) at t = 1.078 s (the same FMU declaring
+    # no indicators: "the error test failed repeatedly" at t = 1.080 s). Either way it is the
+    # inputs' jumps at the points on the obstacle (t = 1.0 s to 1.12 s), where no event occurs.
+    with pytest.raises(RuntimeError, match=r"At t = 1\.0\d+(,| and h = [^,]+,) (the error test failed repeatedly"
+                                           r"|mxstep steps taken before reaching tout)"):
         simulate_me(fmu_path, road, road.stop_time, rtol=1e-10)
 
 
