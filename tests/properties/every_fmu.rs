@@ -183,7 +183,8 @@ impl<'a> AnyRun<'a> {
                 }
                 AnyOp::DoStep { h, off } => {
                     let status = lib.fmi2DoStep(c, self.time + off, *h, 1);
-                    if status == fmi2Status_fmi2OK {
+                    // A warning is a step taken (the vehicle's linear tyre warns of a negative load).
+                    if status == fmi2Status_fmi2OK || status == fmi2Status_fmi2Warning {
                         let mut t = 0.0;
                         let answered = lib.fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t);
                         assert_eq!(answered, fmi2Status_fmi2OK, "fmi2LastSuccessfulTime after a step");

@@ -52,6 +52,9 @@ pub enum Expect {
     Status(fmi2Status),
     OkOrWarning,
     OkOrError,
+    /// A step or the first mode: the linear tyre warns once per side when its load goes below
+    /// zero (docs/model.md), which random states and inputs often make it do.
+    NotDiscard,
     DiscardOrError,
     Any,
 }
@@ -62,6 +65,7 @@ impl Expect {
             Expect::Status(s) => status == s,
             Expect::OkOrWarning => status == OK || status == WARNING,
             Expect::OkOrError => status == OK || status == ERROR,
+            Expect::NotDiscard => status == OK || status == WARNING || status == ERROR,
             Expect::DiscardOrError => status == DISCARD || status == ERROR,
             Expect::Any => true,
         }
@@ -267,7 +271,7 @@ impl Run {
             Op::ExitInitializationMode => (
                 Function::ExitInitializationMode,
                 unsafe { fmi2ExitInitializationMode(c) },
-                Expect::Status(OK),
+                Expect::OkOrWarning,
                 nothing,
             ),
             Op::Terminate => (Function::Terminate, unsafe { fmi2Terminate(c) }, Expect::Status(OK), nothing),
@@ -692,13 +696,13 @@ pub fn step_expectation(
     if offset > tolerance * 2.0 || end <= time || !end.is_finite() {
         return Expect::Status(ERROR);
     }
-    let mut expect = if offset <= tolerance / 2.0 { Expect::Status(OK) } else { Expect::OkOrError };
+    let mut expect = if offset <= tolerance / 2.0 { Expect::OkOrWarning } else { Expect::NotDiscard };
     if let Some(stop) = stop {
         let slack = ulps([end, stop, start]).max(1e-9 * stop.abs().max(1.0));
         if end > stop + slack * 2.0 {
             return Expect::Status(ERROR);
         } else if end > stop + slack / 2.0 {
-            expect = Expect::OkOrError;
+            expect = Expect::NotDiscard;
         }
     }
     expect

@@ -36,7 +36,8 @@ fn finite_or_refused(
     values: &[f64],
 ) -> Result<bool, TestCaseError> {
     match status {
-        OK => {
+        // A warning is a success: the vehicle's linear tyre warns of a negative load.
+        OK | WARNING => {
             prop_assert!(values.iter().all(|v| v.is_finite()), "{function} handed back {values:?} with fmi2OK");
             Ok(true)
         }

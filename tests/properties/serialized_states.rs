@@ -23,7 +23,8 @@ pub fn valid_state_bytes(parameters: &[(usize, f64)], inputs: &[f64; 6], steps: 
         for &(i, v) in parameters {
             let mut with = set;
             with[i] = v;
-            if parameters_valid(&with) && !extreme_parameter(Parameter::ALL[i], v) {
+            let real = !Parameter::ALL[i].is_boolean();
+            if real && parameters_valid(&with) && !extreme_parameter(Parameter::ALL[i], v) {
                 set = with;
                 valid.retain(|&(vr, _)| vr != Parameter::ALL[i].value_reference());
                 valid.push((Parameter::ALL[i].value_reference(), v));
@@ -35,9 +36,10 @@ pub fn valid_state_bytes(parameters: &[(usize, f64)], inputs: &[f64; 6], steps: 
         assert_eq!(fmi2EnterInitializationMode(c), OK);
         let input_vrs: Vec<u32> = Input::ALL.iter().map(|i| i.value_reference()).collect();
         assert_eq!(fmi2SetReal(c, input_vrs.as_ptr(), 6, inputs.as_ptr()), OK);
-        assert_eq!(fmi2ExitInitializationMode(c), OK);
+        // The linear tyre may warn of a negative load (docs/model.md): the state is still valid.
+        assert!(matches!(fmi2ExitInitializationMode(c), OK | WARNING));
         for n in 0..steps {
-            assert_eq!(fmi2DoStep(c, n as f64 * 0.01, 0.01, 1), OK);
+            assert!(matches!(fmi2DoStep(c, n as f64 * 0.01, 0.01, 1), OK | WARNING));
         }
     }
     let mut state = null_mut();
@@ -65,9 +67,10 @@ pub fn check_accepted_state(run: &Run, state: fmi2FMUstate, step: bool) -> Resul
     prop_assert!(time == OK || time == ERROR);
     for h in if step { &[1e-3, 0.5][..] } else { &[] } {
         let status = unsafe { fmi2DoStep(c, t, *h, 0) };
-        prop_assert!(status == OK || status == ERROR, "fmi2DoStep: {}", status);
+        // A warning is a step taken (the linear tyre's negative load, docs/model.md).
+        prop_assert!(status == OK || status == WARNING || status == ERROR, "fmi2DoStep: {}", status);
         t += h;
-        if run.strict && status == OK {
+        if run.strict && status != ERROR {
             // What the step computed is finite, and its state round-trips.
             // Outputs are finite, or (inputs near f64's limits overflow them) refused with a reason.
             let outputs = common::output_vrs();
