@@ -16,7 +16,7 @@ use std::ptr::null;
 use criterion::{criterion_group, BenchmarkId, Criterion};
 use fmi_sys::fmi2::*;
 use halfvehicleroll::fmi2::Instance;
-use halfvehicleroll::model::{Discretization, InputVector, Parameters, StateSpace, StateVector};
+use halfvehicleroll::model::{Discretization, HalfVehicle, InputVector, Parameters, StateSpace, StateVector};
 use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
 
 /// The communication steps of the report.
@@ -192,6 +192,27 @@ fn new_step_size(c: &mut Criterion) {
     });
 }
 
+/// A 1 ms step of the model in which the left wheel leaves the road (tyre_lift_off): the event is
+/// located on the exact solution and the step split there. The wheel starts 0.1 mm short of
+/// lifting off, moving up at 1 m/s: it leaves 0.1 ms into the step.
+fn step_with_one_event(c: &mut Criterion) {
+    let p = Parameters { tyre_lift_off: true, ..Parameters::default() };
+    let mut vehicle = HalfVehicle::new(p).unwrap();
+    let lifted = p.static_tyre_load() / p.k_t - 1e-4;
+    vehicle.set_state(StateVector::from_column_slice(&[0.0, 0.0, lifted, 0.0, 0.0, 0.0, 1.0, 0.0]));
+    let (u, zero) = (InputVector::zeros(), InputVector::zeros());
+    let mut probe = vehicle.clone();
+    probe.step(1e-3, &u, Some(&zero)).unwrap();
+    assert_eq!(probe.events().len(), 1, "one event: {:?}", probe.events());
+    c.bench_function("step_with_one_event", |b| {
+        b.iter(|| {
+            let mut stepped = vehicle.clone();
+            stepped.step(1e-3, black_box(&u), None).unwrap();
+            black_box(stepped.state());
+        })
+    });
+}
+
 /// The integrators an FMU framework would otherwise use: inputs held over the communication step,
 /// fixed internal steps of at most 1 ms.
 #[derive(Clone, Copy, Debug)]
@@ -329,7 +350,15 @@ fn accuracy() -> serde_json::Value {
     })
 }
 
-criterion_group!(benches, bare_update, communication_steps, parameter_change, new_step_size, simulated_second);
+criterion_group!(
+    benches,
+    bare_update,
+    communication_steps,
+    parameter_change,
+    new_step_size,
+    step_with_one_event,
+    simulated_second
+);
 
 fn main() {
     let folder = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/bench");

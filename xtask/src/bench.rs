@@ -93,7 +93,13 @@ fn render(criterion: &Path, native: &Value, python: &Value, sweep: &bench_sweep:
         "\nA tunable parameter changed before a step (rebuilding the discretisation): {:.1} µs;",
         parameter / 1e3
     );
-    let _ = writeln!(out, "a first step at a new step size: {:.1} µs.\n", new_size / 1e3);
+    let event = median_ns(criterion, "step_with_one_event")?;
+    let _ = writeln!(out, "a first step at a new step size: {:.1} µs;", new_size / 1e3);
+    let _ = writeln!(
+        out,
+        "a 1 ms step of the model in which a wheel leaves the road (tyre_lift_off: the switch located on the exact solution, the step split there): {:.1} µs.\n",
+        event / 1e3
+    );
 
     let _ = writeln!(out, "## One simulated second of the sinusoidal road\n");
     let _ = writeln!(out, "The FMU through its C API against forward Euler and classic RK4 with 1 ms internal steps");
