@@ -16,7 +16,7 @@ use std::f64::consts::PI;
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use fmi::fmi2::schema::Causality;
+use fmi::fmi2::schema::{Causality, ScalarVariable, ScalarVariableElement};
 use fmi::traits::FmiImport;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -27,7 +27,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let import: Fmi2Import = fmi::import::from_path(fmu_path)?;
     let variables: Vec<_> = import.model_description().get_model_variables().collect();
     let vr = |name: &str| variables.iter().find(|v| v.name == name).map(|v| v.value_reference).unwrap();
-    let outputs: Vec<_> = variables.iter().filter(|v| v.causality == Causality::Output).collect();
+    // The Real outputs (the contact flags are Booleans, read with get_boolean).
+    let is_real = |v: &&&ScalarVariable| matches!(v.elem, ScalarVariableElement::Real(_));
+    let outputs: Vec<_> = variables.iter().filter(|v| v.causality == Causality::Output).filter(is_real).collect();
     let output_vrs: Vec<u32> = outputs.iter().map(|v| v.value_reference).collect();
     let road_vrs = ["z0l", "z0r", "dz0l", "dz0r"].map(vr);
     let zv_ddot = outputs.iter().position(|v| v.name == "zv_ddot").unwrap();

@@ -27,15 +27,15 @@ pub const MAX_RATE: f64 = 1e12;
 pub const MAX_STIFFNESS_TIMES_STEP: f64 = 1e12;
 
 /// Parameters the model refuses.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum ParameterError {
     /// One parameter breaks its own rule.
     Invalid(InvalidParameter),
     /// Each valid on its own, together they give a rate (an entry of A, or of B: a rate per unit
     /// input) beyond [`MAX_RATE`].
-    OutOfRange { matrix: &'static str, largest: f64, parameters: Parameters },
+    OutOfRange { matrix: &'static str, largest: f64, parameters: Box<Parameters> },
     /// Each valid on its own, together they give an entry of A, B, C or D that is not finite.
-    NotFinite { matrix: &'static str, row: usize, column: usize, value: f64, parameters: Parameters },
+    NotFinite { matrix: &'static str, row: usize, column: usize, value: f64, parameters: Box<Parameters> },
 }
 
 /// The parameters as the FMU names them, for messages.
@@ -161,12 +161,12 @@ impl HalfVehicle {
         let stiffest = Mode([SideMode { tyre: Tyre::Contact, stop }; 2]);
         let system = StateSpace::of_mode(parameters, stiffest);
         if let Some((matrix, row, column, value)) = system.first_non_finite() {
-            return Err(ParameterError::NotFinite { matrix, row, column, value, parameters: *parameters });
+            return Err(ParameterError::NotFinite { matrix, row, column, value, parameters: Box::new(*parameters) });
         }
         let largest_rate = system.largest_rate();
         for (matrix, largest) in [("A", largest_rate), ("B", system.largest_input_gain())] {
             if largest > MAX_RATE {
-                return Err(ParameterError::OutOfRange { matrix, largest, parameters: *parameters });
+                return Err(ParameterError::OutOfRange { matrix, largest, parameters: Box::new(*parameters) });
             }
         }
         Ok(largest_rate)

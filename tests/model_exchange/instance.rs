@@ -53,7 +53,7 @@ impl Instance {
             assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 0, 0.0), OK);
             assert_eq!(fmi2EnterInitializationMode(fmu.c), OK);
             assert_eq!(fmu.set(&INPUTS, &case.u), OK);
-            assert!(matches!(fmi2ExitInitializationMode(fmu.c), OK | fmi2Status_fmi2Warning));
+            assert!(matches!(fmi2ExitInitializationMode(fmu.c), OK | fmi_sys::fmi2::fmi2Status_fmi2Warning));
         }
         fmu
     }
@@ -64,7 +64,7 @@ impl Instance {
         unsafe {
             assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, start, 0, 0.0), OK);
             assert_eq!(fmi2EnterInitializationMode(self.c), OK);
-            assert!(matches!(fmi2ExitInitializationMode(self.c), OK | fmi2Status_fmi2Warning));
+            assert!(matches!(fmi2ExitInitializationMode(self.c), OK | fmi_sys::fmi2::fmi2Status_fmi2Warning));
         }
         assert_eq!(self.new_discrete_states(), Ok([0; 5]), "no events: {:?}", self.errors());
     }

@@ -154,7 +154,10 @@ def test_rust_fmi_crate_gives_fmpys_outputs(fmu_path, road, fmpy_run, tmp_path):
     assert done.returncode == 0, f"{' '.join(command)} failed:\n{done.stdout}\n{done.stderr}"
     with open(out, newline="") as f:
         rows = list(csv.reader(f))
-    assert rows[0] == ["time", *ref.OUTPUT_NAMES]
+    real_outputs = [v.name for v in fmpy.read_model_description(fmu_path).modelVariables
+                    if v.causality == "output" and v.type == "Real"]
+    assert rows[0] == ["time", *real_outputs]
     data = np.array(rows[1:], dtype=float)
     np.testing.assert_array_equal(data[:, 0], road[0])
-    assert_same_as_fmpy({name: data[:, i + 1] for i, name in enumerate(ref.OUTPUT_NAMES)}, fmpy_run, "Rust fmi crate")
+    columns = {name: data[:, i + 1] for i, name in enumerate(real_outputs)}
+    assert_same_as_fmpy({name: columns[name] for name in ref.OUTPUT_NAMES}, fmpy_run, "Rust fmi crate")
