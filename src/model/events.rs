@@ -14,6 +14,11 @@ pub const MAX_SWITCHES_PER_STEP: usize = 64;
 /// How closely a switch is located: the bracket around the sign change is shorter than this [s].
 const LOCATED_WITHIN: f64 = 1e-13;
 
+/// The most sub-steps one step is searched in: a step of 10⁴/ω and more (seconds for the
+/// Defender) with switching modes is refused rather than searched for minutes; with only the
+/// linear tyre's report watched it is checked at its ends.
+const MAX_SUBSTEPS: f64 = 1e4;
+
 /// What changed at an event.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Change {
@@ -109,7 +114,13 @@ impl HalfVehicle {
         let mut switches = 0;
         'mode: while point.t < h && !self.watched.is_empty() {
             let remaining = h - point.t;
-            let pieces = (remaining / self.longest_substep).ceil().clamp(1.0, 1e9);
+            let mut pieces = (remaining / self.longest_substep).ceil().max(1.0);
+            if pieces > MAX_SUBSTEPS {
+                if self.parameters.tyre_lift_off || self.parameters.has_bump_stops() {
+                    return Err(StepError::TooLongForSwitches { h, longest: MAX_SUBSTEPS * self.longest_substep });
+                }
+                pieces = 1.0;
+            }
             let dt = remaining / pieces;
             let mut piece = 0.0;
             while piece < pieces {

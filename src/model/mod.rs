@@ -83,6 +83,8 @@ pub enum StepError {
     Exact(exact_lti::ExactStepError),
     /// More mode switches in one step than [`MAX_SWITCHES_PER_STEP`]: the mode chatters.
     TooManySwitches { at: f64 },
+    /// With lift-off or stops, a step too long to search for switches (10⁴ sub-steps of 1/ω).
+    TooLongForSwitches { h: f64, longest: f64 },
 }
 
 impl fmt::Display for StepError {
@@ -97,6 +99,10 @@ impl fmt::Display for StepError {
             }
             Self::Overflow => write!(f, "the step overflows: the inputs or the state are too large to compute with"),
             Self::Exact(error) => write!(f, "no exact step of this size: {error}"),
+            Self::TooLongForSwitches { h, longest } => write!(
+                f,
+                "step size {h:e} s is too long to locate the tyre and stop switches in (at most {longest:e} s with tyre_lift_off or bump stops)"
+            ),
             Self::TooManySwitches { at } => write!(
                 f,
                 "more than {MAX_SWITCHES_PER_STEP} switches of the tyre or stop modes in one step, the last {at:e} s into it: the mode chatters (check the tyre and stop parameters)"
