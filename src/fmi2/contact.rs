@@ -6,7 +6,7 @@ use fmi2_layer::{fail, CallResult, Notes, Phase};
 use super::super::mapping::{output_source, parameter_value, set_parameter, OutputSource};
 use super::{resolve, HalfVehicleFmu};
 use crate::model::{Change, InputVector, Signal};
-use crate::variables::Variable;
+use crate::variables::{Output, Variable};
 
 impl HalfVehicleFmu {
     /// `fmi2GetBoolean`: the contact outputs and the Boolean parameter.
@@ -61,12 +61,11 @@ impl HalfVehicleFmu {
             let side = event.side.name();
             match event.change {
                 Change::NegativeLoad => {
-                    let load = [Signal::TyreLoadLeft, Signal::TyreLoadRight][event.side as usize];
-                    let now = self.vehicle.signal(load, &self.inputs);
+                    let now = self.vehicle.signal(Signal::tyre_load(event.side), &self.inputs);
+                    let contact = [Output::contact_l, Output::contact_r][event.side as usize].name();
                     let end = step_end.map_or(String::new(), |end| format!(" at the end of the step, t = {end} s"));
                     notes.warning(&format!(
-                        "the {side} tyre's load falls below zero at t = {at} s ({now:.6e} N{end}): the study's linear tyre pulls the wheel down, which no tyre can; the results are outside the model's validity while contact_{} is false (set tyre_lift_off = true for a wheel that leaves the road)",
-                        &side[..1]
+                        "the {side} tyre's load falls below zero at t = {at} s ({now:.6e} N{end}): the study's linear tyre pulls the wheel down, which no tyre can; the results are outside the model's validity while {contact} is false (set tyre_lift_off = true for a wheel that leaves the road)"
                     ));
                 }
                 Change::Tyre(from, to) if notes.logs_events() => {

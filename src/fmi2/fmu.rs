@@ -13,7 +13,7 @@ use super::mapping::{
     MOTION_SLOTS, NOT_MOTION, VALUE_SOURCES,
 };
 use crate::model::{
-    self, all_finite, HalfVehicle, InputVector, Mode, Parameters, Signal, StateVector, INPUTS, STATES,
+    self, all_finite, HalfVehicle, InputVector, Mode, Parameters, Side, Signal, StateVector, INPUTS, STATES,
     SWITCHING_FUNCTIONS,
 };
 use crate::variables::{Input, Parameter, Variable, GUID, MODEL_EXCHANGE, MODEL_IDENTIFIER, STATE_NOMINALS};
@@ -355,7 +355,7 @@ impl HalfVehicleFmu {
                 shape.rate(self.vehicle.signal(signal, &self.inputs), system.signal_variation(signal, dx, du))
             }
             OutputSource::LoadTransfer => {
-                let loads = [Signal::TyreLoadLeft, Signal::TyreLoadRight].map(|s| system.signal_variation(s, dx, du));
+                let loads = Side::BOTH.map(|side| system.signal_variation(Signal::tyre_load(side), dx, du));
                 self.vehicle.load_transfer(&self.inputs, Some((loads[0], loads[1])))
             }
             OutputSource::Contact(_) => fail!("{} is a Boolean: it has no derivative", output.name()),

@@ -4,7 +4,7 @@
 use super::discretize::AUGMENTED;
 use super::mode::{settle_stop, settle_tyre, Mode, Side, Stop, Tyre};
 use super::state_space::{InputVector, StateSpace, StateVector};
-use super::switching::{hermite_dip, Watched};
+use super::switching::{hermite_dip, Watched, FUNCTIONS};
 use super::{all_finite, Discretization, HalfVehicle, StepError};
 
 /// How many switches one step may take: far more than any road gives (a wheel bouncing at 10 Hz
@@ -91,7 +91,7 @@ struct Point {
 }
 
 /// The watched functions' signed (value, rate) at one point, in the order of the watch list.
-type Levels = [(f64, f64); 8];
+type Levels = [(f64, f64); FUNCTIONS];
 
 /// Whether a signed function has left its mode's side of zero (at exactly zero, by its rate).
 fn any_below(levels: &Levels, count: usize) -> bool {
@@ -101,7 +101,13 @@ fn any_below(levels: &Levels, count: usize) -> bool {
 impl HalfVehicle {
     /// The step of [`HalfVehicle::step`] when the mode watches something: sub-steps no longer than
     /// the mode's longest, each checked for a sign change of a watched function.
-    pub(super) fn step_with_switches(&mut self, h: f64, u: &InputVector, du: InputVector) -> Result<(), StepError> {
+    pub(super) fn step_with_switches(
+        &mut self,
+        h: f64,
+        u: &InputVector,
+        slope: Option<&InputVector>,
+    ) -> Result<(), StepError> {
+        let du = slope.copied().unwrap_or_else(InputVector::zeros);
         let input_at = |t: f64| u + du * t;
         let mut point = Point { t: 0.0, x: self.state };
         let mut levels = self.watched_levels(&point.x, u, &du);
@@ -126,11 +132,7 @@ impl HalfVehicle {
             while piece < pieces {
                 piece += 1.0;
                 let end_time = if piece == pieces { h } else { point.t + dt };
-                let exact = self.cache.get(self.mode.dynamics(), (&self.system.a, &self.system.b, &self.system.e), dt);
-                let end = exact.map_err(StepError::Exact)?.step(&point.x, &input_at(point.t), &du);
-                if !all_finite(end.as_slice()) {
-                    return Err(StepError::Overflow);
-                }
+                let end = self.exact_step(dt, &point.x, &input_at(point.t), slope)?;
                 let end_levels = self.watched_levels(&end, &input_at(end_time), &du);
                 if let Some((tau, x)) = self.first_switch(&point, dt, &levels, &end_levels, &end, u, &du)? {
                     point = Point { t: (point.t + tau).min(h), x };
@@ -148,15 +150,32 @@ impl HalfVehicle {
         }
         if point.t < h {
             // Nothing is watched any more (the linear tyre's loads reported): the rest in one step.
-            let exact =
-                self.cache.get(self.mode.dynamics(), (&self.system.a, &self.system.b, &self.system.e), h - point.t);
-            point.x = exact.map_err(StepError::Exact)?.step(&point.x, &input_at(point.t), &du);
-            if !all_finite(point.x.as_slice()) {
-                return Err(StepError::Overflow);
-            }
+            point.x = self.exact_step(h - point.t, &point.x, &input_at(point.t), slope)?;
         }
         self.state = point.x;
         Ok(())
+    }
+
+    /// The state `dt` after `x` in the current mode, through the cache, with the inputs held (no
+    /// `slope`: a third less arithmetic) or ramped.
+    #[inline]
+    pub(super) fn exact_step(
+        &mut self,
+        dt: f64,
+        x: &StateVector,
+        u: &InputVector,
+        slope: Option<&InputVector>,
+    ) -> Result<StateVector, StepError> {
+        let exact = self.cache.get(self.mode.dynamics(), (&self.system.a, &self.system.b, &self.system.e), dt);
+        let exact = exact.map_err(StepError::Exact)?;
+        let next = match slope {
+            None => exact.step_held(x, u),
+            Some(slope) => exact.step(x, u, slope),
+        };
+        if !all_finite(next.as_slice()) {
+            return Err(StepError::Overflow);
+        }
+        Ok(next)
     }
 
     /// The watched functions' signed (value, rate) at one point.
@@ -186,18 +205,20 @@ impl HalfVehicle {
         let mut first: Option<(f64, StateVector)> = None;
         for (i, watched) in self.watched.as_slice().iter().enumerate() {
             let ((g0, r0), (g1, r1)) = (levels[i], end_levels[i]);
+            // The bracket's end where the function is below zero, the state and the value there.
             let bracket = if g1 < 0.0 {
-                Some((dt, *end))
+                Some((dt, *end, g1))
             } else if let Some(s) = hermite_dip(g0.max(0.0), g1, r0 * dt, r1 * dt) {
                 // A dip in between: a sign change there if the exact solution confirms it.
                 let tau = s * dt;
                 let x = self.exact_from(start, tau, u, du)?;
-                (self.signed(watched, &x, &(u + du * (start.t + tau))) < 0.0).then_some((tau, x))
+                let g = watched.sign * self.switching.value(watched.function, &x, &(u + du * (start.t + tau)));
+                (g < 0.0).then_some((tau, x, g))
             } else {
                 None
             };
-            if let Some((b, xb)) = bracket {
-                let located = self.locate(start, watched, b, xb, u, du)?;
+            if let Some((b, xb, gb)) = bracket {
+                let located = self.locate(start, watched, (g0.max(0.0), b, xb, gb), u, du)?;
                 if first.as_ref().is_none_or(|(tau, _)| located.0 < *tau) {
                     first = Some(located);
                 }
@@ -217,20 +238,15 @@ impl HalfVehicle {
         Ok(x)
     }
 
-    fn signed(&self, watched: &Watched, x: &StateVector, u: &InputVector) -> f64 {
-        watched.sign * self.switching.value(watched.function, x, u)
-    }
-
-    /// Where in (0, b] the watched function, ≥ 0 at `start` and < 0 at b, first crosses zero:
-    /// safeguarded Newton iteration on the exact solution until the bracket is shorter than
-    /// [`LOCATED_WITHIN`]. Returns the bracket's end (the function just below zero) and the state
-    /// there.
+    /// Where in (0, b] the watched function, `g_low` ≥ 0 at `start` and `g_high` < 0 at b (state
+    /// `xb`), first crosses zero: safeguarded Newton iteration on the exact solution until the
+    /// bracket is shorter than [`LOCATED_WITHIN`]. Returns the bracket's end (the function just
+    /// below zero) and the state there.
     fn locate(
         &self,
         start: &Point,
         watched: &Watched,
-        b: f64,
-        xb: StateVector,
+        (g_low, b, xb, g_high): (f64, f64, StateVector, f64),
         u: &InputVector,
         du: &InputVector,
     ) -> Result<(f64, StateVector), StepError> {
@@ -240,8 +256,6 @@ impl HalfVehicle {
             (watched.sign * l.value, watched.sign * l.rate)
         };
         // The first guess: where the line through the bracket's ends crosses.
-        let (g_high, _) = level(&xb, b);
-        let g_low = level(&start.x, 0.0).0.max(0.0);
         let mut tau = high * g_low / (g_low - g_high);
         for _ in 0..200 {
             if high - low <= LOCATED_WITHIN {
@@ -282,7 +296,7 @@ impl HalfVehicle {
         let (lift_off, stops) = (self.parameters.tyre_lift_off, self.parameters.has_bump_stops());
         // A change on one side changes the rates on the other: settle until nothing changes.
         for _ in 0..4 {
-            let mut next = self.mode;
+            let (mut next, reported_before) = (self.mode, self.negative_load_reported);
             for side in Side::BOTH {
                 let levels = self.switching.side_levels(side, &self.system, x, u, du);
                 let current = self.mode.side(side);
@@ -296,9 +310,8 @@ impl HalfVehicle {
                 next.0[i].stop = settle_stop(current.stop, &levels, stops);
             }
             self.record_changes(at, next);
-            let reported = self.negative_load_reported;
-            let unchanged =
-                next == self.mode && self.watched == super::switching::WatchList::of(&next, lift_off, stops, reported);
+            // The watch list follows from the mode and the reports: nothing else can change.
+            let unchanged = next == self.mode && self.negative_load_reported == reported_before;
             self.enter_mode(next);
             if unchanged {
                 break;

@@ -190,25 +190,10 @@ impl HalfVehicle {
             let mut changed = Self::new(parameters)?;
             changed.state = self.state;
             changed.negative_load_reported = self.negative_load_reported;
-            changed.enter_mode(self.mode_allowed(self.mode, &parameters));
+            changed.enter_mode(self.mode.allowed_by(&parameters));
             *self = changed;
         }
         Ok(())
-    }
-
-    /// `mode` as far as `parameters` allow it: without lift-off both wheels are on the road,
-    /// without stops both suspensions free.
-    fn mode_allowed(&self, mode: Mode, parameters: &Parameters) -> Mode {
-        let mut allowed = mode;
-        for side in &mut allowed.0 {
-            if !parameters.tyre_lift_off {
-                side.tyre = Tyre::Contact;
-            }
-            if !parameters.has_bump_stops() {
-                side.stop = Stop::Free;
-            }
-        }
-        allowed
     }
 
     /// The equations of the current mode.
@@ -236,8 +221,7 @@ impl HalfVehicle {
     /// A stored mode and report (an FMU state read back), allowed by the parameters.
     pub fn restore(&mut self, mode: Mode, negative_load_reported: [bool; 2]) {
         self.negative_load_reported = negative_load_reported;
-        let parameters = self.parameters;
-        self.enter_mode(self.mode_allowed(mode, &parameters));
+        self.enter_mode(mode.allowed_by(&self.parameters));
     }
 
     /// Switches the equations to `mode` (a no-op if it is the current one).
@@ -274,21 +258,12 @@ impl HalfVehicle {
         self.events.clear();
         if self.watched.is_empty() {
             // Nothing can switch: the one exact step of a linear model.
-            let exact = self.cache.get(self.mode.dynamics(), (&self.system.a, &self.system.b, &self.system.e), h);
-            let exact = exact.map_err(StepError::Exact)?;
-            let next = match slope {
-                // Held inputs skip the ramp term: that is a third of the arithmetic of a step.
-                None => exact.step_held(&self.state, u),
-                Some(slope) => exact.step(&self.state, u, slope),
-            };
-            if !all_finite(next.as_slice()) {
-                return Err(StepError::Overflow);
-            }
-            self.state = next;
+            let x = self.state;
+            self.state = self.exact_step(h, &x, u, slope)?;
             return Ok(());
         }
         let before = (self.state, self.mode, self.negative_load_reported);
-        let result = self.step_with_switches(h, u, slope.copied().unwrap_or_else(InputVector::zeros));
+        let result = self.step_with_switches(h, u, slope);
         if result.is_err() {
             self.state = before.0;
             self.negative_load_reported = before.2;
@@ -321,8 +296,7 @@ impl HalfVehicle {
         if self.parameters.tyre_lift_off {
             !self.mode.off_road(side)
         } else {
-            let load = [Signal::TyreLoadLeft, Signal::TyreLoadRight][side as usize];
-            self.signal(load, u) >= 0.0
+            self.signal(Signal::tyre_load(side), u) >= 0.0
         }
     }
 
@@ -341,7 +315,7 @@ impl HalfVehicle {
     /// The load transfer ratio (F_z,l − F_z,r)/(F_z,l + F_z,r), 0 when no tyre carries a load, and
     /// its variation for a variation (δF_z,l, δF_z,r) of the loads.
     pub fn load_transfer(&self, u: &InputVector, variation: Option<(f64, f64)>) -> f64 {
-        let (left, right) = (self.signal(Signal::TyreLoadLeft, u), self.signal(Signal::TyreLoadRight, u));
+        let [left, right] = Side::BOTH.map(|side| self.signal(Signal::tyre_load(side), u));
         let total = left + right;
         if total == 0.0 {
             return 0.0;

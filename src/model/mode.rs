@@ -4,6 +4,8 @@
 
 use std::fmt;
 
+use super::params::Parameters;
+
 /// A wheel's contact with the road.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Tyre {
@@ -77,6 +79,21 @@ impl Mode {
 
     /// How many different [`Mode::dynamics`] there are.
     pub const DYNAMICS: u32 = 36;
+
+    /// The mode as far as `parameters` allow it: without lift-off both wheels are on the road,
+    /// without stops both suspensions free.
+    pub fn allowed_by(&self, parameters: &Parameters) -> Mode {
+        let mut allowed = *self;
+        for side in &mut allowed.0 {
+            if !parameters.tyre_lift_off {
+                side.tyre = Tyre::Contact;
+            }
+            if !parameters.has_bump_stops() {
+                side.stop = Stop::Free;
+            }
+        }
+        allowed
+    }
 
     /// The mode as one byte, for the serialized state: written down here, not the enums' order.
     pub fn code(&self) -> u8 {

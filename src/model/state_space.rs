@@ -87,7 +87,49 @@ pub enum Signal {
     StopForceRight,
 }
 
+impl InputChannel {
+    /// The road height under the wheel on `side`.
+    pub const fn road(side: Side) -> Self {
+        [Self::RoadLeft, Self::RoadRight][side as usize]
+    }
+
+    /// Its rate.
+    pub const fn road_rate(side: Side) -> Self {
+        [Self::RoadRateLeft, Self::RoadRateRight][side as usize]
+    }
+
+    /// The actuator force on `side`.
+    pub const fn actuator(side: Side) -> Self {
+        [Self::ActuatorLeft, Self::ActuatorRight][side as usize]
+    }
+}
+
 impl Signal {
+    /// The dynamic tyre force F_t on `side`.
+    pub const fn tyre_force(side: Side) -> Self {
+        [Self::TyreForceLeft, Self::TyreForceRight][side as usize]
+    }
+
+    /// The total tyre load F_z on `side`.
+    pub const fn tyre_load(side: Side) -> Self {
+        [Self::TyreLoadLeft, Self::TyreLoadRight][side as usize]
+    }
+
+    /// The bump-stop force F_stop on `side`.
+    pub const fn stop_force(side: Side) -> Self {
+        [Self::StopForceLeft, Self::StopForceRight][side as usize]
+    }
+
+    /// The spring deflection δ on `side`.
+    pub const fn spring_deflection(side: Side) -> Self {
+        [Self::SpringDeflectionLeft, Self::SpringDeflectionRight][side as usize]
+    }
+
+    /// The suspension force F_s on `side`.
+    pub const fn suspension_force(side: Side) -> Self {
+        [Self::SuspensionForceLeft, Self::SuspensionForceRight][side as usize]
+    }
+
     /// The state this signal is, for the first eight (C's first rows are the identity).
     pub const fn as_state(self) -> Option<State> {
         use State::*;
@@ -156,44 +198,39 @@ impl StateSpace {
 
     /// The equations of `mode`.
     pub fn of_mode(p: &Parameters, mode: Mode) -> Self {
-        let Geometry { spring: [spring_left, spring_right], tyre: [tyre_left, tyre_right] } = Geometry::new(p);
+        let Geometry { spring, tyre } = Geometry::new(p);
         let outer = |g: &RowVector4<f64>| g.transpose() * g;
         // The road acts only through the wheels on it.
-        let on_road = |side: Side| if mode.off_road(side) { 0.0 } else { 1.0 };
-        let (road_left, road_right) = (on_road(Side::Left), on_road(Side::Right));
+        let on_road = Side::BOTH.map(|side| if mode.off_road(side) { 0.0 } else { 1.0 });
 
-        let springs = outer(&spring_left) + outer(&spring_right);
-        let tyres = outer(&tyre_left) * road_left + outer(&tyre_right) * road_right;
+        let springs = outer(&spring[0]) + outer(&spring[1]);
+        let tyres = outer(&tyre[0]) * on_road[0] + outer(&tyre[1]) * on_road[1];
         let mut stiffness = springs * p.k + tyres * p.k_t;
         let damping = springs * p.c + tyres * p.c_t;
         let inverse_mass =
             Matrix4::from_diagonal(&nalgebra::Vector4::new(1.0 / p.m_v, 1.0 / p.i_vx, 1.0 / p.m_a, 1.0 / p.i_ax));
-        // Generalised force per unit input, columns in `InputChannel` order.
+        // Generalised force per unit input, one column per `InputChannel`.
         let mut input_force = SMatrix::<f64, 4, INPUTS>::zeros();
-        input_force.set_column(InputChannel::RoadLeft as usize, &(tyre_left.transpose() * (p.k_t * road_left)));
-        input_force.set_column(InputChannel::RoadRight as usize, &(tyre_right.transpose() * (p.k_t * road_right)));
-        input_force.set_column(InputChannel::RoadRateLeft as usize, &(tyre_left.transpose() * (p.c_t * road_left)));
-        input_force.set_column(InputChannel::RoadRateRight as usize, &(tyre_right.transpose() * (p.c_t * road_right)));
-        input_force.set_column(InputChannel::ActuatorLeft as usize, &spring_left.transpose());
-        input_force.set_column(InputChannel::ActuatorRight as usize, &spring_right.transpose());
-
         // The constant generalised force: the static load a wheel off the road no longer carries,
         // and each engaged stop's force at zero deflection, −k_stop·(±clearance) along G.
         let static_load = p.static_tyre_load();
         let mut constant_force = Vector4::zeros();
         let mut stop_force_at_rest = [0.0; 2];
-        for (i, side) in Side::BOTH.into_iter().enumerate() {
+        for side in Side::BOTH {
+            let (i, g, h) = (side as usize, spring[side as usize], tyre[side as usize]);
+            input_force.set_column(InputChannel::road(side) as usize, &(h.transpose() * (p.k_t * on_road[i])));
+            input_force.set_column(InputChannel::road_rate(side) as usize, &(h.transpose() * (p.c_t * on_road[i])));
+            input_force.set_column(InputChannel::actuator(side) as usize, &g.transpose());
             if mode.off_road(side) {
-                constant_force -= [tyre_left, tyre_right][i].transpose() * static_load;
+                constant_force -= h.transpose() * static_load;
             }
-            let spring = [spring_left, spring_right][i];
             stop_force_at_rest[i] = match mode.side(side).stop {
                 Stop::Free => continue,
                 Stop::Jounce => -p.k_stop * p.clearance_jounce,
                 Stop::Rebound => p.k_stop * p.clearance_rebound,
             };
-            stiffness += outer(&spring) * p.k_stop;
-            constant_force += spring.transpose() * stop_force_at_rest[i];
+            stiffness += outer(&g) * p.k_stop;
+            constant_force += g.transpose() * stop_force_at_rest[i];
         }
 
         let mut a = SMatrix::<f64, STATES, STATES>::zeros();
@@ -223,49 +260,24 @@ impl StateSpace {
             };
         let zero = RowVector4::zeros();
         let axle_heave = RowVector4::new(0.0, 0.0, 1.0, 0.0);
-        let body_over_axle = RowVector4::new(1.0, 0.0, -1.0, 0.0);
         row(Signal::AxleOverRoadLeft, axle_heave, zero, &[(InputChannel::RoadLeft, -1.0)]);
         row(Signal::AxleOverRoadRight, axle_heave, zero, &[(InputChannel::RoadRight, -1.0)]);
-        row(Signal::BodyOverAxle, body_over_axle, zero, &[]);
-        row(Signal::SpringDeflectionLeft, spring_left, zero, &[]);
-        row(Signal::SpringDeflectionRight, spring_right, zero, &[]);
-        row(Signal::SuspensionForceLeft, -spring_left * p.k, -spring_left * p.c, &[(InputChannel::ActuatorLeft, 1.0)]);
-        row(
-            Signal::SuspensionForceRight,
-            -spring_right * p.k,
-            -spring_right * p.c,
-            &[(InputChannel::ActuatorRight, 1.0)],
-        );
-        let tyre_rows = [
-            (
-                Signal::TyreForceLeft,
-                Signal::TyreLoadLeft,
-                tyre_left,
-                InputChannel::RoadLeft,
-                InputChannel::RoadRateLeft,
-            ),
-            (
-                Signal::TyreForceRight,
-                Signal::TyreLoadRight,
-                tyre_right,
-                InputChannel::RoadRight,
-                InputChannel::RoadRateRight,
-            ),
-        ];
-        for (i, (force, load, tyre, road, road_rate)) in tyre_rows.into_iter().enumerate() {
+        row(Signal::BodyOverAxle, RowVector4::new(1.0, 0.0, -1.0, 0.0), zero, &[]);
+        for side in Side::BOTH {
+            let (i, g, h) = (side as usize, spring[side as usize], tyre[side as usize]);
+            row(Signal::spring_deflection(side), g, zero, &[]);
+            row(Signal::suspension_force(side), -g * p.k, -g * p.c, &[(InputChannel::actuator(side), 1.0)]);
             // Off the road the load is 0, so the force, its change from the static load, is −F_s.
-            let on = [road_left, road_right][i];
-            let inputs = [(road, p.k_t * on), (road_rate, p.c_t * on)];
-            for signal in [force, load] {
-                row(signal, -tyre * (p.k_t * on), -tyre * (p.c_t * on), &inputs);
+            let on = on_road[i];
+            let inputs = [(InputChannel::road(side), p.k_t * on), (InputChannel::road_rate(side), p.c_t * on)];
+            for signal in [Signal::tyre_force(side), Signal::tyre_load(side)] {
+                row(signal, -h * (p.k_t * on), -h * (p.c_t * on), &inputs);
             }
-            signal_offsets[force as usize] = -static_load * (1.0 - on);
-            signal_offsets[load as usize] = static_load * on;
-        }
-        for (i, signal) in [Signal::StopForceLeft, Signal::StopForceRight].into_iter().enumerate() {
-            let engaged = if mode.0[i].stop == Stop::Free { 0.0 } else { 1.0 };
-            row(signal, -[spring_left, spring_right][i] * (p.k_stop * engaged), zero, &[]);
-            signal_offsets[signal as usize] = stop_force_at_rest[i];
+            signal_offsets[Signal::tyre_force(side) as usize] = -static_load * (1.0 - on);
+            signal_offsets[Signal::tyre_load(side) as usize] = static_load * on;
+            let engaged = if mode.side(side).stop == Stop::Free { 0.0 } else { 1.0 };
+            row(Signal::stop_force(side), -g * (p.k_stop * engaged), zero, &[]);
+            signal_offsets[Signal::stop_force(side) as usize] = stop_force_at_rest[i];
         }
         Self {
             a_accelerations: a.fixed_view::<4, STATES>(4, 0).into_owned(),

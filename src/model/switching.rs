@@ -60,10 +60,7 @@ impl SwitchingFunctions {
         let static_load = p.static_tyre_load();
         for side in Side::BOTH {
             let (tyre, spring) = (geometry.tyre[side as usize], geometry.spring[side as usize]);
-            let (road, road_rate) = match side {
-                Side::Left => (InputChannel::RoadLeft, InputChannel::RoadRateLeft),
-                Side::Right => (InputChannel::RoadRight, InputChannel::RoadRateRight),
-            };
+            let (road, road_rate) = (InputChannel::road(side), InputChannel::road_rate(side));
             // F_lin = F_s + k_t (z_0 − H q) + c_t (ż_0 − H q̇)
             let load = Function::Load(side).index();
             for j in 0..4 {
