@@ -137,3 +137,56 @@ fn wheels_thrown_off_ramped_triangles_leave_and_land_without_chattering() {
         assert!(changes.len() >= 2 && changes.chunks(2).all(|pair| pair == [off, on]), "{side:?}: {events:?}");
     }
 }
+
+use proptest::prelude::*;
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    /// Random parameters (within a factor of two of the study's, tyre damping 0 or not, stops or
+    /// not), a random start and a random ramped road: one step of 0.3 s and 2 to 40 steps over the
+    /// same 0.3 s give the same state and mode, whatever switches happen in between.
+    #[test]
+    fn one_step_or_many_give_the_same_run(
+        scales in prop::array::uniform8(0.5f64..2.0),
+        damped_tyre in any::<bool>(),
+        stops in any::<bool>(),
+        start in prop::array::uniform8(-1.0f64..1.0),
+        road in prop::array::uniform4(-1.0f64..1.0),
+        pieces in 2usize..40,
+    ) {
+        let study = Parameters::default();
+        let p = Parameters {
+            m_v: study.m_v * scales[0],
+            i_vx: study.i_vx * scales[1],
+            m_a: study.m_a * scales[2],
+            i_ax: study.i_ax * scales[3],
+            k: study.k * scales[4],
+            c: study.c * scales[5],
+            k_t: study.k_t * scales[6],
+            c_t: if damped_tyre { 1000.0 * scales[7] } else { 0.0 },
+            k_stop: if stops { 5e5 } else { 0.0 },
+            clearance_jounce: 0.02,
+            clearance_rebound: 0.02,
+            tyre_lift_off: true,
+            ..study
+        };
+        let mut one = HalfVehicle::new(p).unwrap();
+        // Up to 10 cm and 1 m/s off equilibrium: wheels leave and land, stops are hit.
+        let scale = [0.1, 0.05, 0.1, 0.05, 1.0, 1.0, 1.0, 2.0];
+        one.set_state(StateVector::from_fn(|i, _| start[i] * scale[i]));
+        let mut many = one.clone();
+        // Heights and rates at t = 0 and their slopes: one ramp over the whole run.
+        let u = InputVector::from_column_slice(&[0.05 * road[0], 0.05 * road[1], 0.0, 0.0, 0.0, 0.0]);
+        let du = InputVector::from_column_slice(&[0.5 * road[2], 0.5 * road[3], 0.0, 0.0, 0.0, 0.0]);
+        let total = 0.3;
+        one.step(total, &u, Some(&du)).unwrap();
+        let h = total / pieces as f64;
+        for n in 0..pieces {
+            many.step(h, &(u + du * (n as f64 * h)), Some(&du)).unwrap();
+        }
+        let difference = (one.state() - many.state()).amax();
+        prop_assert!(difference <= 1e-9 * one.state().amax().max(1.0), "{difference:e}: {} against {}", one.state(), many.state());
+        prop_assert_eq!(one.mode(), many.mode());
+    }
+}
