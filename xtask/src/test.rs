@@ -1,6 +1,7 @@
 //! Every test: the Rust tests, the Rust suites that make sense on Windows built for it and run
 //! under wine, then the Python tests, all on the FMUs packaged by the same run.
 
+use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -20,14 +21,10 @@ pub fn run() -> Result {
     let wine = prerequisites::windows::wine_environment()?;
     let all = std::env::join_paths(fmus.iter().map(|p| &p.path)).map_err(|e| format!("an FMU's path: {e}"))?;
     let with_fmus = |command: &mut Command| {
-        command.envs(wine.iter().map(|(name, value)| (name, value)));
-        for packaged in fmus.iter() {
-            command.env(packaged.fmu.test_variable, &packaged.path);
-        }
+        with_packaged(command, &fmus, &wine, &all);
         for (system, path) in &systems {
             command.env(system.test_variable, path);
         }
-        command.env(ALL_FMUS_VARIABLE, &all);
     };
     for path in fmus.iter().map(|p| &p.path).chain(systems.iter().map(|(_, path)| path)) {
         eprintln!("xtask: packaged {}", path.display());
@@ -51,15 +48,21 @@ fn windows_suites(fmus: &packaging::AllPackaged, wine: &[(&str, PathBuf)]) -> Re
     for package in ["exact-lti", "fmi2-layer", "roads"].into_iter().chain(FMUS.iter().map(|f| f.package)) {
         command.args(["--package", package]);
     }
-    command.envs(wine.iter().map(|(name, value)| (name, value)));
     command.env("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUNNER", "wine");
     // Windows programs split path lists at ';'.
     let all = fmus.iter().map(|p| p.path.display().to_string()).collect::<Vec<_>>().join(";");
-    command.env(ALL_FMUS_VARIABLE, all);
+    with_packaged(&mut command, fmus, wine, all.as_ref());
+    execute(&mut command, "the Rust tests on Windows (under wine)")
+}
+
+/// What every test run is told: the wine environment, each FMU's variable and the list of them
+/// all, `all` (separated as the platform the tests run on separates paths).
+fn with_packaged(command: &mut Command, fmus: &packaging::AllPackaged, wine: &[(&str, PathBuf)], all: &OsStr) {
+    command.envs(wine.iter().map(|(name, value)| (name, value)));
     for packaged in fmus.iter() {
         command.env(packaged.fmu.test_variable, &packaged.path);
     }
-    execute(&mut command, "the Rust tests on Windows (under wine)")
+    command.env(ALL_FMUS_VARIABLE, all);
 }
 
 /// The virtual environment with the pinned requirements, created or refreshed when they changed.

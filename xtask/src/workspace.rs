@@ -65,3 +65,20 @@ pub fn write_zip(path: &Path, entries: &[(&str, &[u8], CompressionMethod)], what
     zip.finish().map_err(|e| format!("finishing {}: {e}", partial.display()))?;
     std::fs::rename(&partial, path).map_err(|e| format!("cannot move the {what} into place: {e}"))
 }
+
+/// `text` as XML or HTML text or attribute content (in double or single quotes): the SSD, the
+/// documentation pages.
+pub fn escape(text: &str) -> String {
+    let mut escaped = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => escaped.push_str("&amp;"),
+            '<' => escaped.push_str("&lt;"),
+            '>' => escaped.push_str("&gt;"),
+            '"' => escaped.push_str("&quot;"),
+            '\'' => escaped.push_str("&#39;"),
+            _ => escaped.push(c),
+        }
+    }
+    escaped
+}

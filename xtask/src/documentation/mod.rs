@@ -26,7 +26,7 @@ mod tests;
 use std::path::{Path, PathBuf};
 
 use crate::fmus::Fmu;
-use crate::workspace::{read, workspace_root, Result};
+use crate::workspace::{escape, read, workspace_root, Result};
 use model_description::{attribute, ModelDescription};
 
 /// The hand-written part of each FMU's page, in its [`Fmu::documentation`] folder.
@@ -139,20 +139,4 @@ fn markdown_table(attributes: &model_description::Attributes, folder: &Path, roo
         escape(section)
     );
     Ok(markdown::to_html(&table, &attributes))
-}
-
-/// `text` as HTML text or attribute content (in double or single quotes).
-pub fn escape(text: &str) -> String {
-    let mut escaped = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => escaped.push_str("&amp;"),
-            '<' => escaped.push_str("&lt;"),
-            '>' => escaped.push_str("&gt;"),
-            '"' => escaped.push_str("&quot;"),
-            '\'' => escaped.push_str("&#39;"),
-            _ => escaped.push(c),
-        }
-    }
-    escaped
 }

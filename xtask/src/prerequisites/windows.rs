@@ -124,16 +124,15 @@ fn add_target_with_rustup_or_debian() -> Result<Toolchain> {
 fn ensure_debian_toolchain() -> Result<Toolchain> {
     let present = || {
         let runs = |program: &str| succeeds(Command::new(program).arg("--version"));
-        let complete = Path::new(DEBIAN_STD_SOURCES).is_file() && runs(DEBIAN_RUSTC) && runs(DEBIAN_RUSTDOC);
-        (complete && succeeds(Command::new(DEBIAN_CARGO).arg("--version"))).then(|| PathBuf::from(DEBIAN_CARGO))
+        Path::new(DEBIAN_STD_SOURCES).is_file() && [DEBIAN_RUSTC, DEBIAN_RUSTDOC, DEBIAN_CARGO].into_iter().all(runs)
     };
-    if present().is_none() {
+    if !present() {
         install_debian_packages(
             &["rustc-web", "cargo-web", "rust-web-src"],
             "Debian's Rust with the standard library's sources (to build it for Windows)",
         )?;
     }
-    present().map(|_| Toolchain::Debian).ok_or_else(|| {
+    present().then_some(Toolchain::Debian).ok_or_else(|| {
         format!("{DEBIAN_RUSTC}, {DEBIAN_RUSTDOC}, {DEBIAN_CARGO} or {DEBIAN_STD_SOURCES} is still missing after installing rustc-web, cargo-web and rust-web-src")
     })
 }
@@ -153,12 +152,16 @@ pub fn wine_environment() -> Result<Vec<(&'static str, PathBuf)>> {
         "wine or wineserver is still not on PATH after installing wine and wine64",
     )?;
     let prefix = workspace_root().join("target/wine");
-    let quiet = |command: &mut Command| {
-        // No Mono or Gecko installer dialogs, no debug chatter on every run.
-        command.env("WINEPREFIX", &prefix).env("WINEARCH", "win64").env("WINEDEBUG", "-all");
-        command.env("WINEDLLOVERRIDES", "mscoree,mshtml=");
-    };
     let system32 = prefix.join("drive_c/windows/system32");
+    // No Mono or Gecko installer dialogs, no debug chatter on every run.
+    let environment = vec![
+        ("WINEPREFIX", prefix.clone()),
+        ("WINEDEBUG", "-all".into()),
+        ("WINEDLLOVERRIDES", "mscoree,mshtml=".into()),
+    ];
+    let quiet = |command: &mut Command| {
+        command.envs(environment.iter().cloned()).env("WINEARCH", "win64");
+    };
     if !system32.join("kernel32.dll").is_file() {
         eprintln!("xtask: creating the wine prefix {}", prefix.display());
         let mut boot = Command::new(&wine);
@@ -173,5 +176,5 @@ pub fn wine_environment() -> Result<Vec<(&'static str, PathBuf)>> {
     let mut compile = Command::new("x86_64-w64-mingw32-gcc");
     compile.args(["-O2", "-Wall", "-shared", "-o"]).arg(&stand_in).arg(&source).arg("-ladvapi32");
     execute(&mut compile, "compiling the stand-in bcryptprimitives.dll")?;
-    Ok(vec![("WINEPREFIX", prefix), ("WINEDEBUG", "-all".into()), ("WINEDLLOVERRIDES", "mscoree,mshtml=".into())])
+    Ok(environment)
 }

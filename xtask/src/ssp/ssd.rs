@@ -24,7 +24,7 @@ use quick_xml::events::Event;
 use quick_xml::{Reader, XmlVersion};
 
 use super::{Component, System};
-use crate::workspace::Result;
+use crate::workspace::{escape, Result};
 
 /// The default experiment, in seconds.
 pub const START_TIME: f64 = 0.0;
@@ -203,9 +203,4 @@ pub fn system_structure(system: &System, components: &[(&Component, &[Variable])
     let _ = writeln!(ssd, "  </ssd:DefaultExperiment>");
     let _ = writeln!(ssd, "</ssd:SystemStructureDescription>");
     Ok(ssd)
-}
-
-/// `text` as XML attribute content.
-fn escape(text: &str) -> String {
-    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
