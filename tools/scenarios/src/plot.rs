@@ -9,6 +9,7 @@ use figure::{drawing, house_style, padded_range, render_png, tick_label, FONT};
 use fmu_driver::drive::InputMode;
 use fmu_driver::Fmu;
 
+use crate::report;
 use crate::simulate::Run;
 
 const WIDTH: u32 = 1800;
@@ -51,33 +52,31 @@ macro_rules! body_panel {
     };
 }
 
+/// A panel of a left and a right wheel's variable, around the bumps, in the wheels' colours.
+macro_rules! wheels_panel {
+    ($title:literal, $quantity:literal, $left:literal, $right:literal, zero_line: $zero_line:literal) => {
+        Panel {
+            title: $title,
+            quantity: $quantity,
+            curves: &[
+                Curve { variable: $left, legend: concat!($left, ", left wheel"), colour: LEFT },
+                Curve { variable: $right, legend: concat!($right, ", right wheel"), colour: RIGHT },
+            ],
+            zoom_to_bumps: true,
+            zero_line: $zero_line,
+        }
+    };
+}
+
 /// Row by row, two panels a row, and the last one across the whole width.
 const PANELS: [Panel; 7] = [
-    Panel {
-        title: "Road under each wheel",
-        quantity: "road height z_0",
-        curves: &[
-            Curve { variable: "z0l", legend: "z0l, left wheel", colour: LEFT },
-            Curve { variable: "z0r", legend: "z0r, right wheel", colour: RIGHT },
-        ],
-        zoom_to_bumps: true,
-        zero_line: false,
-    },
+    wheels_panel!("Road under each wheel", "road height z_0", "z0l", "z0r", zero_line: false),
     body_panel!("Body heave displacement", "z_v", "zv"),
     body_panel!("Body heave velocity", "dz_v/dt", "zv_dot"),
     body_panel!("Body heave acceleration", "d²z_v/dt²", "zv_ddot"),
     body_panel!("Body roll angle", "θ_v", "theta_v"),
     body_panel!("Body roll rate", "dθ_v/dt", "theta_v_dot"),
-    Panel {
-        title: "Total tyre load on each wheel",
-        quantity: "tyre load F_z",
-        curves: &[
-            Curve { variable: "Fz_l", legend: "Fz_l, left wheel", colour: LEFT },
-            Curve { variable: "Fz_r", legend: "Fz_r, right wheel", colour: RIGHT },
-        ],
-        zoom_to_bumps: true,
-        zero_line: true,
-    },
+    wheels_panel!("Total tyre load on each wheel", "tyre load F_z", "Fz_l", "Fz_r", zero_line: true),
 ];
 
 pub fn render(run: &Run, fmu: &Fmu) -> Result<Vec<u8>, String> {
@@ -121,7 +120,7 @@ pub fn render(run: &Run, fmu: &Fmu) -> Result<Vec<u8>, String> {
 fn subtitle(run: &Run) -> String {
     let mut settings: Vec<String> =
         run.road.settings().map(|s| format!("{} = {} {}", s.name, s.value, s.unit)).collect();
-    let changed = run.parameters.iter().filter(|(v, x)| v.start != Some(*x));
+    let changed = run.parameters.iter().filter(|(v, x)| report::is_changed(v, *x));
     settings.extend(changed.map(|(v, x)| format!("{} = {}", v.name, v.show(*x))));
     let inputs = match run.input_mode {
         InputMode::Interpolate => "inputs interpolated over each step",

@@ -133,6 +133,7 @@ fn changes_from_the_study(runs: &[Run]) -> Vec<String> {
     changes
 }
 
-fn is_changed(variable: &Variable, value: f64) -> bool {
+/// Whether a parameter's value differs from its start value (the study's).
+pub fn is_changed(variable: &Variable, value: f64) -> bool {
     variable.start != Some(value)
 }

@@ -135,8 +135,7 @@ pub fn render(figure: &Figure) -> Result<Vec<u8>, String> {
             .collect();
         let mut subtitle = format!("varied: {}", axes.join(" × "));
         if !study.fixed.is_empty() {
-            let fixed: Vec<String> =
-                study.fixed.iter().map(|(v, x)| format!("{} = {} {}", v.name, v.show(*x), v.unit)).collect();
+            let fixed: Vec<String> = study.fixed_settings().collect();
             subtitle += &format!("; set: {}", fixed.join(", "));
         }
         let inputs = match study.input_mode {

@@ -180,6 +180,11 @@ impl<'fmu> Study<'fmu> {
         self.fixed.iter().copied().chain(varied).collect()
     }
 
+    /// `name = value unit` of each parameter given with `--set`, for the figures and reports.
+    pub fn fixed_settings(&self) -> impl Iterator<Item = String> + '_ {
+        self.fixed.iter().map(|(v, x)| format!("{} = {} {}", v.name, v.show(*x), v.unit))
+    }
+
     /// `name = value, ...` of a point, for messages.
     pub fn describe(&self, point: &[f64]) -> String {
         let parts: Vec<String> = self.varied.iter().zip(point).map(|(v, x)| format!("{} = {x}", v.name)).collect();

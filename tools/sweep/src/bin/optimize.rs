@@ -171,7 +171,7 @@ fn report(
     }
     let changed = study.road.changed_settings();
     let mut fixed: Vec<String> = changed.map(|(s, _)| format!("{} = {} {}", s.name, s.value, s.unit)).collect();
-    fixed.extend(study.fixed.iter().map(|(v, x)| format!("{} = {} {}", v.name, v.show(*x), v.unit)));
+    fixed.extend(study.fixed_settings());
     if !fixed.is_empty() {
         text += &format!(", with {}", fixed.join(", "));
     }
