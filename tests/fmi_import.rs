@@ -14,15 +14,11 @@ use halfvehicleroll::model::{HalfVehicle, InputVector, Parameters, Signal};
 use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
 
 use common::physics::{self, Physics, DERIVATIVES, INPUTS, STATES};
-use common::{errors_of, messages_of, packaged_fmu, record_log_messages, sinusoidal_road};
-
-fn import() -> Fmi2Import {
-    fmi::import::from_path(packaged_fmu()).expect("the packaged FMU loads")
-}
+use common::{errors_of, import_packaged, messages_of, record_log_messages, sinusoidal_road};
 
 #[test]
 fn model_description_is_the_one_the_library_was_built_from() {
-    let import = import();
+    let import = import_packaged();
     let md = import.model_description();
     assert_eq!(md.guid, GUID);
     assert_eq!(md.co_simulation.as_ref().map(|cs| cs.model_identifier.as_str()), Some("HalfVehicleRoll"));
@@ -35,7 +31,7 @@ fn model_description_is_the_one_the_library_was_built_from() {
 #[test]
 fn sinusoidal_road_matches_the_model_and_the_study() {
     record_log_messages();
-    let import = import();
+    let import = import_packaged();
     let mut fmu = import.instantiate_cs("sinusoidal", false, true).expect("instantiates");
     fmu.setup_experiment(None, 0.0, Some(5.0)).unwrap();
     fmu.enter_initialization_mode().unwrap();
@@ -78,7 +74,7 @@ fn sinusoidal_road_matches_the_model_and_the_study() {
 #[test]
 fn bad_input_through_the_fmi_crate_is_an_error_with_a_message() {
     record_log_messages();
-    let import = import();
+    let import = import_packaged();
     let mut fmu = import.instantiate_cs("bad-input", false, true).expect("instantiates");
     assert!(fmu.do_step(0.0, 1e-3, true).is_err(), "doStep before initialisation");
     fmu.reset().unwrap();
@@ -97,7 +93,7 @@ fn value_references(import: &Fmi2Import) -> impl Fn(&str) -> u32 + '_ {
 #[test]
 fn model_exchange_gives_a_rust_solver_the_equations_derivatives() {
     record_log_messages();
-    let import = import();
+    let import = import_packaged();
     let md = import.model_description();
     assert_eq!(md.model_exchange.as_ref().map(|me| me.model_identifier.as_str()), Some("HalfVehicleRoll"));
     assert_eq!((md.num_states(), md.num_event_indicators()), (8, 8));

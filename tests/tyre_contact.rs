@@ -8,11 +8,7 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use halfvehicleroll::variables::{Input, Output, Parameter};
 
-use common::{messages_of, packaged_fmu, record_log_messages};
-
-fn import() -> Fmi2Import {
-    fmi::import::from_path(packaged_fmu()).expect("the packaged FMU loads")
-}
+use common::{import_packaged, messages_of, record_log_messages};
 
 /// A Co-Simulation instance with lift-off on, `settings` set before initialisation.
 fn lifting_off(import: &Fmi2Import, name: &str, settings: &[(Parameter, f64)]) -> InstanceCS {
@@ -88,7 +84,7 @@ fn energy(x: &[f64]) -> f64 {
 #[test]
 fn without_damping_the_energy_is_kept_over_1000_s_of_bouncing() {
     record_log_messages();
-    let import = import();
+    let import = import_packaged();
     // Dropped from 12 cm with the body further up and tilted: wheels in the air, rebound stops.
     let start = [
         (Parameter::zv_start, 0.17),
@@ -116,7 +112,7 @@ fn without_damping_the_energy_is_kept_over_1000_s_of_bouncing() {
 #[test]
 fn a_wheel_resting_at_exactly_zero_load_does_not_chatter() {
     record_log_messages();
-    let import = import();
+    let import = import_packaged();
     // Without gravity the static load is zero: at rest both tyres carry exactly nothing.
     let name = "zero-load";
     let mut fmu = lifting_off(&import, name, &[(Parameter::g, 0.0)]);
@@ -131,7 +127,7 @@ fn a_wheel_resting_at_exactly_zero_load_does_not_chatter() {
 #[test]
 fn both_wheels_in_the_air_and_a_touch_down_at_a_communication_point() {
     record_log_messages();
-    let import = import();
+    let import = import_packaged();
     // Raised 30 cm: both wheels leave at once; the body and axle fall.
     let name = "airborne";
     let raised = [(Parameter::zv_start, 0.3), (Parameter::za_start, 0.3)];
@@ -161,7 +157,7 @@ fn both_wheels_in_the_air_and_a_touch_down_at_a_communication_point() {
 #[test]
 fn a_switch_in_the_last_ulp_of_a_step_is_taken_once() {
     record_log_messages();
-    let import = import();
+    let import = import_packaged();
     let raised = [(Parameter::zv_start, 0.1), (Parameter::za_start, 0.1)];
     // Where the wheels land, from a first run with 1 ms steps.
     let first = "last-ulp-probe";

@@ -46,6 +46,12 @@ pub fn packaged_fmu() -> PathBuf {
     path
 }
 
+/// The packaged FMU ([`packaged_fmu`]) extracted and read with the `fmi` crate, as a Rust master
+/// loads it.
+pub fn import_packaged() -> fmi::fmi2::import::Fmi2Import {
+    fmi::import::from_path(packaged_fmu()).expect("the packaged FMU loads")
+}
+
 /// Every Real output (not the contact Booleans), in declaration order.
 pub fn real_outputs() -> Vec<Output> {
     Output::ALL.into_iter().filter(|o| !o.is_boolean()).collect()

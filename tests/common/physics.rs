@@ -69,10 +69,6 @@ pub fn state_index(name: &str) -> usize {
     STATES.iter().position(|s| *s == name).unwrap_or_else(|| panic!("{name} is not a state"))
 }
 
-pub fn input_index(name: &str) -> usize {
-    INPUTS.iter().position(|s| *s == name).unwrap_or_else(|| panic!("{name} is not an input"))
-}
-
 impl Physics {
     /// docs/model.md, "Parameters": the study's values, d and b as chosen there.
     pub fn study() -> Self {
@@ -137,10 +133,6 @@ impl Physics {
 
     pub fn a(&self) -> [[f64; 8]; 8] {
         std::array::from_fn(|i| self.derivative_row(i).0)
-    }
-
-    pub fn b(&self) -> [[f64; 6]; 8] {
-        std::array::from_fn(|i| self.derivative_row(i).1)
     }
 
     /// The output `name` (README, "The variables"; docs/model.md for f1–f4 and the forces).

@@ -6,7 +6,7 @@ use crate::cases::{Case, Random};
 use crate::common::physics::{self, INPUTS, OUTPUTS, STATES};
 use crate::described::{from_me, to_me, vrs};
 use crate::instance::Instance;
-use crate::{bits, close, OK};
+use crate::{assert_derivatives_are_the_equations, bits, close, OK};
 
 #[test]
 fn derivatives_are_a_x_plus_b_u_and_the_co_simulation_models() {
@@ -18,11 +18,8 @@ fn derivatives_are_a_x_plus_b_u_and_the_co_simulation_models() {
         let me = Instance::me_at(&case, 0.0, "derivatives");
         // The `_start` parameters are Model Exchange's initial state too.
         assert_eq!(me.states().map(|x| from_me(&x).map(f64::to_bits)), Ok(case.x.map(f64::to_bits)), "{at}");
-        let expected = physics::derivatives(&case.physics, &case.x, &case.u);
         let derivatives = from_me(&me.derivatives().unwrap());
-        for (i, ((value, size), fmu)) in expected.iter().zip(derivatives).enumerate() {
-            assert!(close(fmu, *value, *size), "{at}: d{}/dt = {fmu}, the equations give {value}", STATES[i]);
-        }
+        assert_derivatives_are_the_equations(&derivatives, &case.physics, &case.x, &case.u, &at);
         // Every output at the same point: y = C x + D u (the magnitudes f1–f4 as |·|).
         let outputs = me.get(&OUTPUTS).unwrap();
         for (name, fmu) in OUTPUTS.iter().zip(&outputs) {
@@ -50,11 +47,8 @@ fn derivatives_are_a_x_plus_b_u_and_the_co_simulation_models() {
         assert_eq!(me.set_states(&to_me(&moved.x)), OK);
         assert_eq!(me.set(&INPUTS, &moved.u), OK);
         assert_eq!(me.set_time(0.5 + n as f64), OK);
-        let expected = physics::derivatives(&moved.physics, &moved.x, &moved.u);
         let derivatives = from_me(&me.derivatives().unwrap());
-        for (i, ((value, size), fmu)) in expected.iter().zip(derivatives).enumerate() {
-            assert!(close(fmu, *value, *size), "{at}, moved: d{}/dt = {fmu}, the equations give {value}", STATES[i]);
-        }
+        assert_derivatives_are_the_equations(&derivatives, &moved.physics, &moved.x, &moved.u, &format!("{at}, moved"));
         assert!(me.errors().is_empty() && cs.errors().is_empty(), "{at}: {:?} {:?}", me.errors(), cs.errors());
     }
 }

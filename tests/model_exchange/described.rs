@@ -4,7 +4,6 @@
 use std::collections::HashMap;
 use std::sync::OnceLock;
 
-use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::schema::ScalarVariableElement;
 use fmi::traits::FmiImport;
 use halfvehicleroll::variables::GUID;
@@ -29,7 +28,7 @@ pub struct Described {
 pub fn described() -> &'static Described {
     static DESCRIBED: OnceLock<Described> = OnceLock::new();
     DESCRIBED.get_or_init(|| {
-        let import: Fmi2Import = fmi::import::from_path(common::packaged_fmu()).expect("the packaged FMU loads");
+        let import = common::import_packaged();
         let md = import.model_description();
         assert_eq!(md.guid, GUID, "the packaged FMU is the library linked here");
         let variables = &md.model_variables.variables;

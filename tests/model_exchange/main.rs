@@ -47,3 +47,20 @@ pub fn bits(values: &[f64]) -> Vec<u64> {
 pub fn close(actual: f64, expected: f64, size: f64) -> bool {
     (actual - expected).abs() <= RELATIVE * size
 }
+
+/// The FMU's derivatives (in docs/model.md's order, [`described::from_me`]) are the equations'
+/// ẋ = A x + B u for `physics` at (x, u), each [`close`] to its terms' size; `context` names the
+/// case in a failure.
+pub fn assert_derivatives_are_the_equations(
+    derivatives: &[f64; 8],
+    physics: &common::physics::Physics,
+    x: &[f64; 8],
+    u: &[f64; 6],
+    context: &str,
+) {
+    let expected = common::physics::derivatives(physics, x, u);
+    for (i, ((value, size), fmu)) in expected.iter().zip(derivatives).enumerate() {
+        let state = common::physics::STATES[i];
+        assert!(close(*fmu, *value, *size), "{context}: d{state}/dt = {fmu}, the equations give {value}");
+    }
+}

@@ -7,10 +7,10 @@ use fmi_sys::fmi2::*;
 use halfvehicleroll::fmi2::exports::*;
 
 use crate::cases::{Case, Random};
-use crate::common::physics::{self, Physics, INPUTS, STATES};
+use crate::common::physics::{Physics, INPUTS};
 use crate::described::from_me;
 use crate::instance::Instance;
-use crate::{bits, close, ERROR, OK};
+use crate::{assert_derivatives_are_the_equations, bits, ERROR, OK};
 
 /// A refused call: fmi2Error, a message naming the function and `words`, nothing applied.
 fn assert_refused(name: &str, words: &[&str], setup: impl Fn(&Instance), call: impl Fn(&Instance) -> fmi2Status) {
@@ -126,11 +126,8 @@ fn parameters_and_inputs_are_set_where_model_exchange_allows_them() {
     // Event mode: a tunable parameter is set, and the derivatives follow it.
     assert_eq!(fmu.set(&["k", "c_t"], &[60_000.0, 300.0]), OK, "{:?}", fmu.errors());
     let physics = Physics { k: 60_000.0, c_t: 300.0, ..case.physics };
-    let expected = physics::derivatives(&physics, &x, &case.u);
     let derivatives = from_me(&fmu.derivatives().unwrap());
-    for (i, ((value, size), fmu_value)) in expected.iter().zip(derivatives).enumerate() {
-        assert!(close(fmu_value, *value, *size), "d{}/dt = {fmu_value} after k in event mode: {value}", STATES[i]);
-    }
+    assert_derivatives_are_the_equations(&derivatives, &physics, &x, &case.u, "after k in event mode");
     // ... but not a fixed one: the initial state is the state before initialisation only.
     let before = fmu.all_bits();
     assert_eq!(fmu.set(&["zv_start"], &[0.2]), ERROR, "a fixed parameter in event mode");

@@ -146,6 +146,20 @@ def zoh_matrices(p, h):
     return e[:8, :8], e[:8, 8:]
 
 
+def foh_matrices(p, h):
+    """Exact discretisation over a step h of dx/dt = A x + B u with u ramping linearly from u(t) at
+    slope s: x(t+h) = Phi x(t) + Gamma0 u(t) + Gamma1 s, all from one expm of the augmented matrix
+    [[A, B, 0], [0, 0, I], [0, 0, 0]] h (its last block column is the response to a unit slope;
+    Gamma1 / h takes the increment u(t+h) - u(t) instead)."""
+    a, b = linearise(p)
+    m = np.zeros((20, 20))
+    m[:8, :8] = a
+    m[:8, 8:14] = b
+    m[8:14, 14:20] = np.eye(6)
+    e = scipy.linalg.expm(m * h)
+    return e[:8, :8], e[:8, 8:14], e[:8, 14:20]
+
+
 def zoh_simulate(x0, u_steps, h, p):
     """States at t_0 .. t_N for N steps of size h, input u_steps[n] held over [t_n, t_n+1).
 

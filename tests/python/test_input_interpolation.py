@@ -22,7 +22,6 @@ the step's own chord; what that shift changes is ~LEAD x slope, far below the to
 import fmpy
 import numpy as np
 import pytest
-import scipy.linalg
 
 import reference as ref
 from fmu_driver import input_signals
@@ -63,19 +62,6 @@ def test_study_roads_within_a_tenth_of_a_percent_of_the_continuous_solution(fmu_
     ref.assert_signals_close(result, continuous, ref.ROAD_SIGNALS, CONTINUOUS_TOL, label=road_name)
 
 
-def foh_matrices(p, h):
-    """x(t+h) = Phi x + Gamma0 u + Gamma1 (u(t+h) - u(t)) for an input ramping linearly over the
-    step: one expm of [[A, B, 0], [0, 0, I], [0, 0, 0]] h (its last block column is the response to
-    a unit slope, hence / h for an increment), from the scalar equations' A and B."""
-    a, b = ref.linearise(p)
-    m = np.zeros((20, 20))
-    m[:8, :8] = a
-    m[:8, 8:14] = b
-    m[8:14, 14:20] = np.eye(6)
-    e = scipy.linalg.expm(m * h)
-    return e[:8, :8], e[:8, 8:14], e[:8, 14:20] / h
-
-
 @pytest.mark.usefixtures("fmpy_input_derivatives")
 def test_piecewise_linear_road_is_exact(fmu_path):
     p = ref.params(c_t=500.0)  # tyre damping on, so the rate inputs matter too
@@ -100,7 +86,8 @@ def test_piecewise_linear_road_is_exact(fmu_path):
 
     result = simulate_interpolated(fmu_path, t, inputs_at, stop_time, start_values={"c_t": 500.0})
     u = inputs_at(t).T
-    phi, gamma0, gamma1 = foh_matrices(p, H)
+    phi, gamma0, gamma1 = ref.foh_matrices(p, H)
+    gamma1 = gamma1 / H  # for the increment u[n + 1] - u[n]
     x = np.zeros((len(t), 8))
     for n in range(len(t) - 1):
         x[n + 1] = phi @ x[n] + gamma0 @ u[n] + gamma1 @ (u[n + 1] - u[n])

@@ -112,17 +112,24 @@ def moving_windows(road, start, stop):
     return [(max(a, start), min(b, stop)) for a, b in merged if b > start and a < stop]
 
 
+def refined_times(road, start, stop, step, base):
+    """The times `base`, the road's breakpoints within (start, stop) and points every `step` where
+    the road moves (moving_windows), sorted, with no two closer than 1e-12 s (no accidental input
+    events)."""
+    points = [base, [b for b in road.breakpoints if start < b < stop]]
+    for a, b in moving_windows(road, start, stop):
+        n = int(np.ceil((b - a) / step - 1e-9))
+        points.append(np.linspace(a, b, n + 1))
+    t = np.unique(np.concatenate(points))
+    return t[np.concatenate([[True], np.diff(t) > 1e-12])]
+
+
 def road_table(road, start, stop, step=TABLE_STEP):
     """The road as FMPy's input table for a linear interpolation: points every `step` where the road
     moves (a bump's ends exactly among them, where its curvature jumps), every output point H (so the
     inputs at the samples are the road's own values) and nothing more where it is flat (linear
     interpolation of a constant is exact). The chord's error is step^2/8 of the road's curvature."""
-    points = [output_grid(start, stop), [b for b in road.breakpoints if start < b < stop]]
-    for a, b in moving_windows(road, start, stop):
-        n = int(np.ceil((b - a) / step - 1e-9))
-        points.append(np.linspace(a, b, n + 1))
-    t = np.unique(np.concatenate(points))
-    t = t[np.concatenate([[True], np.diff(t) > 1e-12])]  # no accidental input events
+    t = refined_times(road, start, stop, step, output_grid(start, stop))
     return input_signals(t, road.inputs(t).T)
 
 
@@ -483,12 +490,7 @@ def step_table(road, start, stop, step):
     """The road as a step function FMPy can give a Model Exchange FMU as it is: an input event
     (two rows at one time) every `step` where the road moves, the value over each step the road's
     at its middle (second order in the step). Returns the table, the step edges and the values."""
-    edges = [np.array([start, stop]), [b for b in road.breakpoints if start < b < stop]]
-    for a, b in moving_windows(road, start, stop):
-        n = int(np.ceil((b - a) / step - 1e-9))
-        edges.append(np.linspace(a, b, n + 1))
-    edges = np.unique(np.concatenate(edges))
-    edges = edges[np.concatenate([[True], np.diff(edges) > 1e-12])]
+    edges = refined_times(road, start, stop, step, np.array([start, stop]))
     held = road.inputs((edges[:-1] + edges[1:]) / 2)  # (6, K): the value over [edge k, edge k+1)
     times = np.concatenate([[edges[0]], np.repeat(edges[1:-1], 2), [edges[-1]]])
     values = np.repeat(held, 2, axis=1)

@@ -157,9 +157,7 @@ def reference_outputs(name) -> dict:
 # --------------------------------------------------------------------------------------------------
 
 def foh_states(p, t, u, slopes, x0=None):
-    """reference.py's linear model integrated exactly over each ramped step (expm of the augmented
-    matrix [[A, B, 0], [0, 0, I], [0, 0, 0]] h)."""
-    a, b = ref.linearise(p)
+    """reference.py's linear model integrated exactly over each ramped step (reference.foh_matrices)."""
     x = np.zeros((len(t), 8))
     if x0 is not None:
         x[0] = x0
@@ -167,12 +165,7 @@ def foh_states(p, t, u, slopes, x0=None):
     for n in range(len(t) - 1):
         h = t[n + 1] - t[n]
         if h not in cache:
-            m = np.zeros((20, 20))
-            m[:8, :8] = a
-            m[:8, 8:14] = b
-            m[8:14, 14:20] = np.eye(6)
-            e = scipy.linalg.expm(m * h)
-            cache[h] = (e[:8, :8], e[:8, 8:14], e[:8, 14:20])
+            cache[h] = ref.foh_matrices(p, h)
         phi, g0, g1 = cache[h]
         x[n + 1] = phi @ x[n] + g0 @ u[n] + g1 @ slopes[n]
     return x

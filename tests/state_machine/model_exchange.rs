@@ -67,7 +67,17 @@ pub fn differences_across_interfaces() -> Vec<String> {
 fn invoke_me_function_with_values(function: MeFunction, fmu: &Fmu, time: f64) -> (fmi2Status, Vec<f64>) {
     let (c, lib) = (fmu.c, fmu.lib());
     let (nx, ni) = (fmu.under.continuous_states, fmu.under.event_indicators);
-    let mut values = vec![f64::NAN; if function == MeFunction::GetEventIndicators { ni } else { nx }];
+    // The getters' arrays; nothing for the others.
+    let mut values = vec![
+        f64::NAN;
+        match function {
+            MeFunction::GetEventIndicators => ni,
+            MeFunction::GetDerivatives
+            | MeFunction::GetContinuousStates
+            | MeFunction::GetNominalsOfContinuousStates => nx,
+            _ => 0,
+        }
+    ];
     let status = unsafe {
         match function {
             MeFunction::EnterEventMode => lib.fmi2EnterEventMode(c),
@@ -83,7 +93,6 @@ fn invoke_me_function_with_values(function: MeFunction, fmu: &Fmu, time: f64) ->
             MeFunction::SetTime => lib.fmi2SetTime(c, time),
             MeFunction::SetContinuousStates => {
                 let states: Vec<f64> = (0..nx).map(|i| 1e-3 * (i + 1) as f64).collect();
-                values.clear();
                 lib.fmi2SetContinuousStates(c, states.as_ptr(), nx)
             }
             MeFunction::GetDerivatives => lib.fmi2GetDerivatives(c, values.as_mut_ptr(), nx),
@@ -94,15 +103,6 @@ fn invoke_me_function_with_values(function: MeFunction, fmu: &Fmu, time: f64) ->
             }
         }
     };
-    if !matches!(
-        function,
-        MeFunction::GetDerivatives
-            | MeFunction::GetEventIndicators
-            | MeFunction::GetContinuousStates
-            | MeFunction::GetNominalsOfContinuousStates
-    ) {
-        values.clear();
-    }
     (status, values)
 }
 
