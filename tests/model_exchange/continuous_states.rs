@@ -4,6 +4,7 @@
 use halfvehicleroll::fmi2::exports::*;
 
 use crate::cases::{Case, Random};
+use crate::common::physics;
 use crate::described::described;
 use crate::instance::{solve, Instance};
 use crate::{bits, OK};
@@ -52,11 +53,13 @@ fn the_event_indicators_are_the_tyre_loads_of_the_linear_model() {
     assert_eq!(unsafe { fmi2GetEventIndicators(fmu.c, indicators.as_mut_ptr(), 8) }, OK);
     let p = &case.physics;
     let static_load = (p.m_v + p.m_a) * 9.81 / 2.0;
-    let tyre_forces = fmu.get(&["Ft_l", "Ft_r"]).unwrap();
-    for (side, force) in tyre_forces.iter().enumerate() {
+    for (side, force) in ["Ft_l", "Ft_r"].into_iter().enumerate() {
+        // The oracle's dynamic tyre force at the case's state and inputs (docs/model.md).
+        let (force, size) = physics::output_value(&p.output(force), &case.x, &case.u);
         let load = static_load + force;
         assert!(load > 0.0, "case too large: {load}");
-        assert!((indicators[side] - load).abs() <= 1e-9 * load, "{indicators:?} against {load}");
+        let tolerance = 1e-12 * (static_load + size);
+        assert!((indicators[side] - load).abs() <= tolerance, "{indicators:?} against {load}");
     }
     assert_eq!(indicators[2..], [1.0; 6], "nothing else is watched");
     assert_eq!(
