@@ -147,8 +147,7 @@ impl<M: Model> Instance<M> {
 
     /// Reports a warning or discard: the call goes on, and returns at least this status.
     pub fn report(&mut self, status: Status, message: &str) {
-        self.status = self.status.max(status);
-        self.logger.log(status, Category::StatusWarning, message);
+        Notes::new(&self.logger, &mut self.status).report(status, message);
     }
 
     /// Logs a call, `function(arguments)`, when `logCalls` is on; the text is built only then.

@@ -72,7 +72,7 @@ pub struct Logger {
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     /// Debug logging per category, in `Category::ALL` order.
-    enabled: [bool; 4],
+    enabled: [bool; Category::ALL.len()],
 }
 
 impl Logger {
@@ -82,14 +82,19 @@ impl Logger {
         instance_name: &str,
         logging_on: bool,
     ) -> Self {
-        Self { callback, environment, instance_name: c_string(instance_name), enabled: [logging_on; 4] }
+        Self {
+            callback,
+            environment,
+            instance_name: c_string(instance_name),
+            enabled: [logging_on; Category::ALL.len()],
+        }
     }
 
     /// `fmi2SetDebugLogging`: no categories means all of them. Unknown names are returned so the
     /// caller can warn about them; the known ones still take effect.
     pub fn set_debug_logging<'a>(&mut self, on: bool, categories: &[&'a str]) -> Vec<&'a str> {
         if categories.is_empty() {
-            self.enabled = [on; 4];
+            self.enabled = [on; Category::ALL.len()];
             return Vec::new();
         }
         let mut unknown = Vec::new();

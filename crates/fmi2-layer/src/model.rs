@@ -28,8 +28,13 @@ impl<'a> Notes<'a> {
     /// A warning, always logged (category `logStatusWarning`).
     #[cold]
     pub fn warning(&mut self, message: &str) {
-        *self.status = (*self.status).max(Status::Warning);
-        self.logger.log(Status::Warning, Category::StatusWarning, message);
+        self.report(Status::Warning, message);
+    }
+
+    /// A warning or discard, always logged: the call goes on, and returns at least `status`.
+    pub(crate) fn report(&mut self, status: Status, message: &str) {
+        *self.status = (*self.status).max(status);
+        self.logger.log(status, Category::StatusWarning, message);
     }
 
     /// Whether events are logged: a model builds their messages only then.

@@ -101,7 +101,7 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
     }
     let interface = *INTERFACES.get(usize::from(reader.u8()?)).ok_or("unknown interface code")?;
     let phase = *PHASES.get(usize::from(reader.u8()?)).ok_or("unknown instance state code")?;
-    if !phase_of(interface, phase) {
+    if !phase.is_of(interface) {
         return Err(format!("state {} is not one of {}", phase.name(), interface.name()));
     }
     let stop_defined = match reader.u8()? {
@@ -118,15 +118,6 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
     check_times(interface, phase, start_time, stop_time, time, step_start)?;
     let model = M::decode(reader.take(M::STATE_LENGTH)?)?;
     Ok(Simulation { interface, phase, experiment: Experiment { start_time, stop_time }, time, step_start, model })
-}
-
-/// Whether an instance of `interface` can be in `phase`.
-fn phase_of(interface: Interface, phase: Phase) -> bool {
-    match phase {
-        Phase::StepComplete => interface == Interface::CoSimulation,
-        Phase::EventMode | Phase::ContinuousTimeMode => interface == Interface::ModelExchange,
-        _ => true,
-    }
 }
 
 /// The order an instance keeps its times in: the stop time not before the start time; then either

@@ -26,6 +26,14 @@ impl Interface {
             Self::ModelExchange => "Model Exchange",
         }
     }
+
+    /// The phases an instance of this interface can be in, one bit per [`Phase`].
+    const fn phases(self) -> u8 {
+        match self {
+            Self::CoSimulation => CS_ANY,
+            Self::ModelExchange => ME_ANY,
+        }
+    }
 }
 
 /// Where an instance is in its life. StepComplete is Co-Simulation's; EventMode and
@@ -56,6 +64,12 @@ impl Phase {
     #[inline]
     const fn bit(self) -> u8 {
         1 << self as u8
+    }
+
+    /// Whether an instance of `interface` can be in this phase (StepComplete is Co-Simulation's
+    /// alone, EventMode and ContinuousTimeMode Model Exchange's).
+    pub fn is_of(self, interface: Interface) -> bool {
+        interface.phases() & self.bit() != 0
     }
 
     pub fn name(self) -> &'static str {
@@ -92,9 +106,12 @@ const ME_SET_REAL: u8 = Instantiated.bit() | InitializationMode.bit() | EventMod
 const ME_SETTABLE: u8 = Instantiated.bit() | InitializationMode.bit() | EventMode.bit();
 const STEPPED: u8 = StepComplete.bit() | Terminated.bit();
 const SOLVING: u8 = EventMode.bit() | ContinuousTimeMode.bit();
-/// Only legal while a step is pending, which never happens here (fmi2CancelStep); or a call of
-/// the other interface.
+/// A call of the other interface: legal in none of this one's phases.
 const NEVER: u8 = 0;
+/// Only legal while a step is pending (fmi2CancelStep): stepInProgress, a state this layer never
+/// enters, so the bit after the phases', which no phase matches.
+const PENDING: u8 = 1 << Phase::ALL.len();
+const _: () = assert!(Phase::ALL.len() < u8::BITS as usize, "a phase bit and PENDING fit in a u8");
 
 /// Every exported function that takes an instance, written down once: its name without `fmi2`, its
 /// parameters and result as in the standard's header, its generic body in [`crate::exports`], and
@@ -133,7 +150,7 @@ macro_rules! fmi2_instance_calls {
             SetRealInputDerivatives(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, order: *const fmi2Integer, value: *const fmi2Real) -> fmi2Status => set_real_input_derivatives, CS_SETTABLE, NEVER;
             GetRealOutputDerivatives(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, order: *const fmi2Integer, value: *mut fmi2Real) -> fmi2Status => get_real_output_derivatives, STEPPED | Error.bit(), NEVER;
             DoStep(c: fmi2Component, currentCommunicationPoint: fmi2Real, communicationStepSize: fmi2Real, noSetFMUStatePriorToCurrentPoint: fmi2Boolean) -> fmi2Status => do_step, StepComplete.bit(), NEVER;
-            CancelStep(c: fmi2Component) -> fmi2Status => cancel_step, NEVER, NEVER;
+            CancelStep(c: fmi2Component) -> fmi2Status => cancel_step, PENDING, NEVER;
             GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status => get_status, STEPPED, NEVER;
             GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status => get_real_status, STEPPED, NEVER;
             GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status => get_integer_status, STEPPED, NEVER;
@@ -195,10 +212,10 @@ impl Call {
         self.allowed(interface) & phase.bit() != 0
     }
 
-    /// Whether the call belongs to `interface` at all: legal in some phase, or fmi2CancelStep,
-    /// Co-Simulation's although no step here ever pends (legal in no phase of either interface).
+    /// Whether the call belongs to `interface` at all: legal in some of its states, entered or
+    /// not (fmi2CancelStep is Co-Simulation's, although no step here ever pends).
     pub fn belongs_to(self, interface: Interface) -> bool {
-        self.allowed(interface) != NEVER || (self == Call::CancelStep && interface == Interface::CoSimulation)
+        self.allowed(interface) != NEVER
     }
 }
 

@@ -88,20 +88,13 @@ pub unsafe fn set_integer<M: Model>(
 
 /// The String getters and setters: no FMU here has such variables, so any value reference is
 /// unknown; the value array is still checked as the standard's contract requires.
-fn no_variables<M: Model, T>(
-    c: fmi2Component,
-    call: Call,
-    type_name: &str,
-    vr: *const u32,
-    nvr: usize,
-    value: *const T,
-) -> fmi2Status {
+fn no_strings<M: Model, T>(c: fmi2Component, call: Call, vr: *const u32, nvr: usize, value: *const T) -> fmi2Status {
     with_instance::<M>(c, call, |instance| {
         // SAFETY: the standard's contract: vr and value hold nvr elements each.
         let references = unsafe { slice(vr, nvr, "vr[]")? };
         instance.trace(call.name(), || format!("vr={references:?}"));
         check_array(value, nvr, "value[]")?;
-        crate::model::no_variables_of_type(type_name, references)
+        crate::model::no_variables_of_type("String", references)
     })
 }
 
@@ -121,7 +114,7 @@ pub unsafe fn get_string<M: Model>(
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    no_variables::<M, _>(c, Call::GetString, "String", vr, nvr, value.cast_const())
+    no_strings::<M, _>(c, Call::GetString, vr, nvr, value.cast_const())
 }
 
 pub unsafe fn set_boolean<M: Model>(
@@ -140,5 +133,5 @@ pub unsafe fn set_string<M: Model>(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    no_variables::<M, _>(c, Call::SetString, "String", vr, nvr, value)
+    no_strings::<M, _>(c, Call::SetString, vr, nvr, value)
 }
