@@ -224,10 +224,7 @@ fn variable(sv: BTreeMap<String, String>, kind: Kind, typed: BTreeMap<String, St
         "parameter" => Causality::Parameter,
         other => return Err(format!("{name}: causality {other} is not served by this FMU")),
     };
-    let number = |key: &str| match typed.get(key) {
-        Some(s) => s.parse::<f64>().map(Some).map_err(|e| format!("{name}: {key} {s:?} is not a number: {e}")),
-        None => Ok(None),
-    };
+    let number = |key: &str| units::optional_number(&typed, key, &name);
     Ok(Variable {
         display_unit: typed.get("displayUnit").cloned(),
         nominal: number("nominal")?,
@@ -333,9 +330,8 @@ fn check(md: &ModelDescription, model_identifier: &str) -> Result<(), Vec<String
     // ModelStructure: Outputs lists every output once, in order; InitialUnknowns is exactly the set
     // FMI 2.0 requires here (the calculated outputs: there are no calculated parameters).
     let outputs: Vec<usize> = indices_where(md, |v| v.causality == Causality::Output);
-    let inputs = indices_where(md, |v| v.causality == Causality::Input);
     // What an output may depend on: the inputs and, for Model Exchange, the continuous states.
-    let knowns: BTreeSet<usize> = inputs.into_iter().chain(model_exchange::states(md)).collect();
+    let knowns = model_exchange::knowns(md);
     let listed: Vec<usize> = md.outputs.iter().map(|(i, _)| *i).collect();
     expect(
         listed == outputs,
@@ -346,17 +342,13 @@ fn check(md: &ModelDescription, model_identifier: &str) -> Result<(), Vec<String
             None => {
                 errors.push(format!("Outputs/Unknown {i}: give dependencies explicitly (masters need them for loops)"))
             }
-            Some(deps) => {
-                let sorted = deps.windows(2).all(|w| w[0] < w[1]);
-                if !sorted || !deps.iter().all(|d| knowns.contains(d)) {
-                    errors.push(format!(
-                        "Outputs/Unknown {i}: dependencies {deps:?} must be ascending indices of inputs or states {knowns:?}"
-                    ));
-                }
-            }
+            Some(deps) if !model_exchange::are_known(deps, &knowns) => errors.push(format!(
+                "Outputs/Unknown {i}: dependencies {deps:?} must be ascending indices of inputs or states {knowns:?}"
+            )),
+            Some(_) => {}
         }
     }
-    model_exchange::check(md, model_identifier).into_iter().for_each(|error| errors.push(error));
+    errors.extend(model_exchange::check(md, model_identifier));
     if md.initial_unknowns != outputs {
         errors.push(format!(
             "InitialUnknowns must be exactly the calculated outputs {outputs:?} in order, found {:?}",

@@ -22,10 +22,15 @@ fn states_in_order(md: &ModelDescription) -> Vec<Option<usize>> {
     md.derivatives.iter().map(|(i, _)| md.variables.get(i.wrapping_sub(1)).and_then(|v| v.derivative)).collect()
 }
 
-/// The continuous states' indices: the knowns, with the inputs, that outputs and derivatives may
-/// depend on.
-pub(crate) fn states(md: &ModelDescription) -> BTreeSet<usize> {
-    md.variables.iter().filter_map(|v| v.derivative).collect()
+/// What outputs and derivatives may depend on: the inputs' and the continuous states' indices.
+pub(crate) fn knowns(md: &ModelDescription) -> BTreeSet<usize> {
+    let inputs = indices_where(md, |v| v.causality == Causality::Input);
+    inputs.into_iter().chain(md.variables.iter().filter_map(|v| v.derivative)).collect()
+}
+
+/// Whether `dependencies` are ascending indices of `knowns`, as ModelStructure lists them.
+pub(crate) fn are_known(dependencies: &[usize], knowns: &BTreeSet<usize>) -> bool {
+    dependencies.windows(2).all(|w| w[0] < w[1]) && dependencies.iter().all(|d| knowns.contains(d))
 }
 
 /// `numberOfEventIndicators`, 0 when absent (which [`check`] allows only without Model Exchange).
@@ -94,12 +99,11 @@ pub(crate) fn check(md: &ModelDescription, model_identifier: &str) -> Vec<String
             Some(_) => {}
         }
     }
-    let inputs = indices_where(md, |v| v.causality == Causality::Input);
-    let knowns: BTreeSet<usize> = inputs.into_iter().chain(states(md)).collect();
+    let knowns = knowns(md);
     for (i, dependencies) in &md.derivatives {
         match dependencies {
             None => errors.push(format!("Derivatives/Unknown {i}: give dependencies explicitly")),
-            Some(deps) if !(deps.windows(2).all(|w| w[0] < w[1]) && deps.iter().all(|d| knowns.contains(d))) => {
+            Some(deps) if !are_known(deps, &knowns) => {
                 errors.push(format!(
                     "Derivatives/Unknown {i}: dependencies {deps:?} must be ascending indices of inputs or states {knowns:?}"
                 ))

@@ -49,12 +49,14 @@ pub(crate) struct Effective<'a> {
 
 type Attributes = BTreeMap<String, String>;
 
+/// `key` as a number, if given.
+pub(crate) fn optional_number(attrs: &Attributes, key: &str, what: &str) -> Result<Option<f64>, String> {
+    attrs.get(key).map(|s| s.parse().map_err(|e| format!("{what}: {key} {s:?} is not a number: {e}"))).transpose()
+}
+
 /// `key` as a number, `default` when absent.
-pub(crate) fn number(attrs: &Attributes, key: &str, default: f64, what: &str) -> Result<f64, String> {
-    match attrs.get(key) {
-        Some(s) => s.parse().map_err(|e| format!("{what}: {key} {s:?} is not a number: {e}")),
-        None => Ok(default),
-    }
+fn number(attrs: &Attributes, key: &str, default: f64, what: &str) -> Result<f64, String> {
+    Ok(optional_number(attrs, key, what)?.unwrap_or(default))
 }
 
 pub(crate) fn unit(attrs: &Attributes) -> Result<Unit, String> {
@@ -100,8 +102,7 @@ pub(crate) fn simple_type_content(ty: &mut SimpleType, kind: &str, attrs: &Attri
     }
     ty.unit = attrs.get("unit").cloned();
     ty.display_unit = attrs.get("displayUnit").cloned();
-    ty.nominal =
-        attrs.get("nominal").map(|_| number(attrs, "nominal", 1.0, &format!("SimpleType {}", ty.name))).transpose()?;
+    ty.nominal = optional_number(attrs, "nominal", &format!("SimpleType {}", ty.name))?;
     Ok(())
 }
 
@@ -155,15 +156,8 @@ pub(crate) fn check(md: &ModelDescription) -> Vec<String> {
         }
         // A variable inherits these, and only a Real may carry them.
         if ty.kind.as_deref().is_some_and(|kind| kind != "Real") {
-            for (given, attribute) in [
-                (ty.unit.is_some(), "unit"),
-                (ty.display_unit.is_some(), "displayUnit"),
-                (ty.nominal.is_some(), "nominal"),
-            ] {
-                if given {
-                    errors.push(format!("{what}: only a Real type has a {attribute}"));
-                }
-            }
+            let given = given_unit_attributes(&ty.unit, &ty.display_unit, ty.nominal);
+            errors.extend(given.map(|attribute| format!("{what}: only a Real type has a {attribute}")));
         }
         errors.extend(unit_and_display_unit(md, ty.unit.as_deref(), ty.display_unit.as_deref(), &what));
         errors.extend(ty.nominal.and_then(|x| positive(x, &format!("{what}: nominal"))));
@@ -199,18 +193,22 @@ fn check_variable(md: &ModelDescription, v: &Variable) -> Vec<String> {
         }
         Kind::Integer | Kind::Boolean => {
             let kind = if v.kind == Kind::Integer { "an Integer" } else { "a Boolean" };
-            for (given, attribute) in [
-                (v.unit.is_some(), "unit"),
-                (v.display_unit.is_some(), "displayUnit"),
-                (v.nominal.is_some(), "nominal"),
-            ] {
-                if given {
-                    errors.push(format!("{n}: {kind} has no {attribute} in FMI 2.0"));
-                }
-            }
+            let given = given_unit_attributes(&v.unit, &v.display_unit, v.nominal);
+            errors.extend(given.map(|attribute| format!("{n}: {kind} has no {attribute} in FMI 2.0")));
         }
     }
     errors
+}
+
+/// Which of the attributes only a Real may have (`unit`, `displayUnit`, `nominal`) are given.
+fn given_unit_attributes(
+    unit: &Option<String>,
+    display_unit: &Option<String>,
+    nominal: Option<f64>,
+) -> impl Iterator<Item = &'static str> {
+    [(unit.is_some(), "unit"), (display_unit.is_some(), "displayUnit"), (nominal.is_some(), "nominal")]
+        .into_iter()
+        .filter_map(|(given, attribute)| given.then_some(attribute))
 }
 
 /// `unit`, if given, is in UnitDefinitions, and `display_unit`, if given, is one of its display units.
