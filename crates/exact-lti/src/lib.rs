@@ -91,15 +91,16 @@ impl<const N: usize, const M: usize> Discretization<N, M> {
         if norm.is_nan() || norm > MAX_EXPONENT_NORM {
             return Err(ExactStepError::TooStiff { norm });
         }
-        let e = m.exp();
-        if !e.iter().all(|x| x.is_finite()) {
+        // Not `e`: that is the constant term, above.
+        let exp = m.exp();
+        if !exp.iter().all(|x| x.is_finite()) {
             return Err(ExactStepError::Overflow);
         }
         Ok(Self {
-            phi: e.fixed_view::<N, N>(0, 0).into_owned(),
-            gamma_hold: e.fixed_view::<N, M>(0, N).into_owned(),
-            gamma_ramp: e.fixed_view::<N, M>(0, N + M).into_owned(),
-            offset: e.fixed_view::<N, 1>(0, N + 2 * M).into_owned(),
+            phi: exp.fixed_view::<N, N>(0, 0).into_owned(),
+            gamma_hold: exp.fixed_view::<N, M>(0, N).into_owned(),
+            gamma_ramp: exp.fixed_view::<N, M>(0, N + M).into_owned(),
+            offset: exp.fixed_view::<N, 1>(0, N + 2 * M).into_owned(),
         })
     }
 
@@ -118,16 +119,20 @@ impl<const N: usize, const M: usize> Discretization<N, M> {
 
 /// How many (system, step size) pairs are kept: masters alternate between a few step sizes (a
 /// regular step and a last, shorter one), a piecewise-linear model between a few modes.
-const CACHED_STEP_SIZES: usize = 8;
+const CACHED_ENTRIES: usize = 8;
 
 /// Which of a model's systems (a piecewise-linear model's mode), and the step size's bits.
 type Key = (u32, u64);
+
+/// A system's (A, B, e), as [`DiscretizationCache::get`] takes them.
+pub type System<'a, const N: usize, const M: usize> =
+    (&'a SMatrix<f64, N, N>, &'a SMatrix<f64, N, M>, &'a SVector<f64, N>);
 
 /// Discretisations by system and exact step size, for one parameter set; replaced by a new one when
 /// the parameters change. A fixed array, so that stepping never allocates.
 #[derive(Clone, Debug, Default)]
 pub struct DiscretizationCache<const N: usize, const M: usize, const AUGMENTED: usize> {
-    entries: [Option<(Key, Discretization<N, M>)>; CACHED_STEP_SIZES],
+    entries: [Option<(Key, Discretization<N, M>)>; CACHED_ENTRIES],
     oldest: usize,
     /// Where the last hit was: masters mostly repeat one step size, so look there first.
     last: usize,
@@ -144,13 +149,13 @@ where
     pub fn get(
         &mut self,
         system: u32,
-        (a, b, e): (&SMatrix<f64, N, N>, &SMatrix<f64, N, M>, &SVector<f64, N>),
+        matrices: System<'_, N, M>,
         h: f64,
     ) -> Result<&Discretization<N, M>, ExactStepError> {
         let key = (system, h.to_bits());
         // Masters mostly repeat one step size: one comparison with the last hit, the rest out of line.
         if !self.holds(self.last, key) {
-            self.last = self.find_or_fill(key, (a, b, e), h)?;
+            self.last = self.find_or_fill(key, matrices, h)?;
         }
         match &self.entries[self.last] {
             Some((_, discretization)) => Ok(discretization),
@@ -164,19 +169,14 @@ where
 
     /// The entry that holds `h`, filled on a miss.
     #[inline(never)]
-    fn find_or_fill(
-        &mut self,
-        key: Key,
-        (a, b, e): (&SMatrix<f64, N, N>, &SMatrix<f64, N, M>, &SVector<f64, N>),
-        h: f64,
-    ) -> Result<usize, ExactStepError> {
-        if let Some(slot) = (0..CACHED_STEP_SIZES).find(|&slot| self.holds(slot, key)) {
+    fn find_or_fill(&mut self, key: Key, (a, b, e): System<'_, N, M>, h: f64) -> Result<usize, ExactStepError> {
+        if let Some(slot) = (0..CACHED_ENTRIES).find(|&slot| self.holds(slot, key)) {
             return Ok(slot);
         }
         let discretization = Discretization::new::<AUGMENTED>(a, b, e, h)?;
         let slot = self.oldest;
         self.entries[slot] = Some((key, discretization));
-        self.oldest = (slot + 1) % CACHED_STEP_SIZES;
+        self.oldest = (slot + 1) % CACHED_ENTRIES;
         Ok(slot)
     }
 }
