@@ -194,12 +194,14 @@ fn new_step_size(c: &mut Criterion) {
 
 /// A 1 ms step of the model in which the left wheel leaves the road (tyre_lift_off): the event is
 /// located on the exact solution and the step split there. The wheel starts 0.1 mm short of
-/// lifting off, moving up at 1 m/s: it leaves 0.1 ms into the step.
+/// lifting off, moving up at 1 m/s: it leaves 0.1 ms into the step (the axle is tilted so that
+/// the right tyre stays compressed).
 fn step_with_one_event(c: &mut Criterion) {
     let p = Parameters { tyre_lift_off: true, ..Parameters::default() };
     let mut vehicle = HalfVehicle::new(p).unwrap();
-    let lifted = p.static_tyre_load() / p.k_t - 1e-4;
-    vehicle.set_state(StateVector::from_column_slice(&[0.0, 0.0, lifted, 0.0, 0.0, 0.0, 1.0, 0.0]));
+    let tilt = 0.01;
+    let lifted = p.static_tyre_load() / p.k_t - 1e-4 - p.b * tilt;
+    vehicle.set_state(StateVector::from_column_slice(&[0.0, 0.0, lifted, tilt, 0.0, 0.0, 1.0, 0.0]));
     let (u, zero) = (InputVector::zeros(), InputVector::zeros());
     let mut probe = vehicle.clone();
     probe.step(1e-3, &u, Some(&zero)).unwrap();

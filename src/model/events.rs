@@ -15,8 +15,7 @@ pub const MAX_SWITCHES_PER_STEP: usize = 64;
 const LOCATED_WITHIN: f64 = 1e-13;
 
 /// The most sub-steps one step is searched in: a step of 10⁴/ω and more (seconds for the
-/// Defender) with switching modes is refused rather than searched for minutes; with only the
-/// linear tyre's report watched it is checked at its ends.
+/// Defender) with switching modes is refused rather than searched for minutes.
 const MAX_SUBSTEPS: f64 = 1e4;
 
 /// What changed at an event.
@@ -99,8 +98,8 @@ fn any_below(levels: &Levels, count: usize) -> bool {
 }
 
 impl HalfVehicle {
-    /// The step of [`HalfVehicle::step`] when the mode watches something: sub-steps no longer than
-    /// the mode's longest, each checked for a sign change of a watched function.
+    /// The step of [`HalfVehicle::step`] with lift-off or stops: sub-steps no longer than the
+    /// mode's longest, each checked for a sign change of a watched function.
     pub(super) fn step_with_switches(
         &mut self,
         h: f64,
@@ -118,14 +117,12 @@ impl HalfVehicle {
             levels = self.watched_levels(&point.x, u, &du);
         }
         let mut switches = 0;
-        'mode: while point.t < h && !self.watched.is_empty() {
+        // With lift-off or stops a mode always watches something: its tyres' or its stops' functions.
+        'mode: while point.t < h {
             let remaining = h - point.t;
-            let mut pieces = (remaining / self.longest_substep).ceil().max(1.0);
+            let pieces = (remaining / self.longest_substep).ceil().max(1.0);
             if pieces > MAX_SUBSTEPS {
-                if self.parameters.tyre_lift_off || self.parameters.has_bump_stops() {
-                    return Err(StepError::TooLongForSwitches { h, longest: MAX_SUBSTEPS * self.longest_substep });
-                }
-                pieces = 1.0;
+                return Err(StepError::TooLongForSwitches { h, longest: MAX_SUBSTEPS * self.longest_substep });
             }
             let dt = remaining / pieces;
             let mut piece = 0.0;
@@ -147,10 +144,6 @@ impl HalfVehicle {
                 point = Point { t: end_time, x: end };
                 levels = end_levels;
             }
-        }
-        if point.t < h {
-            // Nothing is watched any more (the linear tyre's loads reported): the rest in one step.
-            point.x = self.exact_step(h - point.t, &point.x, &input_at(point.t), slope)?;
         }
         self.state = point.x;
         Ok(())
@@ -180,10 +173,10 @@ impl HalfVehicle {
 
     /// The watched functions' signed (value, rate) at one point.
     fn watched_levels(&self, x: &StateVector, u: &InputVector, du: &InputVector) -> Levels {
-        let mut levels = [(0.0, 0.0); 8];
+        let (values, rates) = self.switching.levels(&self.system, x, u, du);
+        let mut levels = [(0.0, 0.0); FUNCTIONS];
         for (level, watched) in levels.iter_mut().zip(self.watched.as_slice()) {
-            let l = self.switching.level(watched.function, &self.system, x, u, du);
-            *level = (watched.sign * l.value, watched.sign * l.rate);
+            *level = (watched.sign * values[watched.function], watched.sign * rates[watched.function]);
         }
         levels
     }
@@ -212,7 +205,7 @@ impl HalfVehicle {
                 // A dip in between: a sign change there if the exact solution confirms it.
                 let tau = s * dt;
                 let x = self.exact_from(start, tau, u, du)?;
-                let g = watched.sign * self.switching.value(watched.function, &x, &(u + du * (start.t + tau)));
+                let g = watched.sign * self.switching.values(&x, &(u + du * (start.t + tau)))[watched.function];
                 (g < 0.0).then_some((tau, x, g))
             } else {
                 None
@@ -288,6 +281,41 @@ impl HalfVehicle {
             };
         }
         Ok((high, x_high))
+    }
+
+    /// The linear model's report of a tyre load found below zero at the end of the step just taken
+    /// from `start`: at the step's start (the inputs jumped there), or where the load crossed zero,
+    /// located on the exact solution. A load below zero only within a step, not at its end, is not
+    /// seen (docs/model.md): watching the loads at the steps' ends alone keeps the study's step as
+    /// cheap as it was.
+    #[cold]
+    #[inline(never)]
+    pub(super) fn report_negative_loads(
+        &mut self,
+        start: &StateVector,
+        h: f64,
+        u: &InputVector,
+        slope: Option<&InputVector>,
+        at_end: [f64; 2],
+    ) {
+        let du = slope.copied().unwrap_or_else(InputVector::zeros);
+        let at_start = self.switching.loads(start, u);
+        for side in Side::BOTH {
+            let function = super::switching::Function::Load(side).index();
+            let (g0, g1) = (at_start[side as usize], at_end[side as usize]);
+            if self.negative_load_reported[side as usize] || (g0 >= 0.0 && g1 >= 0.0) {
+                continue;
+            }
+            let at = if g0 < 0.0 {
+                0.0
+            } else {
+                let point = Point { t: 0.0, x: *start };
+                let load = Watched { function, sign: 1.0 };
+                self.locate(&point, &load, (g0, h, self.state, g1), u, &du).map_or(h, |(at, _)| at)
+            };
+            self.negative_load_reported[side as usize] = true;
+            self.events.push(Event { at, side, change: Change::NegativeLoad });
+        }
     }
 
     /// Brings the mode up to date at the point `at` seconds into the step (state `x`, inputs `u`,

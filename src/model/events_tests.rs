@@ -82,11 +82,8 @@ fn a_switch_is_where_its_function_crosses_zero() {
                 let mut copy = before.clone();
                 copy.step(event.at, &zero, None).unwrap();
                 let side = event.side as usize;
-                let compression = copy.switching.value(
-                    super::super::switching::Function::Compression(event.side).index(),
-                    copy.state(),
-                    &zero,
-                );
+                let compression = copy.switching.values(copy.state(), &zero)
+                    [super::super::switching::Function::Compression(event.side).index()];
                 let rate = copy.state()[6] + [1.0, -1.0][side] * p.b * copy.state()[7];
                 assert!(compression.abs() <= 1e-12 * rate.abs() + 1e-15, "compression {compression} at {event:?}");
                 checked += 1;

@@ -256,10 +256,18 @@ impl HalfVehicle {
             return Err(StepError::TooLong { h, longest: self.longest_step });
         }
         self.events.clear();
-        if self.watched.is_empty() {
-            // Nothing can switch: the one exact step of a linear model.
-            let x = self.state;
-            self.state = self.exact_step(h, &x, u, slope)?;
+        if !self.parameters.tyre_lift_off && !self.parameters.has_bump_stops() {
+            // The study's linear model: nothing can switch, one exact step. Its tyre loads are
+            // checked at the step's end for the report (a crossing then located exactly).
+            let start = self.state;
+            self.state = self.exact_step(h, &start, u, slope)?;
+            if self.negative_load_reported != [true; 2] {
+                let end_inputs = slope.map_or(*u, |slope| u + slope * h);
+                let at_end = self.switching.loads(&self.state, &end_inputs);
+                if at_end[0].min(at_end[1]) < 0.0 {
+                    self.report_negative_loads(&start, h, u, slope, at_end);
+                }
+            }
             return Ok(());
         }
         let before = (self.state, self.mode, self.negative_load_reported);
@@ -284,9 +292,10 @@ impl HalfVehicle {
     /// The event indicators of Model Exchange: each switching function, signed to be ≥ 0 while the
     /// current mode holds, or 1 where the mode does not watch it.
     pub fn event_indicators(&self, u: &InputVector, indicators: &mut [f64; SWITCHING_FUNCTIONS]) {
+        let values = self.switching.values(&self.state, u);
         *indicators = [1.0; SWITCHING_FUNCTIONS];
         for watched in self.watched.as_slice() {
-            indicators[watched.function] = watched.sign * self.switching.value(watched.function, &self.state, u);
+            indicators[watched.function] = watched.sign * values[watched.function];
         }
     }
 

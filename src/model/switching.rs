@@ -2,11 +2,9 @@
 //! load F_lin, its compression δ_t and the stop margins σ_j, σ_r, each affine in the state and the
 //! inputs, and which of them a mode watches.
 
-use nalgebra::SMatrix;
-
 use super::mode::{Level, Mode, Side, SideLevels, Stop, Tyre};
 use super::params::Parameters;
-use super::state_space::{Geometry, InputChannel, InputVector, StateSpace, StateVector, INPUTS, STATES};
+use super::state_space::{InputChannel, InputVector, StateSpace, StateVector};
 
 /// Four functions per side.
 pub const FUNCTIONS: usize = 8;
@@ -32,81 +30,130 @@ impl Function {
     }
 }
 
-/// The eight functions of one parameter set, as f = c·x + d·u + k, stored by column so that each
-/// function's coefficients are contiguous.
+/// The eight functions of one parameter set, evaluated as docs/model.md writes them: each has a
+/// few terms (a dense row over x and u would be mostly zeros, and they are evaluated at every
+/// step).
 #[derive(Clone, Debug, PartialEq)]
 pub struct SwitchingFunctions {
-    states: SMatrix<f64, STATES, FUNCTIONS>,
-    inputs: SMatrix<f64, INPUTS, FUNCTIONS>,
-    constants: [f64; FUNCTIONS],
-    /// Whether a function depends on the rates in x (only the load, with c_t > 0): its own rate
-    /// then needs the accelerations.
-    on_rates: [bool; FUNCTIONS],
-    /// Without tyre damping the load is k_t·δ_t: the compression is then computed as the load over
-    /// k_t, so that the two never disagree in sign by rounding (a wheel would chatter at a switch).
-    compression_as_load: Option<f64>,
+    k_t: f64,
+    c_t: f64,
+    /// The lever arms of the tyres and of the springs, b and d.
+    b: f64,
+    d: f64,
+    static_load: f64,
+    clearance_jounce: f64,
+    clearance_rebound: f64,
+}
+
+/// The quantities of one side the functions are made of, at one instant.
+struct SideGeometry {
+    /// z_0 − (z_a ± bθ_a): the road over the tyre's contact point, and its rate.
+    road_over_contact: (f64, f64),
+    /// ż_0 − (ż_a ± bθ̇_a) and its rate, for the tyre's damping.
+    road_rate_over_contact: (f64, f64),
+    /// δ = z_v ± dθ_v − z_a ∓ dθ_a, the suspension's deflection, and its rate.
+    deflection: (f64, f64),
 }
 
 impl SwitchingFunctions {
     pub fn new(p: &Parameters) -> Self {
-        let geometry = Geometry::new(p);
-        let mut functions = Self {
-            states: SMatrix::zeros(),
-            inputs: SMatrix::zeros(),
-            constants: [0.0; FUNCTIONS],
-            on_rates: [false; FUNCTIONS],
-            compression_as_load: (p.c_t == 0.0).then_some(p.k_t),
+        Self {
+            k_t: p.k_t,
+            c_t: p.c_t,
+            b: p.b,
+            d: p.d,
+            static_load: p.static_tyre_load(),
+            clearance_jounce: p.clearance_jounce,
+            clearance_rebound: p.clearance_rebound,
+        }
+    }
+
+    /// The tyres' linear loads F_lin at state `x` and inputs `u`, alone: the study's linear model
+    /// checks them at every step.
+    #[inline]
+    pub fn loads(&self, x: &StateVector, u: &InputVector) -> [f64; 2] {
+        let load = |side: Side, sign: f64| {
+            let (road, road_rate) = (InputChannel::road(side) as usize, InputChannel::road_rate(side) as usize);
+            let (over, rate_over) = (u[road] - x[2] - sign * self.b * x[3], u[road_rate] - x[6] - sign * self.b * x[7]);
+            self.static_load + self.k_t * over + self.c_t * rate_over
         };
-        let static_load = p.static_tyre_load();
+        [load(Side::Left, 1.0), load(Side::Right, -1.0)]
+    }
+
+    /// Every function's value at state `x` and inputs `u`.
+    #[inline]
+    pub fn values(&self, x: &StateVector, u: &InputVector) -> [f64; FUNCTIONS] {
+        self.evaluate(x, u, None).0
+    }
+
+    /// Every function's value and rate at (x, u) with input rates `du`, the mode's `system` giving
+    /// the accelerations (only the tyres' damping needs them).
+    #[inline]
+    pub fn levels(
+        &self,
+        system: &StateSpace,
+        x: &StateVector,
+        u: &InputVector,
+        du: &InputVector,
+    ) -> ([f64; FUNCTIONS], [f64; FUNCTIONS]) {
+        self.evaluate(x, u, Some((system, du)))
+    }
+
+    /// The values, and with `rates_from` the rates.
+    #[inline(always)]
+    fn evaluate(
+        &self,
+        x: &StateVector,
+        u: &InputVector,
+        rates_from: Option<(&StateSpace, &InputVector)>,
+    ) -> ([f64; FUNCTIONS], [f64; FUNCTIONS]) {
+        let accelerations = match rates_from {
+            Some((system, _)) if self.c_t != 0.0 => system.accelerations(x, u),
+            _ => nalgebra::Vector4::zeros(),
+        };
+        let du = rates_from.map_or(InputVector::zeros(), |(_, du)| *du);
+        let (mut values, mut rates) = ([0.0; FUNCTIONS], [0.0; FUNCTIONS]);
         for side in Side::BOTH {
-            let (tyre, spring) = (geometry.tyre[side as usize], geometry.spring[side as usize]);
-            let (road, road_rate) = (InputChannel::road(side), InputChannel::road_rate(side));
+            let sign = [1.0, -1.0][side as usize];
+            let (road, road_rate) = (InputChannel::road(side) as usize, InputChannel::road_rate(side) as usize);
+            let contact = |q: [f64; 4]| q[2] + sign * self.b * q[3];
+            let deflect = |q: [f64; 4]| q[0] + sign * self.d * q[1] - q[2] - sign * self.d * q[3];
+            let [positions, velocities] = [[x[0], x[1], x[2], x[3]], [x[4], x[5], x[6], x[7]]];
+            let acceleration = [accelerations[0], accelerations[1], accelerations[2], accelerations[3]];
+            let geometry = SideGeometry {
+                road_over_contact: (u[road] - contact(positions), du[road] - contact(velocities)),
+                road_rate_over_contact: (u[road_rate] - contact(velocities), du[road_rate] - contact(acceleration)),
+                deflection: (deflect(positions), deflect(velocities)),
+            };
+            let mut put = |function: Function, (value, rate): (f64, f64)| {
+                values[function.index()] = value;
+                rates[function.index()] = rate;
+            };
             // F_lin = F_s + k_t (z_0 − H q) + c_t (ż_0 − H q̇)
-            let load = Function::Load(side).index();
-            for j in 0..4 {
-                functions.states[(j, load)] = -p.k_t * tyre[j];
-                functions.states[(j + 4, load)] = -p.c_t * tyre[j];
-            }
-            functions.inputs[(road as usize, load)] = p.k_t;
-            functions.inputs[(road_rate as usize, load)] = p.c_t;
-            functions.constants[load] = static_load;
-            functions.on_rates[load] = p.c_t != 0.0;
-            // δ_t = F_s/k_t + z_0 − H q
-            let compression = Function::Compression(side).index();
-            for j in 0..4 {
-                functions.states[(j, compression)] = -tyre[j];
-            }
-            functions.inputs[(road as usize, compression)] = 1.0;
-            functions.constants[compression] = static_load / p.k_t;
-            // σ_j = G q + s_j, σ_r = s_r − G q
-            let (jounce, rebound) = (Function::JounceMargin(side).index(), Function::ReboundMargin(side).index());
-            for j in 0..4 {
-                functions.states[(j, jounce)] = spring[j];
-                functions.states[(j, rebound)] = -spring[j];
-            }
-            functions.constants[jounce] = p.clearance_jounce;
-            functions.constants[rebound] = p.clearance_rebound;
+            let (over, over_rate) = geometry.road_over_contact;
+            let (rate_over, rate_over_rate) = geometry.road_rate_over_contact;
+            let load = (
+                self.static_load + self.k_t * over + self.c_t * rate_over,
+                self.k_t * over_rate + self.c_t * rate_over_rate,
+            );
+            put(Function::Load(side), load);
+            // δ_t = F_s/k_t + z_0 − H q; without tyre damping F_lin = k_t δ_t, computed as such so
+            // that the two never disagree in sign by rounding (a wheel would chatter at a switch).
+            let compression = if self.c_t == 0.0 {
+                (load.0 / self.k_t, load.1 / self.k_t)
+            } else {
+                (self.static_load / self.k_t + over, over_rate)
+            };
+            put(Function::Compression(side), compression);
+            // σ_j = δ + s_j, σ_r = s_r − δ
+            let (deflection, deflection_rate) = geometry.deflection;
+            put(Function::JounceMargin(side), (deflection + self.clearance_jounce, deflection_rate));
+            put(Function::ReboundMargin(side), (self.clearance_rebound - deflection, -deflection_rate));
         }
-        functions
+        (values, rates)
     }
 
-    /// The value of `function` at state `x` and inputs `u`.
-    #[inline]
-    pub fn value(&self, function: usize, x: &StateVector, u: &InputVector) -> f64 {
-        if let Some((load, k_t)) = self.as_load(function) {
-            return self.value(load, x, u) / k_t;
-        }
-        self.states.column(function).dot(x) + self.inputs.column(function).dot(u) + self.constants[function]
-    }
-
-    /// The load function of the same side, and k_t, when a compression is computed from it.
-    fn as_load(&self, function: usize) -> Option<(usize, f64)> {
-        let is_compression = (2..4).contains(&function);
-        self.compression_as_load.filter(|_| is_compression).map(|k_t| (function - 2, k_t))
-    }
-
-    /// Its value and rate at (x, u) with input rates `du`, the mode's `system` giving ẋ.
-    #[inline]
+    /// One function's value and rate.
     pub fn level(
         &self,
         function: usize,
@@ -115,17 +162,8 @@ impl SwitchingFunctions {
         u: &InputVector,
         du: &InputVector,
     ) -> Level {
-        if let Some((load, k_t)) = self.as_load(function) {
-            let Level { value, rate } = self.level(load, system, x, u, du);
-            return Level { value: value / k_t, rate: rate / k_t };
-        }
-        let c = self.states.column(function);
-        // ẋ's first half is the velocities; the accelerations only when the function needs them.
-        let mut rate = c.fixed_rows::<4>(0).dot(&x.fixed_rows::<4>(4)) + self.inputs.column(function).dot(du);
-        if self.on_rates[function] {
-            rate += c.fixed_rows::<4>(4).dot(&system.accelerations(x, u));
-        }
-        Level { value: self.value(function, x, u), rate }
+        let (values, rates) = self.levels(system, x, u, du);
+        Level { value: values[function], rate: rates[function] }
     }
 
     /// Every function of `side`, for the rules of the mode.
@@ -137,7 +175,8 @@ impl SwitchingFunctions {
         u: &InputVector,
         du: &InputVector,
     ) -> SideLevels {
-        let level = |function: Function| self.level(function.index(), system, x, u, du);
+        let (values, rates) = self.levels(system, x, u, du);
+        let level = |function: Function| Level { value: values[function.index()], rate: rates[function.index()] };
         SideLevels {
             load: level(Function::Load(side)),
             compression: level(Function::Compression(side)),
@@ -198,16 +237,24 @@ impl WatchList {
     pub fn as_slice(&self) -> &[Watched] {
         &self.entries[..self.len]
     }
-
-    pub fn is_empty(&self) -> bool {
-        self.len == 0
-    }
 }
 
 /// The first instant in [0, 1] (as a fraction of an interval) at which the cubic Hermite
 /// interpolant of a function with values `g0`, `g1` ≥ 0 and slopes `m0`, `m1` (per unit fraction)
 /// dips below zero, if it does: the interval's end points alone would miss a dip in between.
+#[inline]
 pub fn hermite_dip(g0: f64, g1: f64, m0: f64, m1: f64) -> Option<f64> {
+    // The basis functions of the slopes stay within ±4/27 on [0, 1] and those of the values sum to
+    // 1, so H ≥ min(g0, g1) − 4/27·(|m0| + |m1|): almost every step is cleared by that alone.
+    if g0.min(g1) > (4.0 / 27.0) * (m0.abs() + m1.abs()) {
+        return None;
+    }
+    hermite_dip_located(g0, g1, m0, m1)
+}
+
+#[cold]
+#[inline(never)]
+fn hermite_dip_located(g0: f64, g1: f64, m0: f64, m1: f64) -> Option<f64> {
     // H(s) = a s³ + b s² + m0 s + g0.
     let a = 2.0 * g0 + m0 - 2.0 * g1 + m1;
     let b = -3.0 * g0 - 2.0 * m0 + 3.0 * g1 - m1;
@@ -252,7 +299,7 @@ mod tests {
             (Function::ReboundMargin(Side::Left), 0.06 - deflection_l),
         ];
         for (function, value) in expect {
-            let got = f.value(function.index(), &x, &u);
+            let got = f.values(&x, &u)[function.index()];
             assert!((got - value).abs() <= 1e-12 * value.abs().max(1.0), "{function:?}: {got} != {value}");
         }
     }
@@ -265,5 +312,17 @@ mod tests {
         assert_eq!(hermite_dip(0.24, 0.24, 1.0, -1.0), None, "a hump");
         assert_eq!(hermite_dip(1.0, 2.0, 1.0, 1.0), None, "a line");
         assert_eq!(hermite_dip(0.0, 0.0, 0.0, 0.0), None, "resting at zero");
+        // Far from zero for its slopes: cleared by the bound, which holds for every cubic.
+        assert_eq!(hermite_dip(1.0, 1.0, -2.0, 2.0), None, "1 > 4/27·4: cleared by the bound");
+        let lowest = (0..=1000).map(|i| i as f64 / 1000.0).map(|s| {
+            let (h00, h10, h01, h11) = (
+                2.0 * s * s * s - 3.0 * s * s + 1.0,
+                s * s * s - 2.0 * s * s + s,
+                -2.0 * s * s * s + 3.0 * s * s,
+                s * s * s - s * s,
+            );
+            h00 + h10 * -2.0 + h01 + h11 * 2.0
+        });
+        assert!(lowest.fold(f64::INFINITY, f64::min) > 0.0);
     }
 }
