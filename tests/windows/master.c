@@ -15,7 +15,8 @@
  *   step T H BITS...          set the inputs, fmi2DoStep(T, H), print the outputs in hex
  *   save FILE                 fmi2GetFMUstate, fmi2SerializeFMUstate into FILE
  *   restore FILE              fmi2DeSerializeFMUstate from FILE, fmi2SetFMUstate
- * Anything but fmi2OK ends the run with exit status 1 and a message on stderr. */
+ * Anything but fmi2OK or fmi2Warning (the linear tyre's negative-load warning on the double bump,
+ * logged on stderr like every message) ends the run with exit status 1 and a message on stderr. */
 #include <inttypes.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -36,7 +37,7 @@ typedef unsigned int fmi2ValueReference;
 typedef double fmi2Real;
 typedef int fmi2Integer;
 typedef int fmi2Boolean;
-typedef int fmi2Status; /* fmi2OK = 0 */
+typedef int fmi2Status; /* fmi2OK = 0, fmi2Warning = 1 */
 typedef void (*fmi2CallbackLogger)(void *, const char *, fmi2Status, const char *, const char *, ...);
 typedef struct {
     fmi2CallbackLogger logger;
@@ -85,7 +86,7 @@ static void *function(const char *name) {
 }
 
 static void check(fmi2Status status, const char *call) {
-    if (status != 0) {
+    if (status > 1) {
         fprintf(stderr, "master: %s returned status %d\n", call, status);
         exit(1);
     }
