@@ -10,7 +10,7 @@ use std::ptr::null;
 
 use fmi_sys::fmi2::*;
 use halfvehicleroll::fmi2::exports::*;
-use halfvehicleroll::variables::{Input, Output, GUID};
+use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
 
 /// Counts the allocations made by the current thread (the test harness's other threads allocate
 /// at will and must not be counted).
@@ -81,6 +81,46 @@ fn a_communication_step_allocates_nothing_once_its_step_size_was_seen() {
         let other = fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 0);
         assert!(allocations() > before);
         fmi2FreeInstance(other);
+        fmi2FreeInstance(c);
+    }
+}
+
+/// With lift-off and bump stops a step that switches modes, locating each switch on the exact
+/// solution, allocates nothing either (logging off: an event's message is built only when logged).
+#[test]
+fn a_step_with_mode_switches_allocates_nothing() {
+    let (name, guid) = (CString::new("allocations-switching").unwrap(), CString::new(GUID).unwrap());
+    let contact = [Output::contact_l, Output::contact_r].map(Output::value_reference);
+    // Dropped from 10 cm with the body 5 cm higher: wheels leave and land, the rebound stops engage.
+    let settings = [
+        (Parameter::k_stop, 5e5),
+        (Parameter::clearance_jounce, 0.02),
+        (Parameter::clearance_rebound, 0.02),
+        (Parameter::za_start, 0.1),
+        (Parameter::zv_start, 0.15),
+    ];
+    let (vrs, values): (Vec<u32>, Vec<f64>) = settings.iter().map(|(p, v)| (p.value_reference(), *v)).unzip();
+    let lift_off = [Parameter::tyre_lift_off.value_reference()];
+    let mut flags = [0; 2];
+    // SAFETY: a live component and arrays of the announced lengths throughout.
+    unsafe {
+        let c = fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 0);
+        assert!(!c.is_null());
+        assert_eq!(fmi2SetReal(c, vrs.as_ptr(), vrs.len(), values.as_ptr()), fmi2Status_fmi2OK);
+        assert_eq!(fmi2SetBoolean(c, lift_off.as_ptr(), 1, [1].as_ptr()), fmi2Status_fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2Status_fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2Status_fmi2OK);
+        let h = 1e-3;
+        assert_eq!(fmi2DoStep(c, 0.0, h, 1), fmi2Status_fmi2OK); // the step size's discretisation
+        let (before, mut landings) = (allocations(), 0);
+        for n in 1..2000 {
+            let was_in_air = flags[0] == 0;
+            assert_eq!(fmi2DoStep(c, n as f64 * h, h, 1), fmi2Status_fmi2OK);
+            assert_eq!(fmi2GetBoolean(c, contact.as_ptr(), 2, flags.as_mut_ptr()), fmi2Status_fmi2OK);
+            landings += usize::from(was_in_air && flags[0] != 0);
+        }
+        assert_eq!(allocations() - before, 0, "allocations in 2000 steps with switches");
+        assert!(landings >= 1, "{landings} landings: the wheels do switch");
         fmi2FreeInstance(c);
     }
 }
