@@ -1,6 +1,8 @@
 //! What the builds and tests need from the machine, checked where the program that uses it looks,
 //! and installed with Debian's packages where that is possible.
 
+pub mod aarch64;
+pub mod cross;
 mod search;
 pub mod windows;
 
