@@ -9,6 +9,18 @@ pub struct Fmu {
     /// The folder, from the workspace root, of the FMU's hand-written documentation page
     /// (`page.html` and what it links to), beside its modelDescription.xml: see `documentation`.
     pub documentation: &'static str,
+    /// Its FMI 3.0 variant, packaged beside it as `target/fmu/fmi3/<modelIdentifier>.fmu` from
+    /// the same library: None for an FMI 2.0 FMU only.
+    pub fmi3: Option<Fmi3>,
+}
+
+/// An FMU's FMI 3.0 package.
+pub struct Fmi3 {
+    /// The folder, under the build script's OUT_DIR, that holds the package's own files:
+    /// modelDescription.xml and what goes beside it (terminalsAndIcons/...), all packaged as they are.
+    pub out_dir_folder: &'static str,
+    /// The environment variable that tells the tests where the packaged FMI 3.0 `.fmu` is.
+    pub test_variable: &'static str,
 }
 
 pub const VEHICLE: Fmu = Fmu {
@@ -16,12 +28,14 @@ pub const VEHICLE: Fmu = Fmu {
     model_identifier: "HalfVehicleRoll",
     test_variable: "HALFVEHICLEROLL_FMU",
     documentation: "modelDescription/documentation",
+    fmi3: Some(Fmi3 { out_dir_folder: "fmi3", test_variable: "HALFVEHICLEROLL_FMI3_FMU" }),
 };
 pub const ROAD: Fmu = Fmu {
     package: "roadprofile",
     model_identifier: "RoadProfile",
     test_variable: "ROADPROFILE_FMU",
     documentation: "road-profile/modelDescription/documentation",
+    fmi3: None,
 };
 
 pub const SKYHOOK: Fmu = Fmu {
@@ -29,6 +43,7 @@ pub const SKYHOOK: Fmu = Fmu {
     model_identifier: "Skyhook",
     test_variable: "SKYHOOK_FMU",
     documentation: "skyhook/modelDescription/documentation",
+    fmi3: None,
 };
 
 /// Every FMU of the workspace, in the order they are packaged: a new FMU is one more entry here.

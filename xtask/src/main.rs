@@ -2,7 +2,8 @@
 //!
 //! - `fmu`: build the release libraries for every platform of `platforms::PLATFORMS` (or those
 //!   named by `--platform`) and package every FMU of `fmus::FMUS` as
-//!   `target/fmu/<modelIdentifier>.fmu` (HalfVehicleRoll, RoadProfile, Skyhook).
+//!   `target/fmu/<modelIdentifier>.fmu` (HalfVehicleRoll, RoadProfile, Skyhook), and the FMI 3.0
+//!   variants as `target/fmu/fmi3/<modelIdentifier>.fmu` (HalfVehicleRoll).
 //! - `ssp`: package the FMUs, then every SSP 1.0 system of `ssp::SYSTEMS` in `target/ssp/`.
 //! - `test`: package the FMUs and systems, run the Rust tests (on Linux, then those that make sense
 //!   on Windows under wine), then the Python (FMPy) tests on them.
@@ -61,7 +62,9 @@ fn fmu(args: &[String]) -> workspace::Result {
     }
     let platforms = if folders.is_empty() { platforms::PLATFORMS.to_vec() } else { platforms::named(&folders)? };
     for packaged in packaging::build_for(&platforms)?.0 {
-        println!("{}", packaged.path.display());
+        for path in packaged.paths() {
+            println!("{}", path.display());
+        }
     }
     Ok(())
 }
@@ -70,13 +73,15 @@ fn fmu(args: &[String]) -> workspace::Result {
 fn usage() -> String {
     let names = |names: Vec<&str>| names.join(", ");
     let fmus = names(fmus::FMUS.iter().map(|f| f.model_identifier).collect());
-    let platforms = platforms::PLATFORMS.iter().map(|p| p.folder).collect::<Vec<_>>().join("|");
+    let fmi3 = names(fmus::FMUS.iter().filter(|f| f.fmi3.is_some()).map(|f| f.model_identifier).collect());
+    let platforms = platforms::usage_names();
     let systems = names(ssp::SYSTEMS.iter().map(|s| s.name).collect());
     format!(
-        "usage: cargo xtask fmu [--platform {platforms} ...] | ssp | test | bench | scenarios [ROAD ...] [OPTIONS] | sweep OPTIONS | optimize OPTIONS
-  fmu        build the release libraries for every platform ({platforms}; Windows cross-compiled)
-             and package target/fmu/<modelIdentifier>.fmu for each FMU:
-             {fmus}; --platform FOLDER builds and packages that platform alone
+        "usage: cargo xtask fmu [--platform FOLDER ...] | ssp | test | bench | scenarios [ROAD ...] [OPTIONS] | sweep OPTIONS | optimize OPTIONS
+  fmu        build the release libraries for every platform (by its FMI 2.0|3.0 folders: {platforms};
+             Windows and aarch64 cross-compiled) and package target/fmu/<modelIdentifier>.fmu for each
+             FMU: {fmus}, and target/fmu/fmi3/<modelIdentifier>.fmu for {fmi3}; --platform FOLDER
+             builds and packages that platform alone
   ssp        package the FMUs, then the SSP 1.0 systems target/ssp/<name>.ssp:
              {systems}
   test       package the FMUs and the systems, then run every test: Rust (on Linux, then under wine on

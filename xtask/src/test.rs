@@ -19,6 +19,7 @@ pub fn run() -> Result {
     let fmus = packaging::build_all()?;
     let systems = ssp::write_all(&fmus)?;
     let wine = prerequisites::windows::wine_environment()?;
+    prerequisites::aarch64::ensure_qemu()?;
     let all = std::env::join_paths(fmus.iter().map(|p| &p.path)).map_err(|e| format!("an FMU's path: {e}"))?;
     let with_fmus = |command: &mut Command| {
         with_packaged(command, &fmus, &wine, &all);
@@ -26,7 +27,8 @@ pub fn run() -> Result {
             command.env(system.test_variable, path);
         }
     };
-    for path in fmus.iter().map(|p| &p.path).chain(systems.iter().map(|(_, path)| path)) {
+    let packages = fmus.iter().flat_map(|p| [Some(&p.path), p.fmi3.as_ref()].into_iter().flatten());
+    for path in packages.chain(systems.iter().map(|(_, path)| path)) {
         eprintln!("xtask: packaged {}", path.display());
     }
     let mut rust = cargo();
@@ -44,7 +46,7 @@ pub fn run() -> Result {
 /// `win64` DLLs, which the `fmi` crate picks on Windows). Not the leak tests (valgrind), nor this
 /// machine's tools, nor the tests that drive wine from Linux.
 fn windows_suites(fmus: &packaging::AllPackaged, wine: &[(&str, PathBuf)]) -> Result {
-    let mut command = fmus.cross_build.cargo("test");
+    let mut command = fmus.cross_build(&prerequisites::windows::TARGET).cargo("test");
     for package in ["exact-lti", "fmi2-layer", "roads"].into_iter().chain(FMUS.iter().map(|f| f.package)) {
         command.args(["--package", package]);
     }
@@ -55,12 +57,16 @@ fn windows_suites(fmus: &packaging::AllPackaged, wine: &[(&str, PathBuf)]) -> Re
     execute(&mut command, "the Rust tests on Windows (under wine)")
 }
 
-/// What every test run is told: the wine environment, each FMU's variable and the list of them
-/// all, `all` (separated as the platform the tests run on separates paths).
+/// What every test run is told: the wine environment, each FMU's variables (FMI 2.0's, and FMI
+/// 3.0's for an FMU that has it) and the list of them all, `all` (FMI 2.0's, separated as the
+/// platform the tests run on separates paths).
 fn with_packaged(command: &mut Command, fmus: &packaging::AllPackaged, wine: &[(&str, PathBuf)], all: &OsStr) {
     command.envs(wine.iter().map(|(name, value)| (name, value)));
     for packaged in fmus.iter() {
         command.env(packaged.fmu.test_variable, &packaged.path);
+        if let (Some(fmi3), Some(path)) = (&packaged.fmu.fmi3, &packaged.fmi3) {
+            command.env(fmi3.test_variable, path);
+        }
     }
     command.env(ALL_FMUS_VARIABLE, all);
 }
