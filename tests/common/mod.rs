@@ -1,11 +1,14 @@
 //! Helpers shared by the Rust integration tests: the packaged vehicle FMU's path, every packaged
-//! FMU loaded (`every_fmu`), the vehicle's equations written from docs/model.md (`physics`), a
+//! FMU loaded (`every_fmu`), the C masters that run the binaries of every platform (`masters`) on
+//! what the packages hold (`packages`), the vehicle's equations written from docs/model.md (`physics`), a
 //! logger that keeps messages per instance, instances of the linked library with that logger, the
 //! variables' value references, and the sinusoidal test road.
 
 #![allow(dead_code)] // each test binary uses its own part of this module
 
 pub mod every_fmu;
+pub mod masters;
+pub mod packages;
 pub mod physics;
 
 use std::collections::HashMap;
