@@ -6,7 +6,7 @@
 //! logger, and be traced by logCalls.
 //!
 //! The expectations are written here from the standard's table, independently of
-//! crates/fmi2-layer/src/state_machine.rs; `the_fmus_own_table_is_the_standards` compares the two
+//! crates/fmi-layer/src/state_machine.rs; `the_fmus_own_table_is_the_standards` compares the two
 //! tables, and the matrix checks what each FMU's exported functions actually do. Each FMU's matrix
 //! runs in a child process (this test binary again), so that a crash fails a test instead of
 //! killing the test runner. The FMUs are loaded from their packages as a master loads them
@@ -30,8 +30,9 @@ use std::ffi::CStr;
 use std::path::Path;
 use std::ptr::{null, null_mut};
 
+use fmi_layer::fmi2::Call;
+use fmi_layer::state_machine::{CallTable, Interface, Phase};
 use fmi_sys::fmi2::*;
-use halfvehicleroll::fmi2::state_machine::{Call, Interface, Phase};
 
 use common::every_fmu::{self, FmuUnderTest};
 use common::{errors_of, messages_of, unique_name};
@@ -462,7 +463,7 @@ fn every_function_in_every_state_follows_the_standard() {
     run_child_per_fmu("child_state_machine_matrix", MATRIX_FMU, |_| setups().len() * (FUNCTIONS.len() + 1));
 }
 
-/// The FMU's own table (crates/fmi2-layer/src/state_machine.rs) says the same as the standard's above,
+/// The FMU's own table (crates/fmi-layer/src/state_machine.rs) says the same as the standard's above,
 /// for Co-Simulation and for Model Exchange (tests/fmi2_standard/model_exchange.rs).
 #[test]
 fn the_fmus_own_table_is_the_standards() {

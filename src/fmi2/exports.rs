@@ -1,10 +1,10 @@
 //! Every `fmi2*` function of FMI 2.0, exported for [`HalfVehicleFmu`] by the shared
 //! layer's macro, each signature checked against the standard's header at compile time.
 
-use super::fmu::HalfVehicleFmu;
+use crate::fmu::HalfVehicleFmu;
 use crate::variables::{CONTINUOUS_STATES, LOG_CATEGORIES, MODEL_EXCHANGE, NUMBER_OF_EVENT_INDICATORS};
 
-fmi2_layer::export_fmi2!(
+fmi_layer::export_fmi2!(
     HalfVehicleFmu,
     log_categories = LOG_CATEGORIES,
     model_exchange = (MODEL_EXCHANGE, CONTINUOUS_STATES.len(), NUMBER_OF_EVENT_INDICATORS)

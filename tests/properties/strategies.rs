@@ -226,7 +226,7 @@ pub fn mutate(bytes: &[u8], mutations: &[Mutation]) -> Vec<u8> {
             Mutation::Insert(i, b) => bytes.insert(i % (n + 1), b),
             Mutation::Append(ref extra) => bytes.extend_from_slice(extra),
             // Words counted back from the checksum: the last ones are the state, before them the
-            // parameters, inputs and times (crates/fmi2-layer/src/state_codec.rs documents the layout).
+            // parameters, inputs and times (crates/fmi-layer/src/state_codec.rs documents the layout).
             Mutation::Word(i, v) if n >= 8 * (i + 1) => {
                 let at = n - 8 * (i + 1);
                 bytes[at..at + 8].copy_from_slice(&v.to_le_bytes());

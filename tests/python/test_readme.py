@@ -20,6 +20,6 @@ def test_the_line_counts_of_adding_an_fmu_are_the_files():
 def test_every_folder_of_the_architecture_tree_exists():
     tree = README.split("## Architecture", 1)[1].split("```", 2)[1]
     folders = re.findall(r"^([\w./-]+/)\s", tree, flags=re.M)
-    assert "crates/fmi2-layer/" in folders and "skyhook/" in folders, folders
+    assert "crates/fmi-layer/" in folders and "skyhook/" in folders, folders
     for folder in folders:
         assert (ROOT / folder).is_dir(), f"the README's architecture names {folder}, which does not exist"

@@ -35,7 +35,7 @@ fn own_me_function(function: MeFunction) -> Call {
     own
 }
 
-/// Where the layer's table (crates/fmi2-layer/src/state_machine.rs) allows a call in a phase of
+/// Where the layer's table (crates/fmi-layer/src/state_machine.rs) allows a call in a phase of
 /// the other interface (stepComplete for Model Exchange; event and continuous-time mode for
 /// Co-Simulation), or a Model Exchange function in Co-Simulation (cell by cell, each interface's
 /// table is compared with the standard's by `matrix::own_table_differences`).

@@ -45,7 +45,7 @@ pub fn run() -> Result {
 /// machine's tools, nor the tests that drive wine from Linux.
 fn windows_suites(fmus: &packaging::AllPackaged, wine: &[(&str, PathBuf)]) -> Result {
     let mut command = fmus.cross_build.cargo("test");
-    for package in ["exact-lti", "fmi2-layer", "roads"].into_iter().chain(FMUS.iter().map(|f| f.package)) {
+    for package in ["exact-lti", "fmi-layer", "roads"].into_iter().chain(FMUS.iter().map(|f| f.package)) {
         command.args(["--package", package]);
     }
     command.env("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUNNER", "wine");

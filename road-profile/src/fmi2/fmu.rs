@@ -2,8 +2,8 @@
 //! are the road at the instance's time, through the mapping of its variables (`mapping.rs`). Safe
 //! Rust over the generated variable table.
 
-use fmi2_layer::state_codec::Reader as StateReader;
-use fmi2_layer::{fail, CallError, CallResult, Model, Notes, Phase};
+use fmi_layer::state_codec::Reader as StateReader;
+use fmi_layer::{fail, CallError, CallResult, Model, Notes, Phase};
 use roads::RoadSample;
 
 use super::mapping::{output_profile, output_value, setting, slot, Setting, Slot};
@@ -26,7 +26,7 @@ fn not_finite(vr: u32, value: f64) -> CallError {
 }
 
 fn resolve(vr: u32) -> CallResult<Variable> {
-    fmi2_layer::resolve(vr, Variable::from_value_reference)
+    fmi_layer::resolve(vr, Variable::from_value_reference)
 }
 
 impl RoadProfileFmu {
@@ -42,10 +42,10 @@ impl RoadProfileFmu {
         for (&vr, &value) in references.iter().zip(values) {
             let parameter = match resolve(vr)? {
                 Variable::Parameter(parameter) => parameter,
-                Variable::Output(output) => return Err(fmi2_layer::output_not_settable(output.name())),
+                Variable::Output(output) => return Err(fmi_layer::output_not_settable(output.name())),
                 Variable::Input(input) => match input {},
             };
-            fmi2_layer::check_settable(parameter.name(), parameter.is_tunable(), phase)?;
+            fmi_layer::check_settable(parameter.name(), parameter.is_tunable(), phase)?;
             set(parameter, slot(parameter, &mut settings), value)?;
         }
         if settings != self.settings {
@@ -148,7 +148,7 @@ impl Model for RoadProfileFmu {
                 Variable::Output(output) => output,
                 other => fail!("{} is not an output: only outputs have derivatives to get", other.name()),
             };
-            fmi2_layer::first_output_derivative(order, output.name())?;
+            fmi_layer::first_output_derivative(order, output.name())?;
             *value = output_value(output, &output_profile(output, &sample)).1;
             if !value.is_finite() {
                 return Err(not_finite(vr, *value));

@@ -3,7 +3,7 @@
 
 use super::*;
 use crate::variables::Output;
-use fmi2_layer::{state_codec, Interface, Simulation};
+use fmi_layer::{state_codec, Interface, Simulation};
 
 fn vr(parameter: Parameter) -> u32 {
     parameter.value_reference()

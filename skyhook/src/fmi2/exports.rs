@@ -4,7 +4,7 @@
 use super::fmu::SkyhookFmu;
 use crate::variables::{CONTINUOUS_STATES, LOG_CATEGORIES, MODEL_EXCHANGE, NUMBER_OF_EVENT_INDICATORS};
 
-fmi2_layer::export_fmi2!(
+fmi_layer::export_fmi2!(
     SkyhookFmu,
     log_categories = LOG_CATEGORIES,
     model_exchange = (MODEL_EXCHANGE, CONTINUOUS_STATES.len(), NUMBER_OF_EVENT_INDICATORS)

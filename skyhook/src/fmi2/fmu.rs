@@ -2,8 +2,8 @@
 //! directional derivatives from the law at the current inputs, and its part of a serialized state.
 //! Safe Rust over the generated variable table.
 
-use fmi2_layer::state_codec::Reader as StateReader;
-use fmi2_layer::{fail, CallError, CallResult, Model, Notes, Phase};
+use fmi_layer::state_codec::Reader as StateReader;
+use fmi_layer::{fail, CallError, CallResult, Model, Notes, Phase};
 
 use super::mapping::{input_slot, input_value, output_value, parameter_slot, parameter_value};
 use crate::model::{BodyRates, Skyhook};
@@ -20,7 +20,7 @@ pub struct SkyhookFmu {
 const STATE_VALUES: usize = Input::COUNT + Parameter::COUNT;
 
 fn resolve(vr: u32) -> CallResult<Variable> {
-    fmi2_layer::resolve(vr, Variable::from_value_reference)
+    fmi_layer::resolve(vr, Variable::from_value_reference)
 }
 
 impl Model for SkyhookFmu {
@@ -57,12 +57,12 @@ impl Model for SkyhookFmu {
         let (mut law, mut body) = (self.law, self.body);
         for (&vr, &value) in references.iter().zip(values) {
             let variable = resolve(vr)?;
-            fmi2_layer::check_finite_setting(variable.name(), value, vr)?;
+            fmi_layer::check_finite_setting(variable.name(), value, vr)?;
             match variable {
                 Variable::Input(input) => *input_slot(input, &mut body) = value,
-                Variable::Output(output) => return Err(fmi2_layer::output_not_settable(output.name())),
+                Variable::Output(output) => return Err(fmi_layer::output_not_settable(output.name())),
                 Variable::Parameter(parameter) => {
-                    fmi2_layer::check_settable(parameter.name(), parameter.is_tunable(), phase)?;
+                    fmi_layer::check_settable(parameter.name(), parameter.is_tunable(), phase)?;
                     *parameter_slot(parameter, &mut law) = value;
                 }
             }
@@ -83,7 +83,7 @@ impl Model for SkyhookFmu {
     ) -> CallResult {
         let mut delta = BodyRates::default();
         for (&vr, &change) in knowns.iter().zip(seed) {
-            fmi2_layer::check_finite_seed(vr, change)?;
+            fmi_layer::check_finite_seed(vr, change)?;
             match resolve(vr)? {
                 Variable::Input(input) => *input_slot(input, &mut delta) += change,
                 other => fail!("{} is not an input: the knowns are the inputs", other.name()),

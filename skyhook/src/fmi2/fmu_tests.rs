@@ -3,7 +3,7 @@
 
 use super::*;
 use crate::variables::Output;
-use fmi2_layer::{state_codec, Interface, Simulation};
+use fmi_layer::{state_codec, Interface, Simulation};
 
 fn forces(fmu: &SkyhookFmu) -> [f64; 2] {
     let mut values = [0.0; 2];

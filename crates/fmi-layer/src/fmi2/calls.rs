@@ -1,100 +1,9 @@
-//! The FMI 2.0 state machines of Co-Simulation and Model Exchange: one table of which call is legal
-//! in which state, for each interface.
-//!
-//! States the standard defines but this layer never enters (stepInProgress, stepFailed,
-//! stepCanceled: a step never pends or fails half-way; fatal: nothing is shared between instances)
-//! are left out.
+//! FMI 2.0's table of calls: every exported function that takes an instance, with the phases in
+//! which the standard allows it for each interface.
 
-/// Which of FMI 2.0's interfaces an instance was instantiated for (`fmuType`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Interface {
-    CoSimulation,
-    ModelExchange,
-}
-
-impl Interface {
-    pub fn other(self) -> Self {
-        match self {
-            Self::CoSimulation => Self::ModelExchange,
-            Self::ModelExchange => Self::CoSimulation,
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::CoSimulation => "Co-Simulation",
-            Self::ModelExchange => "Model Exchange",
-        }
-    }
-
-    /// The phases an instance of this interface can be in, one bit per [`Phase`].
-    const fn phases(self) -> u8 {
-        match self {
-            Self::CoSimulation => CS_ANY,
-            Self::ModelExchange => ME_ANY,
-        }
-    }
-}
-
-/// Where an instance is in its life. StepComplete is Co-Simulation's; EventMode and
-/// ContinuousTimeMode are Model Exchange's; the others are both interfaces'.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Phase {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    EventMode,
-    ContinuousTimeMode,
-    Terminated,
-    /// After any `fmi2Error`: only reads, reset and free remain.
-    Error,
-}
-
-impl Phase {
-    pub const ALL: [Phase; 7] = [
-        Self::Instantiated,
-        Self::InitializationMode,
-        Self::StepComplete,
-        Self::EventMode,
-        Self::ContinuousTimeMode,
-        Self::Terminated,
-        Self::Error,
-    ];
-
-    #[inline]
-    const fn bit(self) -> u8 {
-        1 << self as u8
-    }
-
-    /// Whether an instance of `interface` can be in this phase (StepComplete is Co-Simulation's
-    /// alone, EventMode and ContinuousTimeMode Model Exchange's).
-    pub fn is_of(self, interface: Interface) -> bool {
-        interface.phases() & self.bit() != 0
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Instantiated => "Instantiated",
-            Self::InitializationMode => "InitializationMode",
-            Self::StepComplete => "StepComplete",
-            Self::EventMode => "EventMode",
-            Self::ContinuousTimeMode => "ContinuousTimeMode",
-            Self::Terminated => "Terminated",
-            Self::Error => "Error",
-        }
-    }
-}
-
+use crate::state_machine::{CallTable, Interface, Phase, Version, CS_ANY, ME_ANY, NEVER, UNREACHED};
 use Phase::{ContinuousTimeMode, Error, EventMode, InitializationMode, Instantiated, StepComplete, Terminated};
 
-/// Every phase of Co-Simulation, and of Model Exchange.
-const CS_ANY: u8 = Instantiated.bit() | InitializationMode.bit() | StepComplete.bit() | Terminated.bit() | Error.bit();
-const ME_ANY: u8 = Instantiated.bit()
-    | InitializationMode.bit()
-    | EventMode.bit()
-    | ContinuousTimeMode.bit()
-    | Terminated.bit()
-    | Error.bit();
 /// After initialisation began, whatever happened since (FMI 2.0.4's tables: the getters, the
 /// directional derivatives).
 const CS_READABLE: u8 = InitializationMode.bit() | StepComplete.bit() | Terminated.bit() | Error.bit();
@@ -106,15 +15,9 @@ const ME_SET_REAL: u8 = Instantiated.bit() | InitializationMode.bit() | EventMod
 const ME_SETTABLE: u8 = Instantiated.bit() | InitializationMode.bit() | EventMode.bit();
 const STEPPED: u8 = StepComplete.bit() | Terminated.bit();
 const SOLVING: u8 = EventMode.bit() | ContinuousTimeMode.bit();
-/// A call of the other interface: legal in none of this one's phases.
-const NEVER: u8 = 0;
-/// Only legal while a step is pending (fmi2CancelStep): stepInProgress, a state this layer never
-/// enters, so the bit after the phases', which no phase matches.
-const PENDING: u8 = 1 << Phase::ALL.len();
-const _: () = assert!(Phase::ALL.len() < u8::BITS as usize, "a phase bit and PENDING fit in a u8");
-
-/// Every exported function that takes an instance, written down once: its name without `fmi2`, its
-/// parameters and result as in the standard's header, its generic body in [`crate::exports`], and
+/// Every exported function of FMI 2.0 that takes an instance, written down once: its name without
+/// `fmi2`, its parameters and result as in the standard's header, its body (in `crate::exports`
+/// if both versions share it, else in this module's files), and
 /// the phases in which the standard allows it for Co-Simulation (FMI 2.0.4, section 4.2.4) and for
 /// Model Exchange (section 3.2.3); `NEVER` for a call of the other interface. The [`Call`] enum, its
 /// names and its state table are made from it here, the exported shims in
@@ -150,7 +53,7 @@ macro_rules! fmi2_instance_calls {
             SetRealInputDerivatives(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, order: *const fmi2Integer, value: *const fmi2Real) -> fmi2Status => set_real_input_derivatives, CS_SETTABLE, NEVER;
             GetRealOutputDerivatives(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, order: *const fmi2Integer, value: *mut fmi2Real) -> fmi2Status => get_real_output_derivatives, STEPPED | Error.bit(), NEVER;
             DoStep(c: fmi2Component, currentCommunicationPoint: fmi2Real, communicationStepSize: fmi2Real, noSetFMUStatePriorToCurrentPoint: fmi2Boolean) -> fmi2Status => do_step, StepComplete.bit(), NEVER;
-            CancelStep(c: fmi2Component) -> fmi2Status => cancel_step, PENDING, NEVER;
+            CancelStep(c: fmi2Component) -> fmi2Status => cancel_step, UNREACHED, NEVER;
             GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status => get_status, STEPPED, NEVER;
             GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status => get_real_status, STEPPED, NEVER;
             GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status => get_integer_status, STEPPED, NEVER;
@@ -170,59 +73,29 @@ macro_rules! fmi2_instance_calls {
     };
 }
 
-/// The [`Call`] enum from the list: its variants, names and legal phases.
-#[doc(hidden)]
-#[macro_export]
-macro_rules! call_table {
-    ([] $($call:ident($($arg:ident: $type:ty),*) -> $ret:ty => $body:ident, $cs:expr, $me:expr;)*) => {
-        /// Every exported function that takes an instance.
-        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-        pub enum Call {
-            $($call),*
-        }
+crate::fmi2_instance_calls!(call_table "fmi2");
 
-        impl Call {
-            /// The phases in which the standard allows the call in `interface`, one bit per
-            /// [`Phase`].
-            #[inline]
-            const fn allowed(self, interface: Interface) -> u8 {
-                match (interface, self) {
-                    $((Interface::CoSimulation, Call::$call) => $cs,)*
-                    $((Interface::ModelExchange, Call::$call) => $me,)*
-                }
-            }
+impl CallTable for Call {
+    const VERSION: Version = Version::Fmi2;
+    const AFTER_ERROR: Phase = Phase::Error;
 
-            /// The exported function's name, for messages and traces. Inline, so that a trace's
-            /// name is a constant in the exports, not a call on every call.
-            #[inline]
-            pub const fn name(self) -> &'static str {
-                match self {
-                    $(Call::$call => concat!("fmi2", stringify!($call))),*
-                }
-            }
-        }
-    };
-}
-
-crate::fmi2_instance_calls!(call_table);
-
-impl Call {
     #[inline]
-    pub fn is_allowed_in(self, phase: Phase, interface: Interface) -> bool {
-        self.allowed(interface) & phase.bit() != 0
+    fn allowed(self, interface: Interface) -> u8 {
+        self.allowed_phases(interface)
     }
 
-    /// Whether the call belongs to `interface` at all: legal in some of its states, entered or
-    /// not (fmi2CancelStep is Co-Simulation's, although no step here ever pends).
-    pub fn belongs_to(self, interface: Interface) -> bool {
-        self.allowed(interface) != NEVER
+    #[inline]
+    fn name(self) -> &'static str {
+        Call::name(self)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::state_machine::{CallTable, Phase};
     use Interface::{CoSimulation, ModelExchange};
+    use Phase::{ContinuousTimeMode, Error, EventMode, InitializationMode, Instantiated, StepComplete, Terminated};
 
     #[test]
     fn the_main_paths_are_legal_and_each_interface_refuses_the_others_calls() {

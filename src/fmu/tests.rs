@@ -1,11 +1,11 @@
 //! The vehicle's adapter: start values, feedthrough, the read fast path, all-or-none writes and its
 //! part of a serialized state.
 
+use super::mapping::input_channel;
 use super::*;
-use crate::fmi2::mapping::input_channel;
 use crate::variables::{Output, MAX_VALUE_REFERENCE};
-use fmi2_layer::state_codec;
-use fmi2_layer::{Interface, Simulation};
+use fmi_layer::state_codec;
+use fmi_layer::{Interface, Simulation};
 
 fn instance() -> HalfVehicleFmu {
     HalfVehicleFmu::instantiate().unwrap()

@@ -1,22 +1,22 @@
-//! HalfVehicleRoll as the FMI layer drives it: reads, writes, steps, derivatives and its part of a
-//! serialized state, through the mapping of its variables (`mapping.rs`). Safe Rust over the
-//! generated variable table.
+//! HalfVehicleRoll as the FMI layer drives it, in both versions: reads, writes, steps, derivatives
+//! and its part of a serialized state, through the mapping of its variables (`mapping.rs`). Safe
+//! Rust over the generated variable table.
 
-use fmi2_layer::state_codec::Reader as StateReader;
-use fmi2_layer::{fail, CallError, CallResult, Model, Notes, Phase};
+use fmi_layer::state_codec::Reader as StateReader;
+use fmi_layer::{fail, CallError, CallResult, Model, Notes, Phase};
 
-#[path = "contact.rs"]
 mod contact;
+mod mapping;
 
-use super::mapping::{
-    input_channel, output_source, output_state, parameter_value, set_parameter, OutputSource, ValueSource, MOTION_SLOT,
-    MOTION_SLOTS, NOT_MOTION, VALUE_SOURCES,
-};
 use crate::model::{
     self, all_finite, HalfVehicle, InputVector, Mode, Parameters, Side, Signal, StateVector, INPUTS, STATES,
     SWITCHING_FUNCTIONS,
 };
 use crate::variables::{Input, Parameter, Variable, GUID, MODEL_EXCHANGE, MODEL_IDENTIFIER, STATE_NOMINALS};
+use mapping::{
+    input_channel, output_source, output_state, parameter_value, set_parameter, OutputSource, ValueSource, MOTION_SLOT,
+    MOTION_SLOTS, NOT_MOTION, VALUE_SOURCES,
+};
 
 /// The model behind one instance, with the inputs it is driven by.
 #[derive(Clone, Debug)]
@@ -262,7 +262,7 @@ impl HalfVehicleFmu {
         // The four accelerations together, once per call, when the first is asked for.
         let mut accelerations = None;
         for (&vr, value) in references.iter().zip(values.iter_mut()) {
-            *value = match fmi2_layer::resolve(vr, |vr| VALUE_SOURCES.get(vr as usize).copied().flatten())? {
+            *value = match fmi_layer::resolve(vr, |vr| VALUE_SOURCES.get(vr as usize).copied().flatten())? {
                 ValueSource::Input(i) => self.inputs[i],
                 ValueSource::State(i, shape) => shape.value(state[i]),
                 ValueSource::Acceleration(i, shape) => {
@@ -316,13 +316,13 @@ impl HalfVehicleFmu {
         let mut changed_parameters: Option<(Parameters, StateVector)> = None;
         for (&vr, &value) in references.iter().zip(values) {
             let variable = resolve(vr)?;
-            fmi2_layer::check_finite_setting(variable.name(), value, vr)?;
+            fmi_layer::check_finite_setting(variable.name(), value, vr)?;
             match variable {
                 Variable::Input(input) => inputs[input_channel(input) as usize] = value,
-                Variable::Output(output) => return Err(fmi2_layer::output_not_settable(output.name())),
+                Variable::Output(output) => return Err(fmi_layer::output_not_settable(output.name())),
                 Variable::Parameter(parameter) if parameter.is_boolean() => return Err(boolean_not_real(variable)),
                 Variable::Parameter(parameter) => {
-                    fmi2_layer::check_settable(parameter.name(), parameter.is_tunable(), phase)?;
+                    fmi_layer::check_settable(parameter.name(), parameter.is_tunable(), phase)?;
                     let (parameters, initial_state) =
                         changed_parameters.get_or_insert((*self.vehicle.parameters(), self.initial_state));
                     set_parameter(parameter, parameters, initial_state, value);
@@ -394,7 +394,7 @@ impl HalfVehicleFmu {
                 Variable::Output(output) => output,
                 other => fail!("{} is not an output: only outputs have derivatives to get", other.name()),
             };
-            fmi2_layer::first_output_derivative(order, output.name())?;
+            fmi_layer::first_output_derivative(order, output.name())?;
             *value = self.variation(output, &state_rate, &self.input_slopes)?;
             if !value.is_finite() {
                 return Err(not_finite(vr, *value));
@@ -408,7 +408,7 @@ impl HalfVehicleFmu {
     fn directional_derivative(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64], result: &mut [f64]) -> CallResult {
         let (mut state_seed, mut input_seed) = (StateVector::zeros(), InputVector::zeros());
         for (&vr, &delta) in knowns.iter().zip(seed) {
-            fmi2_layer::check_finite_seed(vr, delta)?;
+            fmi_layer::check_finite_seed(vr, delta)?;
             match resolve(vr)? {
                 Variable::Input(input) => input_seed[input_channel(input) as usize] += delta,
                 Variable::Output(output) => {
@@ -449,7 +449,7 @@ fn step_error(error: model::StepError) -> CallError {
 }
 
 fn resolve(vr: u32) -> CallResult<Variable> {
-    fmi2_layer::resolve(vr, Variable::from_value_reference)
+    fmi_layer::resolve(vr, Variable::from_value_reference)
 }
 
 #[cold]
@@ -459,5 +459,4 @@ fn not_finite(vr: u32, value: f64) -> CallError {
 }
 
 #[cfg(test)]
-#[path = "fmu_tests.rs"]
 mod tests;

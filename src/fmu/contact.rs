@@ -1,9 +1,9 @@
 //! The vehicle's Booleans (its wheels' contact, `tyre_lift_off`) and what it reports of its mode
 //! switches: each event under `logEvents`, a linear tyre's negative load as a warning.
 
-use fmi2_layer::{fail, CallResult, Notes, Phase};
+use fmi_layer::{fail, CallResult, Notes, Phase};
 
-use super::super::mapping::{output_source, parameter_value, set_parameter, OutputSource};
+use super::mapping::{output_source, parameter_value, set_parameter, OutputSource};
 use super::{resolve, HalfVehicleFmu};
 use crate::model::{Change, InputVector, Signal};
 use crate::variables::{Output, Variable};
@@ -34,11 +34,11 @@ impl HalfVehicleFmu {
         for (&vr, &value) in references.iter().zip(values) {
             match resolve(vr)? {
                 Variable::Parameter(parameter) if parameter.is_boolean() => {
-                    fmi2_layer::check_settable(parameter.name(), parameter.is_tunable(), phase)?;
+                    fmi_layer::check_settable(parameter.name(), parameter.is_tunable(), phase)?;
                     set_parameter(parameter, &mut parameters, &mut initial_state, f64::from(value != 0));
                 }
                 Variable::Output(output) if matches!(output_source(output), OutputSource::Contact(_)) => {
-                    return Err(fmi2_layer::output_not_settable(output.name()))
+                    return Err(fmi_layer::output_not_settable(output.name()))
                 }
                 other => fail!("{} is a Real: it is set with fmi2SetReal", other.name()),
             }

@@ -5,7 +5,7 @@ use crate::error::{CallError, CallResult};
 use crate::fail;
 use crate::logger::{Category, Logger, Status};
 use crate::model::{Model, Notes};
-use crate::state_machine::{Call, Interface, Phase};
+use crate::state_machine::{CallTable, Interface, Phase};
 
 /// A master's rounding of its time points, in units of the last place: FMPy sums t + h or
 /// computes n·h, libcosim converts integer nanoseconds; each is off by an ulp or two.
@@ -110,7 +110,7 @@ impl<M: Model> Instance<M> {
 
     /// Starts a call: checks that it is legal now and resets the call's status.
     #[inline]
-    pub fn begin(&mut self, call: Call) -> CallResult {
+    pub fn begin<C: CallTable>(&mut self, call: C) -> CallResult {
         self.status = Status::Ok;
         if !call.is_allowed_in(self.phase(), self.interface()) {
             return Err(self.illegal(call));
@@ -119,19 +119,24 @@ impl<M: Model> Instance<M> {
     }
 
     #[cold]
-    fn illegal(&self, call: Call) -> CallError {
+    fn illegal<C: CallTable>(&self, call: C) -> CallError {
         let interface = self.interface();
         if call.belongs_to(interface) {
-            CallError(format!("illegal call sequence: not allowed in state {}", self.phase().name()))
-        } else {
+            CallError(format!("illegal call sequence: not allowed in state {}", C::phase_name(self.phase())))
+        } else if call.belongs_to(interface.other()) {
             let only = interface.other().name();
-            CallError(format!("a {only} function only: this instance was instantiated for {}", interface.name()))
+            CallError(format!(
+                "illegal call sequence: a {only} function only: this instance was instantiated for {}",
+                interface.name()
+            ))
+        } else {
+            CallError(format!("illegal call sequence: not a function of {}", interface.name()))
         }
     }
 
     /// Ends a call: the worst status it reported, or `fmi2Error` (and the error state) if it failed.
     #[inline]
-    pub fn finish(&mut self, call: Call, result: CallResult) -> Status {
+    pub fn finish<C: CallTable>(&mut self, call: C, result: CallResult) -> Status {
         match result {
             Ok(()) => self.status,
             Err(error) => self.fail(call, error),
@@ -139,9 +144,9 @@ impl<M: Model> Instance<M> {
     }
 
     #[cold]
-    fn fail(&mut self, call: Call, CallError(message): CallError) -> Status {
+    fn fail<C: CallTable>(&mut self, call: C, CallError(message): CallError) -> Status {
         self.logger.log(Status::Error, Category::StatusError, &format!("{}: {message}", call.name()));
-        self.simulation.phase = Phase::Error;
+        self.simulation.phase = C::AFTER_ERROR;
         Status::Error
     }
 
@@ -241,7 +246,7 @@ impl<M: Model> Instance<M> {
         Ok(handle)
     }
 
-    /// `fmi2SetFMUstate`: everything that determines the future, as it was captured, by an
+    /// `fmi2SetFMUstate`, `fmi3SetFMUState`: everything that determines the future, as it was captured, by an
     /// instance of the same interface.
     pub fn restore_state(&mut self, handle: StateHandle) -> CallResult {
         let index = self.saved_state_index(handle)?;
@@ -267,6 +272,51 @@ impl<M: Model> Instance<M> {
     #[inline]
     pub fn set_real(&mut self, references: &[u32], values: &[f64]) -> CallResult {
         self.simulation.model.set_real(self.simulation.phase, references, values)
+    }
+
+    pub fn get_float64(&self, references: &[u32], values: &mut [f64]) -> CallResult {
+        self.simulation.model.get_float64(self.simulation.time, references, values)
+    }
+
+    pub fn set_float64(&mut self, references: &[u32], values: &[f64]) -> CallResult {
+        self.simulation.model.set_float64(self.simulation.phase, references, values)
+    }
+
+    /// `fmi3GetBoolean`: the model's Booleans (0 or 1) as C's `bool`, a few at a time through a
+    /// buffer on the stack.
+    pub fn get_bools(&self, references: &[u32], values: &mut [bool]) -> CallResult {
+        crate::model::check_scalars(references.len(), values.len())?;
+        let mut buffer = [0i32; 32];
+        for (references, values) in references.chunks(buffer.len()).zip(values.chunks_mut(buffer.len())) {
+            let buffer = &mut buffer[..references.len()];
+            self.simulation.model.get_boolean(references, buffer)?;
+            values.iter_mut().zip(buffer.iter()).for_each(|(value, &b)| *value = b != 0);
+        }
+        Ok(())
+    }
+
+    /// `fmi3SetBoolean`, all or none, as the model's 0 and 1.
+    pub fn set_bools(&mut self, references: &[u32], values: &[bool]) -> CallResult {
+        crate::model::check_scalars(references.len(), values.len())?;
+        let as_integers: Vec<i32> = values.iter().map(|&b| i32::from(b)).collect();
+        self.set_boolean(references, &as_integers)
+    }
+
+    /// `fmi3GetAdjointDerivative`: vᵀ J for the seed v over the unknowns, from the directional
+    /// derivatives along each known's unit vector (the columns of J), so exact wherever those are.
+    pub fn get_adjoint_derivative(
+        &self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        result: &mut [f64],
+    ) -> CallResult {
+        let mut column = vec![0.0; unknowns.len()];
+        for (j, known) in knowns.iter().enumerate() {
+            self.get_directional_derivative(unknowns, std::slice::from_ref(known), &[1.0], &mut column)?;
+            result[j] = seed.iter().zip(&column).map(|(v, c)| v * c).sum();
+        }
+        Ok(())
     }
 
     pub fn get_integer(&self, references: &[u32], values: &mut [i32]) -> CallResult {
@@ -451,7 +501,7 @@ mod tests {
     }
 
     fn stepping() -> Instance<Steps> {
-        let logger = Logger::new(None, std::ptr::null_mut(), "test", false);
+        let logger = Logger::silent();
         let mut instance = Instance::<Steps>::new(logger, Interface::CoSimulation).unwrap();
         instance.setup_experiment(0.0, Some(2.0)).unwrap();
         instance.enter_initialization_mode();

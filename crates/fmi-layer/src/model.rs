@@ -20,7 +20,7 @@ impl<'a> Notes<'a> {
 
     /// Runs `f` with notes that go nowhere: for a model's own tests, outside an instance.
     pub fn discarded<R>(f: impl FnOnce(&mut Notes) -> R) -> R {
-        let logger = Logger::new(None, std::ptr::null_mut(), "", false);
+        let logger = Logger::silent();
         let mut status = Status::Ok;
         f(&mut Notes::new(&logger, &mut status))
     }
@@ -60,6 +60,9 @@ pub trait Model: Clone + Sized + 'static {
     const MODEL_IDENTIFIER: &'static str;
     /// The GUID of the packaged modelDescription.xml; `fmi2Instantiate` refuses any other.
     const GUID: &'static str;
+    /// The instantiationToken of the packaged FMI 3.0 modelDescription.xml, for a model that
+    /// offers FMI 3.0; `fmi3Instantiate…` refuses any other.
+    const INSTANTIATION_TOKEN: &'static str = "";
     /// The eight bytes a serialized state of this FMU starts with.
     const STATE_MAGIC: [u8; 8];
     /// The length of [`Model::encode`]'s output, the same for every state of the FMU.
@@ -74,6 +77,21 @@ pub trait Model: Clone + Sized + 'static {
     /// `fmi2SetReal` in `phase` (Instantiated, InitializationMode or StepComplete): all values or,
     /// if any is refused, none.
     fn set_real(&mut self, phase: Phase, references: &[u32], values: &[f64]) -> CallResult;
+
+    /// `fmi3GetFloat64` at `time`: `values` holds the variables' values in turn, all the elements
+    /// of an array variable (row-major) for it. The default serves scalar variables only, through
+    /// [`Model::get_real`].
+    fn get_float64(&self, time: f64, references: &[u32], values: &mut [f64]) -> CallResult {
+        check_scalars(references.len(), values.len())?;
+        self.get_real(time, references, values)
+    }
+
+    /// `fmi3SetFloat64`, all or none; the default serves scalar variables only, through
+    /// [`Model::set_real`].
+    fn set_float64(&mut self, phase: Phase, references: &[u32], values: &[f64]) -> CallResult {
+        check_scalars(references.len(), values.len())?;
+        self.set_real(phase, references, values)
+    }
 
     /// `fmi2GetInteger`.
     fn get_integer(&self, references: &[u32], _values: &mut [i32]) -> CallResult {
@@ -184,6 +202,14 @@ pub trait Model: Clone + Sized + 'static {
     /// Reads what [`Model::encode`] wrote (`bytes` has [`Model::STATE_LENGTH`] bytes whose checksum
     /// is good), refusing with a reason what would not make a valid model.
     fn decode(bytes: &[u8]) -> Result<Self, String>;
+}
+
+/// `nValues` of FMI 3.0's getters and setters, for variables that are all scalars.
+pub fn check_scalars(variables: usize, values: usize) -> CallResult {
+    if values != variables {
+        fail!("nValues = {values}, but the {variables} variables are scalars: one value each");
+    }
+    Ok(())
 }
 
 /// Any value reference given to the getters and setters of a type the FMU has no variables of.

@@ -4,9 +4,10 @@
 use std::ffi::{c_char, CStr, CString};
 
 use fmi_sys::fmi2::{
-    fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2Error,
-    fmi2Status_fmi2OK, fmi2Status_fmi2Warning,
+    fmi2CallbackLogger, fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2Error, fmi2Status_fmi2OK,
+    fmi2Status_fmi2Warning,
 };
+use fmi_sys::fmi3::fmi3LogMessageCallback;
 
 /// The names of the categories, in order: every FMU's LogCategories declares the first three, and
 /// `logEvents` too if its model has events to report.
@@ -65,29 +66,38 @@ impl Status {
     }
 }
 
+/// The importer's callback: FMI 2.0's logger (variadic, with the instance's name) or FMI 3.0's
+/// logMessage (the message as it is).
+#[derive(Debug, Clone, Copy)]
+pub enum Callback {
+    Fmi2(fmi2CallbackLogger),
+    Fmi3(fmi3LogMessageCallback),
+}
+
 /// The importer's logger callback with what it needs to be called.
 #[derive(Debug)]
 pub struct Logger {
-    callback: fmi2CallbackLogger,
-    environment: fmi2ComponentEnvironment,
+    callback: Callback,
+    /// FMI 2.0's componentEnvironment, FMI 3.0's instanceEnvironment.
+    environment: *mut std::ffi::c_void,
     instance_name: CString,
     /// Debug logging per category, in `Category::ALL` order.
     enabled: [bool; Category::ALL.len()],
 }
 
 impl Logger {
-    pub fn new(
-        callback: fmi2CallbackLogger,
-        environment: fmi2ComponentEnvironment,
-        instance_name: &str,
-        logging_on: bool,
-    ) -> Self {
+    pub fn new(callback: Callback, environment: *mut std::ffi::c_void, instance_name: &str, logging_on: bool) -> Self {
         Self {
             callback,
             environment,
             instance_name: c_string(instance_name),
             enabled: [logging_on; Category::ALL.len()],
         }
+    }
+
+    /// A logger that logs nothing.
+    pub fn silent() -> Self {
+        Self::new(Callback::Fmi2(None), std::ptr::null_mut(), "", false)
     }
 
     /// `fmi2SetDebugLogging`: no categories means all of them. Unknown names are returned so the
@@ -116,21 +126,30 @@ impl Logger {
         if !self.is_enabled(category) {
             return;
         }
-        if let Some(callback) = self.callback {
-            let message = c_string(message);
-            // SAFETY: the callback is the importer's fmi2CallbackLogger, given to fmi2Instantiate for
-            // this instance's lifetime; every pointer passed is a NUL-terminated string that outlives
-            // the call, and "%s" consumes exactly the one variadic argument passed.
-            unsafe {
-                callback(
-                    self.environment,
-                    self.instance_name.as_ptr(),
-                    status.to_fmi(),
-                    category.name().as_ptr(),
-                    c"%s".as_ptr(),
-                    message.as_ptr(),
-                );
+        match self.callback {
+            Callback::Fmi2(Some(callback)) => {
+                let message = c_string(message);
+                // SAFETY: the callback is the importer's fmi2CallbackLogger, given to fmi2Instantiate
+                // for this instance's lifetime; every pointer passed is a NUL-terminated string that
+                // outlives the call, and "%s" consumes exactly the one variadic argument passed.
+                unsafe {
+                    callback(
+                        self.environment,
+                        self.instance_name.as_ptr(),
+                        status.to_fmi(),
+                        category.name().as_ptr(),
+                        c"%s".as_ptr(),
+                        message.as_ptr(),
+                    );
+                }
             }
+            Callback::Fmi3(Some(callback)) => {
+                let message = c_string(message);
+                // SAFETY: the callback is the importer's logMessage, given to fmi3Instantiate… for
+                // this instance's lifetime; both strings are NUL-terminated and outlive the call.
+                unsafe { callback(self.environment, status.to_fmi(), category.name().as_ptr(), message.as_ptr()) };
+            }
+            Callback::Fmi2(None) | Callback::Fmi3(None) => {}
         }
     }
 }
@@ -170,7 +189,7 @@ mod tests {
 
     #[test]
     fn errors_are_always_reported_and_debug_categories_follow_the_settings() {
-        let mut logger = Logger::new(None, std::ptr::null_mut(), "x", false);
+        let mut logger = Logger::silent();
         assert!(logger.is_enabled(Category::StatusError) && logger.is_enabled(Category::StatusWarning));
         assert!(!logger.is_enabled(Category::Calls) && !logger.is_enabled(Category::Events));
         assert_eq!(logger.set_debug_logging(true, &["logCalls", "nonsense"]), vec!["nonsense"]);

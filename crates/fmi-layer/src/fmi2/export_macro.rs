@@ -1,4 +1,5 @@
-//! [`crate::export_fmi2!`]: the C functions of one FMU library, as thin shims over [`crate::exports`].
+//! [`crate::export_fmi2!`]: the FMI 2.0 C functions of one FMU library, as thin shims over the
+//! bodies (`crate::fmi2::bodies`).
 
 /// Whether `declared` (the generated LOG_CATEGORIES of an FMU) are the layer's categories, in
 /// order: the first three, then `logEvents` exactly when the model logs events
@@ -38,14 +39,14 @@ pub const fn declares_log_categories(declared: &[&str], logs_events: bool) -> bo
 ///
 /// ```ignore
 /// use crate::variables::{CONTINUOUS_STATES, LOG_CATEGORIES, MODEL_EXCHANGE};
-/// fmi2_layer::export_fmi2!(
+/// fmi_layer::export_fmi2!(
 ///     HalfVehicleFmu,
 ///     log_categories = LOG_CATEGORIES,
 ///     model_exchange = (MODEL_EXCHANGE, CONTINUOUS_STATES.len(), NUMBER_OF_EVENT_INDICATORS)
 /// );
 /// ```
 ///
-/// The 41 functions that take an instance come from the one list in `state_machine.rs`
+/// The 41 functions that take an instance come from the one list in `fmi2/calls.rs`
 /// ([`crate::fmi2_instance_calls!`]); `fmi2Instantiate` and the two inquiries are written here.
 #[macro_export]
 macro_rules! export_fmi2 {
@@ -64,21 +65,38 @@ macro_rules! export_fmi2 {
             );
         };
         #[allow(unused_imports)]
-        use $crate::exports::fmi2::*;
-        $crate::fmi2_instance_calls!(export_shims $model);
-        $crate::export_shims!([$model]
-            Instantiate(instanceName: fmi2String, fmuType: fmi2Type, fmuGUID: fmi2String, fmuResourceLocation: fmi2String, functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, loggingOn: fmi2Boolean) -> fmi2Component => instantiate, (/* no instance yet: no state table */);
-        );
+        use $crate::fmi2::types::*;
+        $crate::fmi2_instance_calls!(export_fmi2_shims $model);
+        /// `fmi2Instantiate`: see `instantiate` in the FMI layer.
+        ///
+        /// # Safety
+        /// The FMI 2.0 standard's contract for this function.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn fmi2Instantiate(
+            instanceName: fmi2String,
+            fmuType: fmi2Type,
+            fmuGUID: fmi2String,
+            fmuResourceLocation: fmi2String,
+            functions: *const fmi2CallbackFunctions,
+            visible: fmi2Boolean,
+            loggingOn: fmi2Boolean,
+        ) -> fmi2Component {
+            // SAFETY: the caller keeps the standard's contract, which is the body's.
+            unsafe {
+                $crate::fmi2::bodies::instantiate::<$model>(instanceName, fmuType, fmuGUID, fmuResourceLocation, functions, visible, loggingOn)
+            }
+        }
+        const _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
         /// `fmi2GetTypesPlatform`: the standard's default types.
         #[unsafe(no_mangle)]
         pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::ffi::c_char {
-            $crate::exports::TYPES_PLATFORM.as_ptr()
+            $crate::fmi2::TYPES_PLATFORM.as_ptr()
         }
         const _: fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
         /// `fmi2GetVersion`: "2.0".
         #[unsafe(no_mangle)]
         pub extern "C" fn fmi2GetVersion() -> *const ::std::ffi::c_char {
-            $crate::exports::VERSION.as_ptr()
+            $crate::fmi2::VERSION.as_ptr()
         }
         const _: fmi2GetVersionTYPE = Some(fmi2GetVersion);
     };
@@ -86,14 +104,15 @@ macro_rules! export_fmi2 {
 
 /// The `extern "C"` shims of the listed calls for `$model`, each named `fmi2` + the call and checked
 /// against the header's `fmi2…TYPE` (the list's last columns, the legal phases, are the state
-/// table's).
+/// table's). Each hands its body the call, so that the bodies both versions share know which one
+/// they serve.
 #[doc(hidden)]
 #[macro_export]
-macro_rules! export_shims {
+macro_rules! export_fmi2_shims {
     ([$model:ty] $($call:ident($($arg:ident: $type:ty),*) -> $ret:ty => $body:ident, $($allowed:expr),*;)*) => {
         $crate::paste::paste! {
             $(
-                #[doc = concat!("`fmi2", stringify!($call), "`: see [`", stringify!($crate), "::exports::", stringify!($body), "`].")]
+                #[doc = concat!("`fmi2", stringify!($call), "`: see `", stringify!($body), "` in the FMI layer.")]
                 ///
                 /// # Safety
                 /// The FMI 2.0 standard's contract for this function.
@@ -101,7 +120,7 @@ macro_rules! export_shims {
                 #[allow(non_snake_case)]
                 pub unsafe extern "C" fn [<fmi2 $call>]($($arg: $type),*) -> $ret {
                     // SAFETY: the caller keeps the standard's contract, which is the body's.
-                    unsafe { $crate::exports::$body::<$model>($($arg),*) }
+                    unsafe { $crate::fmi2::bodies::$body::<$model, _>($crate::fmi2::Call::$call, $($arg),*) }
                 }
                 const _: [<fmi2 $call TYPE>] = Some([<fmi2 $call>]);
             )*
