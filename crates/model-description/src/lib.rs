@@ -18,7 +18,11 @@
 //! units, factors or nominals that are not finite and positive, an incomplete or untrue
 //! ModelStructure, attributes FMI 2.0 forbids) fails the build with a message. `units.rs` reads and
 //! checks the units, `rust_source.rs` writes `variables.rs`.
+//!
+//! [`generate_fmi3`] does the same for the FMI 3.0 description of the same library
+//! (`modelDescription/fmi3/`), which it checks against the FMI 2.0 one: see `fmi3.rs`.
 
+mod fmi3;
 mod kinds;
 mod model_exchange;
 mod rust_source;
@@ -31,6 +35,7 @@ use quick_xml::events::{BytesStart, Event};
 use quick_xml::{Reader, XmlVersion};
 use sha2::{Digest, Sha256};
 
+pub use fmi3::generate_fmi3;
 use rust_source::rust_source;
 use units::{SimpleType, Unit};
 
@@ -104,16 +109,21 @@ pub fn generate(model_identifier: &str) {
     }
     let guid = guid_of(&source);
     let out_dir = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
-    write(&out_dir.join("modelDescription.xml"), &source.replace(GUID_PLACEHOLDER, &guid));
-    write(&out_dir.join("variables.rs"), &rust_source(&description, &guid, model_identifier));
+    write(&out_dir.join("modelDescription.xml"), source.replace(GUID_PLACEHOLDER, &guid));
+    write(&out_dir.join("variables.rs"), rust_source(&description, &guid, model_identifier));
 }
 
 fn fail(message: &str) -> ! {
-    panic!("\n{SOURCE} is inconsistent:\n  {message}\n");
+    fail_in(SOURCE, message)
 }
 
-fn write(path: &Path, contents: &str) {
-    std::fs::write(path, contents).unwrap_or_else(|e| fail(&format!("cannot write {}: {e}", path.display())));
+/// Fails the build script with what is wrong in `source`.
+fn fail_in(source: &str, message: &str) -> ! {
+    panic!("\n{source} is inconsistent:\n  {message}\n");
+}
+
+fn write(path: &Path, contents: impl AsRef<[u8]>) {
+    std::fs::write(path, contents).unwrap_or_else(|e| panic!("cannot write {}: {e}", path.display()));
 }
 
 /// A GUID in the usual 8-4-4-4-12 form made from the SHA-256 of the XML source.

@@ -212,7 +212,7 @@ fn given_unit_attributes(
 }
 
 /// `unit`, if given, is in UnitDefinitions, and `display_unit`, if given, is one of its display units.
-fn unit_and_display_unit(
+pub(crate) fn unit_and_display_unit(
     md: &ModelDescription,
     unit: Option<&str>,
     display_unit: Option<&str>,
@@ -229,7 +229,7 @@ fn unit_and_display_unit(
     }
 }
 
-fn positive(x: f64, what: &str) -> Option<String> {
+pub(crate) fn positive(x: f64, what: &str) -> Option<String> {
     (!(x.is_finite() && x > 0.0)).then(|| format!("{what} {x} must be finite and positive"))
 }
 
