@@ -14,3 +14,9 @@ pub mod model;
 pub mod variables {
     include!(concat!(env!("OUT_DIR"), "/variables.rs"));
 }
+
+/// The FMI 3.0 description's instantiation token, its variables the FMI 2.0 one lacks, and its
+/// event indicators, generated from `modelDescription/fmi3/modelDescription.xml`.
+pub mod fmi3_variables {
+    include!(concat!(env!("OUT_DIR"), "/fmi3_variables.rs"));
+}
