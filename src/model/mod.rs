@@ -7,6 +7,7 @@ mod mode;
 mod params;
 mod state_space;
 mod switching;
+mod vibration;
 
 use std::fmt;
 
@@ -14,8 +15,11 @@ pub use discretize::{Discretization, DiscretizationCache};
 pub use events::{Change, Event, MAX_SWITCHES_PER_STEP};
 pub use mode::{Mode, Side, SideMode, Stop, Tyre};
 pub use params::{InvalidParameter, Parameters, Requirement};
-pub use state_space::{InputChannel, InputVector, Signal, State, StateSpace, StateVector, INPUTS, SIGNALS, STATES};
+pub use state_space::{
+    InputChannel, InputVector, Signal, State, StateSpace, StateVector, SystemArray, INPUTS, SIGNALS, STATES,
+};
 pub use switching::FUNCTIONS as SWITCHING_FUNCTIONS;
+pub use vibration::{ModalError, NaturalModes, MODES, RESOLUTION};
 
 /// The largest rate (entry of A, in 1/s or 1/s²) a parameter set may give. The Defender's fastest
 /// is ~2500 s⁻²; far beyond that the parameters are off by orders of magnitude (a unit slip), and

@@ -105,6 +105,38 @@ impl InputChannel {
 }
 
 impl Signal {
+    /// Every signal, in order: the rows of C and D.
+    pub const ALL: [Signal; SIGNALS] = {
+        use Signal::*;
+        [
+            Zv,
+            ThetaV,
+            Za,
+            ThetaA,
+            ZvDot,
+            ThetaVDot,
+            ZaDot,
+            ThetaADot,
+            ZvDdot,
+            ThetaVDdot,
+            ZaDdot,
+            ThetaADdot,
+            AxleOverRoadLeft,
+            AxleOverRoadRight,
+            BodyOverAxle,
+            SpringDeflectionLeft,
+            SpringDeflectionRight,
+            SuspensionForceLeft,
+            SuspensionForceRight,
+            TyreForceLeft,
+            TyreForceRight,
+            TyreLoadLeft,
+            TyreLoadRight,
+            StopForceLeft,
+            StopForceRight,
+        ]
+    };
+
     /// The dynamic tyre force F_t on `side`.
     pub const fn tyre_force(side: Side) -> Self {
         [Self::TyreForceLeft, Self::TyreForceRight][side as usize]
@@ -150,6 +182,39 @@ impl Signal {
         } else {
             None
         }
+    }
+}
+
+/// The arrays of ẋ = A x + B u + e, y = C x + D u + y₀ a caller can copy out
+/// ([`StateSpace::write_row_major`]), in the orders of [`State`], [`InputChannel`] and [`Signal`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SystemArray {
+    A,
+    B,
+    C,
+    D,
+    /// y₀, a column.
+    Y0,
+}
+
+impl SystemArray {
+    pub const ALL: [Self; 5] = [Self::A, Self::B, Self::C, Self::D, Self::Y0];
+
+    /// (rows, columns).
+    pub const fn shape(self) -> (usize, usize) {
+        match self {
+            Self::A => (STATES, STATES),
+            Self::B => (STATES, INPUTS),
+            Self::C => (SIGNALS, STATES),
+            Self::D => (SIGNALS, INPUTS),
+            Self::Y0 => (SIGNALS, 1),
+        }
+    }
+
+    /// The number of entries.
+    pub const fn entries(self) -> usize {
+        let (rows, columns) = self.shape();
+        rows * columns
     }
 }
 
@@ -312,6 +377,20 @@ impl StateSpace {
         self.c_rows.column(i).dot(dx) + self.d_rows.column(i).dot(du)
     }
 
+    /// Copies `array` into `out` row by row (FMI 3.0's serialization of arrays), without
+    /// allocating. Panics unless `out.len() == array.entries()`.
+    pub fn write_row_major(&self, array: SystemArray, out: &mut [f64]) {
+        // nalgebra stores by column, so a matrix's rows are its transpose's storage: C and D are
+        // kept transposed already, A and B are transposed on the stack (64 and 48 entries).
+        match array {
+            SystemArray::A => out.copy_from_slice(self.a.transpose().as_slice()),
+            SystemArray::B => out.copy_from_slice(self.b.transpose().as_slice()),
+            SystemArray::C => out.copy_from_slice(self.c_rows.as_slice()),
+            SystemArray::D => out.copy_from_slice(self.d_rows.as_slice()),
+            SystemArray::Y0 => out.copy_from_slice(self.signal_offsets.as_slice()),
+        }
+    }
+
     /// The largest magnitude in A: how fast the fastest mode can be, in 1/s or 1/s².
     pub fn largest_rate(&self) -> f64 {
         self.a.amax()
@@ -468,35 +547,53 @@ mod tests {
         }
     }
 
-    /// With c = c_t = 0, heave and roll decouple into two undamped 2-DOF systems whose natural
-    /// frequencies have a closed form; the eigenvalues of A must be ±i times those.
+    /// Row-major means entry (i, j) at i·columns + j; each signal's row read back through
+    /// [`StateSpace::signal_variation`] and its offset through [`StateSpace::signal`], in a mode
+    /// with a constant term (a wheel in the air, a stop engaged) so that y₀ is not mostly zero.
     #[test]
-    fn undamped_eigenvalues_are_the_closed_form_frequencies() {
-        let p = Parameters { c: 0.0, c_t: 0.0, ..Parameters::default() };
-        let two_dof = |m1: f64, m2: f64, k1: f64, k2: f64| {
-            // m1 ẍ1 = −k1 (x1 − x2); m2 ẍ2 = k1 (x1 − x2) − k2 x2
-            let (a, b) = (k1 / m1, (k1 + k2) / m2);
-            let disc = ((a + b).powi(2) - 4.0 * a * k2 / m2).sqrt();
-            [((a + b - disc) / 2.0).sqrt(), ((a + b + disc) / 2.0).sqrt()]
+    fn arrays_are_written_row_by_row() {
+        use crate::model::{SideMode, Stop, Tyre};
+        let mode = Mode([
+            SideMode { tyre: Tyre::Air, stop: Stop::Free },
+            SideMode { tyre: Tyre::Contact, stop: Stop::Jounce },
+        ]);
+        let ss = StateSpace::of_mode(&Parameters { c_t: 150.0, k_stop: 1e6, ..Parameters::default() }, mode);
+        let written = |array: SystemArray| {
+            let mut out = vec![f64::NAN; array.entries()];
+            ss.write_row_major(array, &mut out);
+            out
         };
-        let heave = two_dof(p.m_v, p.m_a, 2.0 * p.k, 2.0 * p.k_t);
-        let roll = two_dof(p.i_vx, p.i_ax, 2.0 * p.k * p.d * p.d, 2.0 * p.k_t * p.b * p.b);
-        let mut expected: Vec<f64> = heave.iter().chain(&roll).copied().collect();
-        expected.sort_by(f64::total_cmp);
+        let [a, b, c, d, y0] = SystemArray::ALL.map(written);
+        for i in 0..STATES {
+            for j in 0..STATES {
+                assert_eq!(a[i * STATES + j], ss.a[(i, j)]);
+            }
+            for j in 0..INPUTS {
+                assert_eq!(b[i * INPUTS + j], ss.b[(i, j)]);
+            }
+        }
+        let zero_x = StateVector::zeros();
+        let zero_u = InputVector::zeros();
+        for (s, signal) in Signal::ALL.into_iter().enumerate() {
+            assert_eq!(signal as usize, s);
+            for j in 0..STATES {
+                let dx = StateVector::ith(j, 1.0);
+                assert_eq!(c[s * STATES + j], ss.signal_variation(signal, &dx, &zero_u), "{signal:?}, state {j}");
+            }
+            for j in 0..INPUTS {
+                let du = InputVector::ith(j, 1.0);
+                assert_eq!(d[s * INPUTS + j], ss.signal_variation(signal, &zero_x, &du), "{signal:?}, input {j}");
+            }
+            assert_eq!(y0[s], ss.signal(signal, &zero_x, &zero_u), "{signal:?}");
+        }
+        assert!(y0.iter().filter(|v| **v != 0.0).count() >= 6, "{y0:?}");
+        assert_eq!(SystemArray::ALL.map(SystemArray::entries), [64, 48, 200, 150, 25]);
+    }
 
-        let eigen = StateSpace::new(&p).a.complex_eigenvalues();
-        let mut got: Vec<f64> = eigen.iter().filter(|l| l.im > 0.0).map(|l| l.im).collect();
-        got.sort_by(f64::total_cmp);
-        assert_eq!(got.len(), 4);
-        for (g, e) in got.iter().zip(&expected) {
-            assert!((g - e).abs() < 1e-8 * e, "{got:?} vs {expected:?}");
-        }
-        for l in eigen.iter() {
-            assert!(l.re.abs() < 1e-8, "undamped system has a decaying mode {l}");
-        }
-        // Body bounce is about 1 Hz, as for any passenger car.
-        let bounce_hz = heave[0] / (2.0 * std::f64::consts::PI);
-        assert!((0.9..1.3).contains(&bounce_hz), "body bounce {bounce_hz} Hz");
+    #[test]
+    #[should_panic]
+    fn a_buffer_of_the_wrong_length_is_refused() {
+        StateSpace::new(&Parameters::default()).write_row_major(SystemArray::C, &mut [0.0; 199]);
     }
 
     #[test]
