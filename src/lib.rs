@@ -11,6 +11,7 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod fmi2;
+pub mod fmi3;
 pub mod fmu;
 pub mod model;
 

@@ -1,6 +1,6 @@
 //! HalfVehicleRoll as the FMI layer drives it, in both versions: reads, writes, steps, derivatives
 //! and its part of a serialized state, through the mapping of its variables (`mapping.rs`). Safe
-//! Rust over the generated variable table.
+//! Rust over the generated variable table; the FMI 3.0-only variables are `fmi3::extra`'s.
 
 use fmi_layer::state_codec::Reader as StateReader;
 use fmi_layer::{fail, CallError, CallResult, Model, Notes, Phase};
@@ -8,6 +8,8 @@ use fmi_layer::{fail, CallError, CallResult, Model, Notes, Phase};
 mod contact;
 mod mapping;
 
+use crate::fmi3::extra;
+use crate::fmi3_variables::Fmi3Only;
 use crate::model::{
     self, all_finite, HalfVehicle, InputVector, Mode, Parameters, Side, Signal, StateVector, INPUTS, STATES,
     SWITCHING_FUNCTIONS,
@@ -37,6 +39,7 @@ const STATE_FLOATS: usize = 2 * INPUTS + Parameter::COUNT + STATES;
 impl Model for HalfVehicleFmu {
     const MODEL_IDENTIFIER: &'static str = MODEL_IDENTIFIER;
     const GUID: &'static str = GUID;
+    const INSTANTIATION_TOKEN: &'static str = crate::fmi3_variables::INSTANTIATION_TOKEN;
     const STATE_MAGIC: [u8; 8] = *b"HVRSTATE";
     const STATE_LENGTH: usize = 8 * STATE_FLOATS + 2;
 
@@ -62,6 +65,41 @@ impl Model for HalfVehicleFmu {
 
     #[inline]
     fn set_real(&mut self, phase: Phase, references: &[u32], values: &[f64]) -> CallResult {
+        self.write(phase, references, values)
+    }
+
+    /// FMI 2.0's variables as `fmi2GetReal` reads them, the FMI 3.0-only ones (arrays among them)
+    /// through `fmi3::extra`.
+    fn get_float64(&self, time: f64, references: &[u32], values: &mut [f64]) -> CallResult {
+        // The usual call, a master reading outputs, names FMI 2.0's scalars only.
+        if values.len() == references.len() && references.iter().all(|&vr| Fmi3Only::lookup(vr).is_none()) {
+            return self.read(references, values);
+        }
+        let needed: usize = references.iter().map(|&vr| Fmi3Only::lookup(vr).map_or(1, Fmi3Only::len)).sum();
+        if needed != values.len() {
+            fail!("nValues = {}, but these variables have {needed} values", values.len());
+        }
+        let indicators = |out: &mut [f64; SWITCHING_FUNCTIONS]| self.event_indicators(time, out);
+        let sources = extra::Sources { time, parameters: self.vehicle.parameters(), event_indicators: &indicators };
+        let mut at = 0;
+        for &vr in references {
+            let variable = Fmi3Only::lookup(vr);
+            let n = variable.map_or(1, Fmi3Only::len);
+            let out = &mut values[at..at + n];
+            match variable {
+                Some(variable) => extra::read(variable, &sources, out)?,
+                None => self.read(std::slice::from_ref(&vr), out)?,
+            }
+            at += n;
+        }
+        Ok(())
+    }
+
+    fn set_float64(&mut self, phase: Phase, references: &[u32], values: &[f64]) -> CallResult {
+        if let Some(variable) = references.iter().find_map(|&vr| Fmi3Only::lookup(vr)) {
+            return Err(extra::not_settable(variable));
+        }
+        fmi_layer::check_scalars(references.len(), values.len())?;
         self.write(phase, references, values)
     }
 
