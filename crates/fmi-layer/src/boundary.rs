@@ -149,12 +149,11 @@ unsafe impl Plain for u64 {}
 unsafe impl Plain for f32 {}
 // SAFETY: all-zero bytes are false (FMI 3.0's fmi3Boolean is C's bool).
 unsafe impl Plain for bool {}
-// SAFETY: all-zero bytes are a null pointer.
-unsafe impl Plain for *const std::ffi::c_char {}
+// SAFETY: all-zero bytes are a null pointer. For every pointee: strings (`*const c_char`) and
+// binaries (`*const u8`) are one type where C's char is unsigned (aarch64 Linux).
+unsafe impl<T> Plain for *const T {}
 // SAFETY: as above.
-unsafe impl Plain for *mut u8 {}
-// SAFETY: as above.
-unsafe impl Plain for *const u8 {}
+unsafe impl<T> Plain for *mut T {}
 
 /// A master's Boolean argument: FMI 2.0's `int`, FMI 3.0's `bool`.
 pub trait Flag: Copy + std::fmt::Display {
