@@ -31,9 +31,10 @@ impl Version {
     }
 }
 
-/// The folder of this test binary's masters, scripts and state files.
+/// The folder of this test binary's masters, scripts and state files (each test binary its own:
+/// they share CARGO_TARGET_TMPDIR, and use the same names).
 pub fn folder() -> PathBuf {
-    let folder = Path::new(env!("CARGO_TARGET_TMPDIR")).join("masters");
+    let folder = Path::new(env!("CARGO_TARGET_TMPDIR")).join("masters").join(env!("CARGO_CRATE_NAME"));
     std::fs::create_dir_all(&folder).unwrap();
     folder
 }

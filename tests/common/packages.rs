@@ -154,7 +154,11 @@ pub fn extract(fmu: &Path, entry: &str, into: &Path) -> (PathBuf, Vec<u8>) {
     file.read_to_end(&mut bytes).unwrap();
     std::fs::create_dir_all(into).unwrap();
     let target = into.join(Path::new(entry).file_name().unwrap());
-    std::fs::write(&target, &bytes).unwrap();
+    // Written beside and renamed: another test's master may be running the library at `target`,
+    // and truncating a mapped file kills it (SIGBUS); a rename leaves it its own copy.
+    let partial = into.join(super::unique_name(".partial", '-'));
+    std::fs::write(&partial, &bytes).unwrap();
+    std::fs::rename(&partial, &target).unwrap();
     (target, bytes)
 }
 
@@ -192,7 +196,7 @@ impl Fmi3Package {
     }
 
     fn folder(name: &str) -> PathBuf {
-        Path::new(env!("CARGO_TARGET_TMPDIR")).join("fmi3").join(name)
+        super::masters::folder().join("fmi3").join(name)
     }
 }
 
