@@ -26,8 +26,10 @@
     canSerializeFMUState="true"
     providesDirectionalDerivatives="true"
     providesAdjointDerivatives="true"/>
-  <!-- Co-Simulation: the exact step of each mode; no event mode, no intermediate update (the mode
-       switches inside a step are located and taken by the FMU itself). -->
+  <!-- Co-Simulation: the exact step of each mode; no event mode (the mode switches inside a step
+       are located and taken by the FMU itself). Intermediate update is FMI 3.0's way to interpolate
+       inputs: an importer that registers the inputs is called back once per step, at its end, for
+       the inputs there, and the step follows the straight line to them (first-order hold), exactly. -->
   <CoSimulation
     modelIdentifier="HalfVehicleRoll"
     canHandleVariableCommunicationStepSize="true"
@@ -37,7 +39,7 @@
     providesAdjointDerivatives="true"
     maxOutputDerivativeOrder="1"
     hasEventMode="false"
-    providesIntermediateUpdate="false"
+    providesIntermediateUpdate="true"
     canReturnEarlyAfterIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/><DisplayUnit name="mm" factor="1000"/></Unit>
@@ -66,17 +68,17 @@
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous"
       description="Simulation time (in s, the independent variable's implicit unit)"/>
-    <Float64 name="z0l" valueReference="1" causality="input" variability="continuous"
+    <Float64 name="z0l" valueReference="1" causality="input" variability="continuous" intermediateUpdate="true"
       description="Road height under the left tyre, z_0l" unit="m" displayUnit="mm" nominal="0.05" start="0"/>
-    <Float64 name="z0r" valueReference="2" causality="input" variability="continuous"
+    <Float64 name="z0r" valueReference="2" causality="input" variability="continuous" intermediateUpdate="true"
       description="Road height under the right tyre, z_0r" unit="m" displayUnit="mm" nominal="0.05" start="0"/>
-    <Float64 name="dz0l" valueReference="3" causality="input" variability="continuous"
+    <Float64 name="dz0l" valueReference="3" causality="input" variability="continuous" intermediateUpdate="true"
       description="Road height rate under the left tyre, dz_0l/dt (drives tyre damping c_t)" unit="m/s" start="0"/>
-    <Float64 name="dz0r" valueReference="4" causality="input" variability="continuous"
+    <Float64 name="dz0r" valueReference="4" causality="input" variability="continuous" intermediateUpdate="true"
       description="Road height rate under the right tyre, dz_0r/dt (drives tyre damping c_t)" unit="m/s" start="0"/>
-    <Float64 name="Fa_l" valueReference="5" causality="input" variability="continuous"
+    <Float64 name="Fa_l" valueReference="5" causality="input" variability="continuous" intermediateUpdate="true"
       description="Actuator force at the left spring (y = +d), positive pushing body up and axle down" unit="N" nominal="5000" start="0"/>
-    <Float64 name="Fa_r" valueReference="6" causality="input" variability="continuous"
+    <Float64 name="Fa_r" valueReference="6" causality="input" variability="continuous" intermediateUpdate="true"
       description="Actuator force at the right spring (y = -d), positive pushing body up and axle down" unit="N" nominal="5000" start="0"/>
     <Float64 name="zv" valueReference="101" causality="output" variability="continuous"
       description="Body heave at the centre of gravity, z_v" unit="m" displayUnit="mm" nominal="0.05"/>

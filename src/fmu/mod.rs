@@ -27,6 +27,9 @@ pub struct HalfVehicleFmu {
     /// Input time derivatives from `fmi2SetRealInputDerivatives`: over a step the inputs are the
     /// ramp `inputs + input_slopes·t`. They stay until set again.
     input_slopes: InputVector,
+    /// The inputs at the start of a step in FMI 3.0's intermediate update, while the importer sets
+    /// those at its end: not part of an FMU state (no state is taken in the middle of a step).
+    ramp_start: InputVector,
     initial_state: StateVector,
     vehicle: HalfVehicle,
 }
@@ -55,7 +58,7 @@ impl Model for HalfVehicleFmu {
         }
         let mut vehicle = HalfVehicle::new(parameters).map_err(|e| CallError(format!("start values: {e}")))?;
         vehicle.set_state(initial_state);
-        Ok(Self { inputs, input_slopes: InputVector::zeros(), initial_state, vehicle })
+        Ok(Self { inputs, input_slopes: InputVector::zeros(), ramp_start: inputs, initial_state, vehicle })
     }
 
     #[inline]
@@ -128,6 +131,24 @@ impl Model for HalfVehicleFmu {
         result: &mut [f64],
     ) -> CallResult {
         self.directional_derivative(unknowns, knowns, seed, result)
+    }
+
+    const INTERMEDIATE_INPUTS: &'static [u32] = &crate::fmi3_variables::INTERMEDIATE_UPDATE_INPUTS;
+
+    fn hold_inputs_for_ramp(&mut self) {
+        self.ramp_start = self.inputs;
+    }
+
+    /// The ramp from the held inputs to those set since, as if their slopes had been set by
+    /// `fmi2SetRealInputDerivatives`: the same exact step follows it.
+    fn ramp_to_set_inputs(&mut self, step_size: f64) -> CallResult {
+        let slopes = (self.inputs - self.ramp_start) / step_size;
+        if !all_finite(slopes.as_slice()) {
+            return Err(step_error(model::StepError::Overflow));
+        }
+        self.input_slopes = slopes;
+        self.inputs = self.ramp_start;
+        Ok(())
     }
 
     /// One exact step; the inputs follow their ramp to the new communication point.
@@ -246,6 +267,7 @@ impl Model for HalfVehicleFmu {
         Ok(Self {
             inputs: InputVector::from_column_slice(inputs),
             input_slopes: InputVector::from_column_slice(slopes),
+            ramp_start: InputVector::zeros(),
             initial_state,
             vehicle,
         })

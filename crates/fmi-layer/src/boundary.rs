@@ -66,12 +66,33 @@ pub(crate) fn with_instance<M: Model, C: CallTable>(
     call: C,
     body: impl FnOnce(&mut Instance<M>) -> CallResult,
 ) -> CStatus {
+    run(c, call, true, body)
+}
+
+/// [`with_instance`] for the part of a call after a callback into the importer (FMI 3.0's
+/// intermediate update within fmi3DoStep): the call was checked when it began, and its statuses
+/// fold on from there.
+pub(crate) fn with_instance_resumed<M: Model, C: CallTable>(
+    c: Component,
+    call: C,
+    body: impl FnOnce(&mut Instance<M>) -> CallResult,
+) -> CStatus {
+    run(c, call, false, body)
+}
+
+fn run<M: Model, C: CallTable>(
+    c: Component,
+    call: C,
+    begins: bool,
+    body: impl FnOnce(&mut Instance<M>) -> CallResult,
+) -> CStatus {
     let Some(handle) = handle::<M, C>(c) else {
         return Status::Error.to_fmi();
     };
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         let instance = &mut handle.instance;
-        let result = instance.begin(call).and_then(|()| body(instance));
+        let began = if begins { instance.begin(call) } else { Ok(()) };
+        let result = began.and_then(|()| body(instance));
         instance.finish(call, result)
     }));
     match outcome {

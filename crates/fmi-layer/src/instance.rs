@@ -92,12 +92,23 @@ pub struct Instance<M: Model> {
     /// handle is only ever compared with these addresses, never followed, so a foreign or freed
     /// one is refused safely. (Boxed, so an address stays put while the list grows.)
     saved_states: Vec<Box<Simulation<M>>>,
+    /// FMI 3.0 Co-Simulation's intermediate update, as instantiated: not part of an FMU state.
+    intermediate_update: Option<IntermediateUpdate>,
+}
+
+/// The importer's intermediate-update callback (FMI 3.0 Co-Simulation) and the inputs it
+/// registered, which it may set from there.
+#[derive(Clone, Debug)]
+pub struct IntermediateUpdate {
+    pub callback: unsafe extern "C" fn(*mut std::ffi::c_void, f64, bool, bool, bool, bool, *mut bool, *mut f64),
+    pub environment: *mut std::ffi::c_void,
+    pub inputs: Vec<u32>,
 }
 
 impl<M: Model> Instance<M> {
     pub fn new(logger: Logger, interface: Interface) -> CallResult<Self> {
         let simulation = Simulation::new(interface)?;
-        Ok(Self { logger, status: Status::Ok, simulation, saved_states: Vec::new() })
+        Ok(Self { logger, status: Status::Ok, simulation, saved_states: Vec::new(), intermediate_update: None })
     }
 
     pub fn phase(&self) -> Phase {
@@ -279,6 +290,14 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_float64(&mut self, references: &[u32], values: &[f64]) -> CallResult {
+        if self.simulation.phase == Phase::IntermediateUpdateMode {
+            let registered = self.intermediate_update.as_ref().map_or(&[][..], |u| &u.inputs[..]);
+            if let Some(vr) = references.iter().find(|vr| !registered.contains(vr)) {
+                fail!(
+                    "value reference {vr} is not among the inputs registered for intermediate update ({registered:?}): only those can be set in IntermediateUpdateMode"
+                );
+            }
+        }
         self.simulation.model.set_float64(self.simulation.phase, references, values)
     }
 
@@ -357,7 +376,19 @@ impl<M: Model> Instance<M> {
     /// from where the last step started), that advances the time and ends within the stop time.
     #[inline]
     pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> CallResult {
+        let end = self.check_step(current_communication_point, step_size)?;
         let sim = &mut self.simulation;
+        sim.model.step(sim.time, step_size, &mut Notes::new(&self.logger, &mut self.status))?;
+        sim.step_start = sim.time;
+        sim.time = end;
+        Ok(())
+    }
+
+    /// Where a step of `step_size` from `current_communication_point` ends, if [`Self::do_step`]
+    /// may take it.
+    #[inline]
+    pub fn check_step(&self, current_communication_point: f64, step_size: f64) -> CallResult<f64> {
+        let sim = &self.simulation;
         let t = current_communication_point;
         if !(step_size.is_finite() && step_size > 0.0) {
             fail!("communicationStepSize = {step_size} must be finite and > 0");
@@ -379,13 +410,36 @@ impl<M: Model> Instance<M> {
         if let Some(stop) = sim.experiment.stop_time {
             // The slack (never negative) is worked out only for a step that ends past the stop.
             if end > stop && end > stop + stop_slack(end, stop, sim.experiment.start_time) {
-                fail!("a step to {end} passes the stopTime {stop} given to fmi2SetupExperiment");
+                fail!("a step to {end} passes the stopTime {stop} given when the experiment was set up");
             }
         }
-        sim.model.step(sim.time, step_size, &mut Notes::new(&self.logger, &mut self.status))?;
-        sim.step_start = sim.time;
-        sim.time = end;
-        Ok(())
+        Ok(end)
+    }
+
+    /// FMI 3.0's intermediate update, if the importer asked for it.
+    pub fn intermediate_update(&self) -> Option<&IntermediateUpdate> {
+        self.intermediate_update.as_ref()
+    }
+
+    pub fn set_intermediate_update(&mut self, update: Option<IntermediateUpdate>) {
+        self.intermediate_update = update;
+    }
+
+    /// Before the importer's intermediate update: the inputs now are the ramp's start, and only
+    /// the registered inputs may be set until [`Self::end_intermediate_update`].
+    pub fn begin_intermediate_update(&mut self) {
+        self.simulation.model.hold_inputs_for_ramp();
+        self.simulation.phase = Phase::IntermediateUpdateMode;
+    }
+
+    /// After it: back in Step Mode, with the inputs it set as the end of the next step's ramp —
+    /// unless a call it made failed, which left the instance Terminated.
+    pub fn end_intermediate_update(&mut self, step_size: f64) -> CallResult {
+        if self.simulation.phase != Phase::IntermediateUpdateMode {
+            fail!("a call of the importer's intermediate update failed (see above): the step is not taken");
+        }
+        self.simulation.phase = Phase::StepComplete;
+        self.simulation.model.ramp_to_set_inputs(step_size)
     }
 
     pub fn time(&self) -> f64 {

@@ -192,6 +192,20 @@ pub trait Model: Clone + Sized + 'static {
         Ok(())
     }
 
+    /// The inputs with intermediateUpdate="true" in the FMI 3.0 modelDescription.xml: those an
+    /// importer may register and set in Intermediate Update Mode.
+    const INTERMEDIATE_INPUTS: &'static [u32] = &[];
+
+    /// FMI 3.0's intermediate update, before the importer is called back at the step's end: the
+    /// inputs now are where the step's ramp starts.
+    fn hold_inputs_for_ramp(&mut self) {}
+
+    /// After the importer's intermediate update: the inputs it set (those at the step's end)
+    /// become the end of a straight line from those held, over the step of `step_size`.
+    fn ramp_to_set_inputs(&mut self, _step_size: f64) -> CallResult {
+        Ok(())
+    }
+
     /// Advances the model from `time` by `step_size`, both already checked: finite, the step > 0,
     /// the time the instance's own, the end within the experiment's stop time.
     fn step(&mut self, time: f64, step_size: f64, notes: &mut Notes) -> CallResult;

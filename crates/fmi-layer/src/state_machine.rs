@@ -6,8 +6,8 @@
 //!
 //! States the standards define but this layer never enters are left out: FMI 2.0's stepInProgress,
 //! stepFailed and stepCanceled (a step never pends or fails half-way); FMI 3.0's Configuration,
-//! Reconfiguration, IntermediateUpdate and Co-Simulation's Event Mode (no structural parameters,
-//! no intermediate updates, no event mode in Co-Simulation); fatal (nothing is shared between
+//! Reconfiguration and Co-Simulation's Event Mode (no structural parameters, no event mode in
+//! Co-Simulation); fatal (nothing is shared between
 //! instances). A call that only such a state allows is legal in none of ours.
 
 /// Which interface an instance was instantiated for (FMI 2.0's `fmuType`, FMI 3.0's
@@ -34,9 +34,9 @@ impl Interface {
     }
 
     /// The phases an instance of this interface can be in, one bit per [`Phase`].
-    const fn phases(self) -> u8 {
+    const fn phases(self) -> u16 {
         match self {
-            Self::CoSimulation => CS_ANY,
+            Self::CoSimulation => CS_ANY | Phase::IntermediateUpdateMode.bit(),
             Self::ModelExchange => ME_ANY,
         }
     }
@@ -51,6 +51,9 @@ pub enum Phase {
     StepComplete,
     EventMode,
     ContinuousTimeMode,
+    /// FMI 3.0 Co-Simulation's, entered by the FMU itself within `fmi3DoStep` while it calls the
+    /// importer's intermediate update, which may set the registered inputs there.
+    IntermediateUpdateMode,
     Terminated,
     /// After any `fmi2Error` (FMI 2.0 only: FMI 3.0 goes to Terminated): only reads, reset and free
     /// remain.
@@ -58,18 +61,19 @@ pub enum Phase {
 }
 
 impl Phase {
-    pub const ALL: [Phase; 7] = [
+    pub const ALL: [Phase; 8] = [
         Self::Instantiated,
         Self::InitializationMode,
         Self::StepComplete,
         Self::EventMode,
         Self::ContinuousTimeMode,
+        Self::IntermediateUpdateMode,
         Self::Terminated,
         Self::Error,
     ];
 
     #[inline]
-    pub(crate) const fn bit(self) -> u8 {
+    pub(crate) const fn bit(self) -> u16 {
         1 << self as u8
     }
 
@@ -86,6 +90,7 @@ impl Phase {
             Self::StepComplete => "StepComplete",
             Self::EventMode => "EventMode",
             Self::ContinuousTimeMode => "ContinuousTimeMode",
+            Self::IntermediateUpdateMode => "IntermediateUpdateMode",
             Self::Terminated => "Terminated",
             Self::Error => "Error",
         }
@@ -95,21 +100,21 @@ impl Phase {
 use Phase::{ContinuousTimeMode, Error, EventMode, InitializationMode, Instantiated, StepComplete, Terminated};
 
 /// Every phase of Co-Simulation, and of Model Exchange.
-pub(crate) const CS_ANY: u8 =
+pub(crate) const CS_ANY: u16 =
     Instantiated.bit() | InitializationMode.bit() | StepComplete.bit() | Terminated.bit() | Error.bit();
-pub(crate) const ME_ANY: u8 = Instantiated.bit()
+pub(crate) const ME_ANY: u16 = Instantiated.bit()
     | InitializationMode.bit()
     | EventMode.bit()
     | ContinuousTimeMode.bit()
     | Terminated.bit()
     | Error.bit();
 /// A call of the other interface: legal in none of this one's phases.
-pub(crate) const NEVER: u8 = 0;
+pub(crate) const NEVER: u16 = 0;
 /// Only legal in a state this layer never enters (FMI 2.0's stepInProgress, FMI 3.0's
 /// Configuration Mode): the bit after the phases', which no phase matches, so the call is the
 /// interface's but illegal now.
-pub(crate) const UNREACHED: u8 = 1 << Phase::ALL.len();
-const _: () = assert!(Phase::ALL.len() < u8::BITS as usize, "a phase bit and UNREACHED fit in a u8");
+pub(crate) const UNREACHED: u16 = 1 << Phase::ALL.len();
+const _: () = assert!(Phase::ALL.len() < u16::BITS as usize, "a phase bit and UNREACHED fit in a u16");
 
 /// The versions of the standard the layer serves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -122,7 +127,7 @@ pub enum Version {
 pub trait CallTable: Copy + std::fmt::Debug + 'static {
     const VERSION: Version;
     /// The phases in which the standard allows the call in `interface`, one bit per [`Phase`].
-    fn allowed(self, interface: Interface) -> u8;
+    fn allowed(self, interface: Interface) -> u16;
     /// The exported function's name, for messages and traces.
     fn name(self) -> &'static str;
     /// Where an instance goes when a call fails: FMI 2.0's error state, FMI 3.0's Terminated.
@@ -167,7 +172,7 @@ macro_rules! call_table {
             }
 
             #[inline]
-            const fn allowed_phases(self, interface: Interface) -> u8 {
+            const fn allowed_phases(self, interface: Interface) -> u16 {
                 match (interface, self) {
                     $((Interface::CoSimulation, Call::$call) => $cs,)*
                     $((Interface::ModelExchange, Call::$call) => $me,)*

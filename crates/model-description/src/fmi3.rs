@@ -46,11 +46,10 @@ const SAME_FLAGS: [(&str, &str); 6] = [
     ("canHandleVariableCommunicationStepSize", "canHandleVariableCommunicationStepSize"),
 ];
 
-/// FMI 3.0 capabilities the library does not serve (no event mode in Co-Simulation, no
-/// intermediate update, no clocks): claiming one would be untrue.
-const UNSERVED_FLAGS: [&str; 5] = [
+/// FMI 3.0 capabilities the library does not serve (no event mode in Co-Simulation, no early
+/// return, no clocks): claiming one would be untrue.
+const UNSERVED_FLAGS: [&str; 4] = [
     "hasEventMode",
-    "providesIntermediateUpdate",
     "mightReturnEarlyFromDoStep",
     "canReturnEarlyAfterIntermediateUpdate",
     "providesEvaluateDiscreteStates",
@@ -67,6 +66,8 @@ pub(crate) struct Checked {
     only: Vec<Only>,
     /// ModelStructure/EventIndicator's value references, in its order.
     event_indicators: Vec<u32>,
+    /// The inputs with intermediateUpdate="true", in ModelVariables order.
+    intermediate_inputs: Vec<u32>,
 }
 
 #[derive(Debug)]
@@ -134,6 +135,17 @@ fn check(
     let variables = variables::check(&fmi2, &fmi3, &units, &mut errors);
     let event_indicators = structure::check(&fmi2, &fmi3, &variables, &mut errors);
     terminals::check(terminals.as_ref(), &fmi3, icons, &variables, &mut errors);
+    let intermediate_inputs: Vec<u32> =
+        variables.all.iter().filter(|v| v.intermediate_update()).map(|v| v.value_reference).collect();
+    let provides = fmi3.child("CoSimulation").map(|cs| flag(cs, "providesIntermediateUpdate"));
+    match provides {
+        Some(Ok(provides)) if provides == intermediate_inputs.is_empty() => errors.push(format!(
+            "CoSimulation providesIntermediateUpdate is {provides}, but {} inputs have intermediateUpdate=\"true\": the one needs the others",
+            intermediate_inputs.len()
+        )),
+        Some(Err(e)) => errors.push(e),
+        _ => {}
+    }
     if !errors.is_empty() {
         return Err(errors);
     }
@@ -149,7 +161,7 @@ fn check(
             description: v.element.attribute("description").unwrap_or_default().into(),
         })
         .collect();
-    Ok(Checked { only, event_indicators })
+    Ok(Checked { only, event_indicators, intermediate_inputs })
 }
 
 /// One message per attribute in which `found` (here) differs from `expected` (the FMI 2.0 file's,

@@ -6,15 +6,15 @@ use Phase::{ContinuousTimeMode, Error, EventMode, InitializationMode, Instantiat
 
 /// After initialisation began, whatever happened since (FMI 2.0.4's tables: the getters, the
 /// directional derivatives).
-const CS_READABLE: u8 = InitializationMode.bit() | StepComplete.bit() | Terminated.bit() | Error.bit();
-const ME_READABLE: u8 =
+const CS_READABLE: u16 = InitializationMode.bit() | StepComplete.bit() | Terminated.bit() | Error.bit();
+const ME_READABLE: u16 =
     InitializationMode.bit() | EventMode.bit() | ContinuousTimeMode.bit() | Terminated.bit() | Error.bit();
-const CS_SETTABLE: u8 = Instantiated.bit() | InitializationMode.bit() | StepComplete.bit();
+const CS_SETTABLE: u16 = Instantiated.bit() | InitializationMode.bit() | StepComplete.bit();
 /// fmi2SetReal: in ContinuousTimeMode too, for continuous inputs; the other types not there.
-const ME_SET_REAL: u8 = Instantiated.bit() | InitializationMode.bit() | EventMode.bit() | ContinuousTimeMode.bit();
-const ME_SETTABLE: u8 = Instantiated.bit() | InitializationMode.bit() | EventMode.bit();
-const STEPPED: u8 = StepComplete.bit() | Terminated.bit();
-const SOLVING: u8 = EventMode.bit() | ContinuousTimeMode.bit();
+const ME_SET_REAL: u16 = Instantiated.bit() | InitializationMode.bit() | EventMode.bit() | ContinuousTimeMode.bit();
+const ME_SETTABLE: u16 = Instantiated.bit() | InitializationMode.bit() | EventMode.bit();
+const STEPPED: u16 = StepComplete.bit() | Terminated.bit();
+const SOLVING: u16 = EventMode.bit() | ContinuousTimeMode.bit();
 /// Every exported function of FMI 2.0 that takes an instance, written down once: its name without
 /// `fmi2`, its parameters and result as in the standard's header, its body (in `crate::exports`
 /// if both versions share it, else in this module's files), and
@@ -80,7 +80,7 @@ impl CallTable for Call {
     const AFTER_ERROR: Phase = Phase::Error;
 
     #[inline]
-    fn allowed(self, interface: Interface) -> u8 {
+    fn allowed(self, interface: Interface) -> u16 {
         self.allowed_phases(interface)
     }
 

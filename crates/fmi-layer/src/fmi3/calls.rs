@@ -4,22 +4,27 @@
 //! Terminated (section 2.3.1), so FMI 3.0 has no error state of its own.
 
 use crate::state_machine::{CallTable, Interface, Phase, Version, CS_ANY, ME_ANY, NEVER, UNREACHED};
-use Phase::{ContinuousTimeMode, EventMode, InitializationMode, Instantiated, StepComplete, Terminated};
+use Phase::{
+    ContinuousTimeMode, EventMode, InitializationMode, Instantiated, IntermediateUpdateMode, StepComplete, Terminated,
+};
 
 /// The getters: from initialisation on (not in Instantiated: FMI 3.0.2 lists them first in
 /// Initialization Mode).
-const CS_READABLE: u8 = InitializationMode.bit() | StepComplete.bit() | Terminated.bit();
-const ME_READABLE: u8 = InitializationMode.bit() | EventMode.bit() | ContinuousTimeMode.bit() | Terminated.bit();
+const CS_READABLE: u16 = InitializationMode.bit() | StepComplete.bit() | Terminated.bit();
+const ME_READABLE: u16 = InitializationMode.bit() | EventMode.bit() | ContinuousTimeMode.bit() | Terminated.bit();
 /// The setters: until terminated; in Continuous-Time Mode for continuous inputs only (the model
-/// refuses the rest).
-const CS_SETTABLE: u8 = Instantiated.bit() | InitializationMode.bit() | StepComplete.bit();
-const ME_SETTABLE: u8 = Instantiated.bit() | InitializationMode.bit() | EventMode.bit() | ContinuousTimeMode.bit();
+/// refuses the rest); in Intermediate Update Mode for the registered inputs only (the instance
+/// refuses the rest). The getters are not allowed there: the FMU calls back with
+/// intermediateVariableGetAllowed = false.
+const CS_SETTABLE: u16 =
+    Instantiated.bit() | InitializationMode.bit() | StepComplete.bit() | IntermediateUpdateMode.bit();
+const ME_SETTABLE: u16 = Instantiated.bit() | InitializationMode.bit() | EventMode.bit() | ContinuousTimeMode.bit();
 /// Event Mode's own calls; in Co-Simulation only with event mode, which this layer never enters.
-const EVENT: u8 = EventMode.bit();
-const INITIALIZING: u8 = InitializationMode.bit();
-const SOLVING: u8 = EventMode.bit() | ContinuousTimeMode.bit();
+const EVENT: u16 = EventMode.bit();
+const INITIALIZING: u16 = InitializationMode.bit();
+const SOLVING: u16 = EventMode.bit() | ContinuousTimeMode.bit();
 /// Model Exchange's inquiries of states, derivatives and event indicators (not in Instantiated).
-const ME_EVALUATED: u8 = ME_READABLE;
+const ME_EVALUATED: u16 = ME_READABLE;
 
 /// Every exported function of FMI 3.0 that takes an instance, written down once, as
 /// [`crate::fmi2_instance_calls!`] is for FMI 2.0: its name without `fmi3`, its parameters and
@@ -113,7 +118,7 @@ impl CallTable for Call {
     const AFTER_ERROR: Phase = Phase::Terminated;
 
     #[inline]
-    fn allowed(self, interface: Interface) -> u8 {
+    fn allowed(self, interface: Interface) -> u16 {
         self.allowed_phases(interface)
     }
 

@@ -4,10 +4,22 @@
 
 use fmi_sys::fmi3::*;
 
-use crate::boundary::{slice, slice_mut, with_instance, write_out, CStatus, Component};
+use crate::boundary::{
+    check_array, slice, slice_mut, with_instance, with_instance_resumed, write_out, CStatus, Component,
+};
+use crate::error::CallResult;
+use crate::instance::Instance;
 use crate::model::Model;
 use crate::state_machine::CallTable;
 
+/// The step's out-arguments: no event handling, never the simulation's end, never early; the
+/// last successful time is the step's end.
+type StepOutputs = (*mut fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean, *mut fmi3Float64);
+
+/// The step. With an intermediate update registered, in three parts: the step's checks, then the
+/// importer's callback at the step's end for the inputs there (with no borrow of the instance
+/// alive: the importer calls fmi3SetFloat64 on it), then the step along the straight line from the
+/// inputs at its start to those.
 pub unsafe fn do_step<M: Model, C: CallTable>(
     call: C,
     c: Component,
@@ -19,30 +31,60 @@ pub unsafe fn do_step<M: Model, C: CallTable>(
     earlyReturn: *mut fmi3Boolean,
     lastSuccessfulTime: *mut fmi3Float64,
 ) -> CStatus {
-    with_instance::<M, C>(c, call, |instance| {
-        instance.trace(call.name(), move || {
-            format!(
-                "currentCommunicationPoint={currentCommunicationPoint}, communicationStepSize={communicationStepSize}"
-            )
-        });
+    let (t, h) = (currentCommunicationPoint, communicationStepSize);
+    let outputs = (eventHandlingNeeded, terminateSimulation, earlyReturn, lastSuccessfulTime);
+    let mut update = None;
+    let status = with_instance::<M, C>(c, call, |instance| {
+        instance.trace(call.name(), move || format!("currentCommunicationPoint={t}, communicationStepSize={h}"));
         // The out-pointers are checked before the model moves.
         for (pointer, what) in [
             (eventHandlingNeeded, "eventHandlingNeeded"),
             (terminateSimulation, "terminateSimulation"),
             (earlyReturn, "earlyReturn"),
         ] {
-            crate::boundary::check_array(pointer.cast_const(), 1, what)?;
+            check_array(pointer.cast_const(), 1, what)?;
         }
-        crate::boundary::check_array(lastSuccessfulTime.cast_const(), 1, "lastSuccessfulTime")?;
-        instance.do_step(currentCommunicationPoint, communicationStepSize)?;
-        // SAFETY: the standard's contract: each points to one writable value of its type.
-        unsafe {
-            write_out(eventHandlingNeeded, false, "eventHandlingNeeded")?;
-            write_out(terminateSimulation, false, "terminateSimulation")?;
-            write_out(earlyReturn, false, "earlyReturn")?;
-            write_out(lastSuccessfulTime, instance.time(), "lastSuccessfulTime")
+        check_array(lastSuccessfulTime.cast_const(), 1, "lastSuccessfulTime")?;
+        let end = instance.check_step(t, h)?;
+        match instance.intermediate_update() {
+            Some(registered) => {
+                update = Some((registered.callback, registered.environment, end));
+                instance.begin_intermediate_update();
+                Ok(())
+            }
+            // SAFETY: the out-pointers were checked above; the caller keeps the standard's contract.
+            None => unsafe { step(instance, (t, h), outputs) },
         }
+    });
+    let Some((callback, environment, end)) = update else { return status };
+    let (mut early_return_requested, mut early_return_time) = (false, end);
+    // SAFETY: the importer's callback, given to fmi3InstantiateCoSimulation for this instance, with
+    // its documented arguments: the step's end, inputs may be set, nothing may be read, no early
+    // return; the out-arguments are ours and live for the call.
+    unsafe {
+        callback(environment, end, true, false, false, false, &mut early_return_requested, &mut early_return_time)
+    };
+    with_instance_resumed::<M, C>(c, call, |instance| {
+        instance.end_intermediate_update(h)?;
+        // SAFETY: as above.
+        unsafe { step(instance, (t, h), outputs) }
     })
+}
+
+/// The step itself and its out-arguments.
+///
+/// # Safety
+/// Each out-pointer is non-null and writable (checked before by the caller).
+unsafe fn step<M: Model>(instance: &mut Instance<M>, (t, h): (f64, f64), outputs: StepOutputs) -> CallResult {
+    let (eventHandlingNeeded, terminateSimulation, earlyReturn, lastSuccessfulTime) = outputs;
+    instance.do_step(t, h)?;
+    // SAFETY: per this function's contract.
+    unsafe {
+        write_out(eventHandlingNeeded, false, "eventHandlingNeeded")?;
+        write_out(terminateSimulation, false, "terminateSimulation")?;
+        write_out(earlyReturn, false, "earlyReturn")?;
+        write_out(lastSuccessfulTime, instance.time(), "lastSuccessfulTime")
+    }
 }
 
 pub unsafe fn get_output_derivatives<M: Model, C: CallTable>(

@@ -4,8 +4,10 @@
 use fmi_sys::fmi3::*;
 
 use super::calls::Call;
-use crate::boundary::{guard, with_instance, CStatus, Component};
+use crate::boundary::{guard, handle, slice, with_instance, CStatus, Component};
+use crate::error::CallError;
 use crate::exports::{instantiate_checked, Request};
+use crate::instance::IntermediateUpdate;
 use crate::logger::{read_c_string, Callback, Category, Logger, Status};
 use crate::model::Model;
 use crate::state_machine::{CallTable, Interface};
@@ -56,10 +58,10 @@ pub unsafe fn instantiate_model_exchange<M: Model>(
     })
 }
 
-/// Co-Simulation without event mode and without intermediate updates (hasEventMode and
-/// providesIntermediateUpdate are false): an importer that asks for event mode is refused; early
-/// return is never taken, so allowing it changes nothing, and the intermediate-update callback is
-/// never called.
+/// Co-Simulation without event mode (hasEventMode is false: an importer that asks for it is
+/// refused) and without early return (never taken, so allowing it changes nothing). An importer
+/// that gives the intermediate-update callback and registers inputs (requiredIntermediateVariables,
+/// among the intermediateUpdate inputs) is called back at each step's end for the inputs there.
 pub unsafe fn instantiate_co_simulation<M: Model>(
     instanceName: fmi3String,
     instantiationToken: fmi3String,
@@ -68,26 +70,44 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
     loggingOn: fmi3Boolean,
     eventModeUsed: fmi3Boolean,
     _earlyReturnAllowed: fmi3Boolean,
-    _requiredIntermediateVariables: *const fmi3ValueReference,
-    _nRequiredIntermediateVariables: usize,
+    requiredIntermediateVariables: *const fmi3ValueReference,
+    nRequiredIntermediateVariables: usize,
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
-    _intermediateUpdate: fmi3IntermediateUpdateCallback,
+    intermediateUpdate: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
     guard(std::ptr::null_mut(), || {
-        let interface = if eventModeUsed {
-            Err(format!(
+        // SAFETY: the standard's contract: the array holds nRequiredIntermediateVariables elements.
+        let required = unsafe {
+            slice(requiredIntermediateVariables, nRequiredIntermediateVariables, "requiredIntermediateVariables[]")
+        };
+        let interface = match &required {
+            _ if eventModeUsed => Err(format!(
                 "eventModeUsed = true, but {} has no event mode in Co-Simulation (hasEventMode=\"false\")",
                 M::MODEL_IDENTIFIER
-            ))
-        } else {
-            Ok(Interface::CoSimulation)
+            )),
+            Err(CallError(message)) => Err(message.clone()),
+            Ok(required) => match required.iter().find(|vr| !M::INTERMEDIATE_INPUTS.contains(vr)) {
+                Some(vr) => Err(format!(
+                    "requiredIntermediateVariables: value reference {vr} is not an intermediateUpdate variable; those are the inputs {:?}",
+                    M::INTERMEDIATE_INPUTS
+                )),
+                None => Ok(Interface::CoSimulation),
+            },
         };
         let arguments = (instanceName, instantiationToken, loggingOn);
         // SAFETY: the standard's contract: the strings are null or NUL-terminated.
-        unsafe {
+        let component = unsafe {
             instantiate::<M>("fmi3InstantiateCoSimulation", arguments, (instanceEnvironment, logMessage), interface)
+        };
+        if let (Some(callback), Ok(inputs), Some(handle)) = (intermediateUpdate, required, handle::<M, Call>(component))
+        {
+            if !inputs.is_empty() {
+                let update = IntermediateUpdate { callback, environment: instanceEnvironment, inputs: inputs.to_vec() };
+                handle.instance.set_intermediate_update(Some(update));
+            }
         }
+        component
     })
 }
 

@@ -62,6 +62,12 @@ pub(crate) fn rust_source(checked: &Checked, token: &str) -> String {
         references.len(),
         references.join(", ")
     );
+    let inputs: Vec<String> = checked.intermediate_inputs.iter().map(u32::to_string).collect();
+    let _ = writeln!(
+        out,
+        "\n/// The inputs with intermediateUpdate=\"true\": those the importer may set in Intermediate Update Mode."
+    );
+    let _ = writeln!(out, "pub const INTERMEDIATE_UPDATE_INPUTS: [u32; {}] = [{}];", inputs.len(), inputs.join(", "));
     out
 }
 

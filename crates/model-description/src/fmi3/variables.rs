@@ -40,6 +40,11 @@ impl Variable<'_> {
         self.dimensions.iter().product()
     }
 
+    /// Whether the importer may set it in Intermediate Update Mode.
+    pub(crate) fn intermediate_update(&self) -> bool {
+        self.element.attribute("intermediateUpdate") == Some("true")
+    }
+
     /// FMI 3.0's default for a Float64 is continuous.
     pub(crate) fn is_continuous_float(&self) -> bool {
         self.element.name == "Float64" && self.element.attribute("variability").is_none_or(|v| v == "continuous")
@@ -162,7 +167,18 @@ fn compare(sv: &Element, element: &Element, name: &str, variables: &Variables) -
         };
         expected.insert(key.clone(), value);
     }
-    errors.extend(differences(name, &expected, &element.attributes));
+    // FMI 3.0's intermediate update has no FMI 2.0 counterpart: a continuous input may take it.
+    let mut found = element.attributes.clone();
+    if let Some(value) = found.remove("intermediateUpdate") {
+        let continuous_input = expected.get("causality").map(String::as_str) == Some("input")
+            && expected.get("variability").map(String::as_str) == Some("continuous");
+        if value != "true" || !continuous_input {
+            errors.push(format!(
+                "{name}: intermediateUpdate=\"{value}\": only \"true\", and only on a continuous input (the library sets inputs in intermediate update mode, nothing else)"
+            ));
+        }
+    }
+    errors.extend(differences(name, &expected, &found));
     if let Some(child) = element.children.first() {
         errors.push(format!("{name}: <{}> inside: a variable of the FMI 2.0 file is a plain scalar here", child.name));
     }
