@@ -14,6 +14,7 @@ from fmu_driver import Slave, instances
 from libcosim_workarounds import run_ssp
 
 ENV_VAR = "HALFVEHICLEROLL_FMU"
+FMI3_ENV_VAR = "HALFVEHICLEROLL_FMI3_FMU"  # the vehicle's FMI 3.0 package
 ROAD_ENV_VAR = "ROADPROFILE_FMU"
 SKYHOOK_ENV_VAR = "SKYHOOK_FMU"
 # Every FMU of the workspace (xtask's fmus::FMUS), separated as PATH is: the checks every FMU must
@@ -70,6 +71,7 @@ def declare_fixtures(prefix, env_var, what):
 
 
 declare_fixtures("", ENV_VAR, "The vehicle FMU, HalfVehicleRoll")
+declare_fixtures("fmi3_", FMI3_ENV_VAR, "The vehicle's FMI 3.0 FMU, HalfVehicleRoll")
 declare_fixtures("road_", ROAD_ENV_VAR, "The road FMU, RoadProfile")
 declare_fixtures("skyhook_", SKYHOOK_ENV_VAR, "The controller FMU, Skyhook")
 
