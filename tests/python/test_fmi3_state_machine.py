@@ -265,7 +265,7 @@ class Instance:
                 lib.fmi3FreeFMUState(h, byref(state))
 
 
-TERMINATED_BY_ERROR = "Terminated (after fmi3Error)"
+TERMINATED_BY_ERROR = "TerminatedByAnError"
 # How a fresh instance gets into each state the FMU can be in: the calls after instantiation.
 PATHS = {
     ME: {
@@ -348,6 +348,24 @@ def test_every_function_in_every_reachable_state(lib, interface, state):
         if problem:
             wrong.append(f"{function}: {problem}")
     assert not wrong, f"{interface} in {state}, against the FMI 3.0 state table:\n  " + "\n  ".join(wrong)
+
+
+def test_no_get_right_after_a_set_in_step_mode(lib):
+    """4.2.1: "Calling fmi3Get{VariableType} is not allowed after fmi3Set{VariableType} without
+    calling fmi3DoStep in between." After the step, the get is allowed again."""
+    instance = Instance(lib, CS, table.STEP_MODE)
+    try:
+        assert instance.call("fmi3GetFloat64") == fmi3OK
+        assert instance.call("fmi3SetFloat64") == fmi3OK
+        assert instance.call("fmi3DoStep") == fmi3OK
+        assert instance.call("fmi3GetFloat64") == fmi3OK, instance.messages
+        assert instance.call("fmi3SetFloat64") == fmi3OK
+        logged_before = len(instance.messages)
+        status = instance.call("fmi3GetFloat64")
+        problem = judge("fmi3GetFloat64", CS, "forbidden", status, instance.messages[logged_before:])
+        assert not problem, f"a get right after a set in Step Mode: {problem}"
+    finally:
+        instance.free()
 
 
 def test_the_table_covers_each_function_it_names():
