@@ -22,7 +22,8 @@ Where the text is not plain, the choice is written next to it:
 - The functions of the Model Exchange chapter (fmi3GetContinuousStates, ...) in a Co-Simulation
   instance: Event Mode and Terminated say "Not allowed in Co-Simulation"; Initialization Mode
   says so for fmi3GetContinuousStateDerivatives and fmi3GetContinuousStates but not for
-  fmi3GetEventIndicators, which is therefore AMBIGUOUS there.
+  fmi3GetEventIndicators, which is therefore AMBIGUOUS there (either outcome is accepted).
+- Setters of non-floating-point types in Continuous-Time Mode: AMBIGUOUS (see below).
 """
 
 ME, CS = "ModelExchange", "CoSimulation"
@@ -159,7 +160,14 @@ def allowed_calls(interface, state):
 
 
 # (interface, state, function): the text can be read either way (see the module docstring).
-AMBIGUOUS = {(CS, INITIALIZATION_MODE, "fmi3GetEventIndicators")}
+AMBIGUOUS = {
+    (CS, INITIALIZATION_MODE, "fmi3GetEventIndicators"),
+    # 3.2.1 allows fmi3Set{VariableType} in Continuous-Time Mode "only for variables with causality
+    # = input and variability = continuous, and continuous-time states", which only floating point
+    # variables can be: a setter of another type can set nothing there, so refusing it as out of
+    # sequence (as the Reference FMUs do) is as right as accepting an empty call.
+    *((ME, CONTINUOUS_TIME_MODE, f) for f in SETTERS if f not in ("fmi3SetFloat32", "fmi3SetFloat64")),
+}
 
 # Allowed by the state machine, but the standard also says the call must not be made (or must fail)
 # for a reason this FMU has: (function, interface or None for both, reason).
