@@ -8,12 +8,11 @@ The reference is the exact first-order-hold solution of the docs' equations (sci
 augmented matrix, reference.foh_matrices), independent of the FMU's code.
 """
 
-import ctypes
 
-import fmpy
 import numpy as np
 import pytest
-from fmpy.fmi3 import FMU3Slave, FMICallException
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi3 import FMU3Slave
 
 import reference as ref
 
@@ -47,12 +46,15 @@ def run(fmi3_fmu_path, fmi3_unzipdir, model_description, registered, sets_in_cal
     out_vrs = [vrs[name] for name in ref.OUTPUT_NAMES]
     fmu = FMU3Slave(guid=model_description.instantiationToken, unzipDirectory=fmi3_unzipdir,
                     modelIdentifier=model_description.coSimulation.modelIdentifier, instanceName="iu")
-    step = {"n": 0, "calls": []}
+    step = {"n": 0, "calls": [], "refused": None}
 
     def update(env, time, set_requested, get_allowed, finished, can_return_early, early, early_time):
         step["calls"].append((time, bool(set_requested), bool(get_allowed), bool(can_return_early)))
         n = step["n"] + 1
-        fmu.setFloat64(sets_in_callback, [u[n, i - 1] for i in sets_in_callback])
+        try:
+            fmu.setFloat64(sets_in_callback, [u[n, i - 1] for i in sets_in_callback])
+        except FMICallException as refused:  # an exception cannot cross the C callback
+            step["refused"] = refused
 
     fmu.instantiate(intermediateUpdate=update if registered else None, requiredIntermediateVariables=registered)
     try:
@@ -63,7 +65,11 @@ def run(fmi3_fmu_path, fmi3_unzipdir, model_description, registered, sets_in_cal
         for n in range(len(t) - 1):
             step["n"] = n
             fmu.setFloat64(INPUTS, list(u[n]))
-            fmu.doStep(currentCommunicationPoint=t[n], communicationStepSize=H)
+            try:
+                fmu.doStep(currentCommunicationPoint=t[n], communicationStepSize=H)
+            except FMICallException:
+                assert step["refused"] is not None, "the step failed, but the callback's set did not"
+                raise
             rows.append(fmu.getFloat64(out_vrs))
     finally:
         fmu.freeInstance()

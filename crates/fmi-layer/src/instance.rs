@@ -94,6 +94,8 @@ pub struct Instance<M: Model> {
     saved_states: Vec<Box<Simulation<M>>>,
     /// FMI 3.0 Co-Simulation's intermediate update, as instantiated: not part of an FMU state.
     intermediate_update: Option<IntermediateUpdate>,
+    /// Whether FMI 3.0's Step Mode has seen a set since the last step: a get must not follow it.
+    set_since_step: bool,
 }
 
 /// The importer's intermediate-update callback (FMI 3.0 Co-Simulation) and the inputs it
@@ -108,7 +110,14 @@ pub struct IntermediateUpdate {
 impl<M: Model> Instance<M> {
     pub fn new(logger: Logger, interface: Interface) -> CallResult<Self> {
         let simulation = Simulation::new(interface)?;
-        Ok(Self { logger, status: Status::Ok, simulation, saved_states: Vec::new(), intermediate_update: None })
+        Ok(Self {
+            logger,
+            status: Status::Ok,
+            simulation,
+            saved_states: Vec::new(),
+            intermediate_update: None,
+            set_since_step: false,
+        })
     }
 
     pub fn phase(&self) -> Phase {
@@ -227,6 +236,7 @@ impl<M: Model> Instance<M> {
     /// interface stay.
     pub fn reset(&mut self) -> CallResult {
         self.simulation = Simulation::new(self.interface())?;
+        self.set_since_step = false;
         Ok(())
     }
 
@@ -266,6 +276,7 @@ impl<M: Model> Instance<M> {
             fail!("the FMUstate is a {} state; this instance is for {}", saved.name(), self.interface().name());
         }
         self.simulation.clone_from(&self.saved_states[index]);
+        self.set_since_step = false;
         Ok(())
     }
 
@@ -286,10 +297,26 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_float64(&self, references: &[u32], values: &mut [f64]) -> CallResult {
+        self.check_get_after_set()?;
         self.simulation.model.get_float64(self.simulation.time, references, values)
     }
 
+    /// FMI 3.0's Step Mode: "calling fmi3Get{VariableType} is not allowed after
+    /// fmi3Set{VariableType} without calling fmi3DoStep in between" (section 4.2.1).
+    pub fn check_get_after_set(&self) -> CallResult {
+        if self.set_since_step && self.simulation.phase == Phase::StepComplete {
+            fail!("illegal call sequence: in StepMode a get may not follow a set without fmi3DoStep in between");
+        }
+        Ok(())
+    }
+
+    /// A set in FMI 3.0's Step Mode: gets wait for the next step.
+    pub fn note_set(&mut self) {
+        self.set_since_step |= self.simulation.phase == Phase::StepComplete;
+    }
+
     pub fn set_float64(&mut self, references: &[u32], values: &[f64]) -> CallResult {
+        self.note_set();
         if self.simulation.phase == Phase::IntermediateUpdateMode {
             let registered = self.intermediate_update.as_ref().map_or(&[][..], |u| &u.inputs[..]);
             if let Some(vr) = references.iter().find(|vr| !registered.contains(vr)) {
@@ -304,6 +331,7 @@ impl<M: Model> Instance<M> {
     /// `fmi3GetBoolean`: the model's Booleans (0 or 1) as C's `bool`, a few at a time through a
     /// buffer on the stack.
     pub fn get_bools(&self, references: &[u32], values: &mut [bool]) -> CallResult {
+        self.check_get_after_set()?;
         crate::model::check_scalars(references.len(), values.len())?;
         let mut buffer = [0i32; 32];
         for (references, values) in references.chunks(buffer.len()).zip(values.chunks_mut(buffer.len())) {
@@ -316,6 +344,7 @@ impl<M: Model> Instance<M> {
 
     /// `fmi3SetBoolean`, all or none, as the model's 0 and 1.
     pub fn set_bools(&mut self, references: &[u32], values: &[bool]) -> CallResult {
+        self.note_set();
         crate::model::check_scalars(references.len(), values.len())?;
         let as_integers: Vec<i32> = values.iter().map(|&b| i32::from(b)).collect();
         self.set_boolean(references, &as_integers)
@@ -381,6 +410,7 @@ impl<M: Model> Instance<M> {
         sim.model.step(sim.time, step_size, &mut Notes::new(&self.logger, &mut self.status))?;
         sim.step_start = sim.time;
         sim.time = end;
+        self.set_since_step = false;
         Ok(())
     }
 
@@ -449,8 +479,14 @@ impl<M: Model> Instance<M> {
     // Model Exchange: the master's solver owns the time and the continuous states; the FMU
     // evaluates its right-hand side where it is told. This model has no events of its own.
 
-    pub fn enter_event_mode(&mut self) {
+    /// Model Exchange's; Co-Simulation here has no event mode (hasEventMode is false, and an
+    /// instance with eventModeUsed is refused).
+    pub fn enter_event_mode(&mut self) -> CallResult {
+        if self.interface() == Interface::CoSimulation {
+            fail!("this instance was instantiated with eventModeUsed = false: Co-Simulation here has no event mode");
+        }
         self.simulation.phase = Phase::EventMode;
+        Ok(())
     }
 
     pub fn enter_continuous_time_mode(&mut self) {

@@ -11,8 +11,7 @@ use crate::state_machine::CallTable;
 pub unsafe fn enter_event_mode<M: Model, C: CallTable>(call: C, c: Component) -> CStatus {
     with_instance::<M, C>(c, call, |instance| {
         instance.trace(call.name(), String::new);
-        instance.enter_event_mode();
-        Ok(())
+        instance.enter_event_mode()
     })
 }
 

@@ -48,17 +48,21 @@ pub(crate) unsafe fn set_values<M: Model, C: CallTable, T: std::fmt::Debug>(
 
 /// The getters and setters of a type no FMU here has variables of (FMI 2.0's String; FMI 3.0's
 /// Float32, the integers but Int32, String, Binary, Clock): any value reference is unknown; the
-/// value array is still checked as the standard's contract requires.
+/// value array is still checked as the standard's contract requires, and a getter keeps FMI 3.0's
+/// Step Mode rule like the others (`getter`).
 pub(crate) fn no_variables<M: Model, C: CallTable, T>(
     c: Component,
     call: C,
-    type_name: &str,
+    (type_name, getter): (&str, bool),
     (vr, nvr, value, n_values): (*const u32, usize, *const T, usize),
 ) -> CStatus {
     with_instance::<M, C>(c, call, |instance| {
         // SAFETY: the standard's contract: vr holds nvr elements.
         let references = unsafe { slice(vr, nvr, "vr[]")? };
         instance.trace(call.name(), || format!("vr={references:?}"));
+        if getter {
+            instance.check_get_after_set()?;
+        }
         check_array(value, n_values, "value[]")?;
         crate::model::no_variables_of_type(type_name, references)
     })

@@ -71,7 +71,7 @@ pub unsafe fn get_string<M: Model, C: CallTable>(
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    no_variables::<M, C, _>(c, call, "String", (vr, nvr, value.cast_const(), nvr))
+    no_variables::<M, C, _>(c, call, ("String", true), (vr, nvr, value.cast_const(), nvr))
 }
 
 pub unsafe fn set_boolean<M: Model, C: CallTable>(
@@ -92,7 +92,7 @@ pub unsafe fn set_string<M: Model, C: CallTable>(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    no_variables::<M, C, _>(c, call, "String", (vr, nvr, value, nvr))
+    no_variables::<M, C, _>(c, call, ("String", false), (vr, nvr, value, nvr))
 }
 
 pub unsafe fn get_directional_derivative<M: Model, C: CallTable>(

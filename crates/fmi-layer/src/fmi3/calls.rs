@@ -8,10 +8,12 @@ use Phase::{
     ContinuousTimeMode, EventMode, InitializationMode, Instantiated, IntermediateUpdateMode, StepComplete, Terminated,
 };
 
-/// The getters: from initialisation on (not in Instantiated: FMI 3.0.2 lists them first in
-/// Initialization Mode).
+/// The derivatives: from initialisation on.
 const CS_READABLE: u16 = InitializationMode.bit() | StepComplete.bit() | Terminated.bit();
 const ME_READABLE: u16 = InitializationMode.bit() | EventMode.bit() | ContinuousTimeMode.bit() | Terminated.bit();
+/// The getters: in Instantiated too, for the start values (FMI 3.0.2's table of that state).
+const CS_GETTABLE: u16 = Instantiated.bit() | CS_READABLE;
+const ME_GETTABLE: u16 = Instantiated.bit() | ME_READABLE;
 /// The setters: until terminated; in Continuous-Time Mode for continuous inputs only (the model
 /// refuses the rest); in Intermediate Update Mode for the registered inputs only (the instance
 /// refuses the rest). The getters are not allowed there: the FMU calls back with
@@ -19,7 +21,8 @@ const ME_READABLE: u16 = InitializationMode.bit() | EventMode.bit() | Continuous
 const CS_SETTABLE: u16 =
     Instantiated.bit() | InitializationMode.bit() | StepComplete.bit() | IntermediateUpdateMode.bit();
 const ME_SETTABLE: u16 = Instantiated.bit() | InitializationMode.bit() | EventMode.bit() | ContinuousTimeMode.bit();
-/// Event Mode's own calls; in Co-Simulation only with event mode, which this layer never enters.
+/// Event Mode's own calls (and fmi3SetInterval*'s there: section 2.2.8, tunable clocks); in
+/// Co-Simulation only with event mode, which this layer never enters.
 const EVENT: u16 = EventMode.bit();
 const INITIALIZING: u16 = InitializationMode.bit();
 const SOLVING: u16 = EventMode.bit() | ContinuousTimeMode.bit();
@@ -43,19 +46,19 @@ macro_rules! fmi3_instance_calls {
             EnterEventMode(instance: fmi3Instance) -> fmi3Status => enter_event_mode, StepComplete.bit(), ContinuousTimeMode.bit();
             Terminate(instance: fmi3Instance) -> fmi3Status => terminate, StepComplete.bit(), SOLVING;
             Reset(instance: fmi3Instance) -> fmi3Status => reset, CS_ANY, ME_ANY;
-            GetFloat32(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Float32, nValues: usize) -> fmi3Status => get_float32, CS_READABLE, ME_READABLE;
-            GetFloat64(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Float64, nValues: usize) -> fmi3Status => get_float64, CS_READABLE, ME_READABLE;
-            GetInt8(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Int8, nValues: usize) -> fmi3Status => get_int8, CS_READABLE, ME_READABLE;
-            GetUInt8(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3UInt8, nValues: usize) -> fmi3Status => get_uint8, CS_READABLE, ME_READABLE;
-            GetInt16(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Int16, nValues: usize) -> fmi3Status => get_int16, CS_READABLE, ME_READABLE;
-            GetUInt16(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3UInt16, nValues: usize) -> fmi3Status => get_uint16, CS_READABLE, ME_READABLE;
-            GetInt32(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Int32, nValues: usize) -> fmi3Status => get_int32, CS_READABLE, ME_READABLE;
-            GetUInt32(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3UInt32, nValues: usize) -> fmi3Status => get_uint32, CS_READABLE, ME_READABLE;
-            GetInt64(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Int64, nValues: usize) -> fmi3Status => get_int64, CS_READABLE, ME_READABLE;
-            GetUInt64(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3UInt64, nValues: usize) -> fmi3Status => get_uint64, CS_READABLE, ME_READABLE;
-            GetBoolean(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Boolean, nValues: usize) -> fmi3Status => get_boolean, CS_READABLE, ME_READABLE;
-            GetString(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3String, nValues: usize) -> fmi3Status => get_string, CS_READABLE, ME_READABLE;
-            GetBinary(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, valueSizes: *mut usize, values: *mut fmi3Binary, nValues: usize) -> fmi3Status => get_binary, CS_READABLE, ME_READABLE;
+            GetFloat32(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Float32, nValues: usize) -> fmi3Status => get_float32, CS_GETTABLE, ME_GETTABLE;
+            GetFloat64(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Float64, nValues: usize) -> fmi3Status => get_float64, CS_GETTABLE, ME_GETTABLE;
+            GetInt8(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Int8, nValues: usize) -> fmi3Status => get_int8, CS_GETTABLE, ME_GETTABLE;
+            GetUInt8(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3UInt8, nValues: usize) -> fmi3Status => get_uint8, CS_GETTABLE, ME_GETTABLE;
+            GetInt16(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Int16, nValues: usize) -> fmi3Status => get_int16, CS_GETTABLE, ME_GETTABLE;
+            GetUInt16(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3UInt16, nValues: usize) -> fmi3Status => get_uint16, CS_GETTABLE, ME_GETTABLE;
+            GetInt32(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Int32, nValues: usize) -> fmi3Status => get_int32, CS_GETTABLE, ME_GETTABLE;
+            GetUInt32(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3UInt32, nValues: usize) -> fmi3Status => get_uint32, CS_GETTABLE, ME_GETTABLE;
+            GetInt64(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Int64, nValues: usize) -> fmi3Status => get_int64, CS_GETTABLE, ME_GETTABLE;
+            GetUInt64(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3UInt64, nValues: usize) -> fmi3Status => get_uint64, CS_GETTABLE, ME_GETTABLE;
+            GetBoolean(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Boolean, nValues: usize) -> fmi3Status => get_boolean, CS_GETTABLE, ME_GETTABLE;
+            GetString(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3String, nValues: usize) -> fmi3Status => get_string, CS_GETTABLE, ME_GETTABLE;
+            GetBinary(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, valueSizes: *mut usize, values: *mut fmi3Binary, nValues: usize) -> fmi3Status => get_binary, CS_GETTABLE, ME_GETTABLE;
             GetClock(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *mut fmi3Clock) -> fmi3Status => get_clock, EVENT, EVENT;
             SetFloat32(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *const fmi3Float32, nValues: usize) -> fmi3Status => set_float32, CS_SETTABLE, ME_SETTABLE;
             SetFloat64(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, values: *const fmi3Float64, nValues: usize) -> fmi3Status => set_float64, CS_SETTABLE, ME_SETTABLE;
@@ -87,8 +90,8 @@ macro_rules! fmi3_instance_calls {
             GetIntervalFraction(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, counters: *mut fmi3UInt64, resolutions: *mut fmi3UInt64, qualifiers: *mut fmi3IntervalQualifier) -> fmi3Status => get_interval_fraction, INITIALIZING | EVENT, INITIALIZING | EVENT;
             GetShiftDecimal(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, shifts: *mut fmi3Float64) -> fmi3Status => get_shift_decimal, INITIALIZING, INITIALIZING;
             GetShiftFraction(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, counters: *mut fmi3UInt64, resolutions: *mut fmi3UInt64) -> fmi3Status => get_shift_fraction, INITIALIZING, INITIALIZING;
-            SetIntervalDecimal(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, intervals: *const fmi3Float64) -> fmi3Status => set_interval_decimal, INITIALIZING, INITIALIZING;
-            SetIntervalFraction(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, counters: *const fmi3UInt64, resolutions: *const fmi3UInt64) -> fmi3Status => set_interval_fraction, INITIALIZING, INITIALIZING;
+            SetIntervalDecimal(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, intervals: *const fmi3Float64) -> fmi3Status => set_interval_decimal, INITIALIZING | EVENT, INITIALIZING | EVENT;
+            SetIntervalFraction(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, counters: *const fmi3UInt64, resolutions: *const fmi3UInt64) -> fmi3Status => set_interval_fraction, INITIALIZING | EVENT, INITIALIZING | EVENT;
             SetShiftDecimal(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, shifts: *const fmi3Float64) -> fmi3Status => set_shift_decimal, INITIALIZING, INITIALIZING;
             SetShiftFraction(instance: fmi3Instance, valueReferences: *const fmi3ValueReference, nValueReferences: usize, counters: *const fmi3UInt64, resolutions: *const fmi3UInt64) -> fmi3Status => set_shift_fraction, INITIALIZING, INITIALIZING;
             EvaluateDiscreteStates(instance: fmi3Instance) -> fmi3Status => evaluate_discrete_states, EVENT, EVENT;
@@ -164,7 +167,11 @@ mod tests {
         ] {
             assert!(call.is_allowed_in(phase, ModelExchange), "{call:?} in {phase:?}");
         }
-        assert!(!GetFloat64.is_allowed_in(Instantiated, CoSimulation), "no getters before initialisation");
+        assert!(GetFloat64.is_allowed_in(Instantiated, CoSimulation), "the start values");
+        assert!(
+            !GetDirectionalDerivative.is_allowed_in(Instantiated, CoSimulation),
+            "no derivatives before initialisation"
+        );
         assert!(!SetFloat64.is_allowed_in(Terminated, ModelExchange));
         assert!(!DoStep.belongs_to(ModelExchange) && !SetTime.belongs_to(CoSimulation));
         assert!(ExitConfigurationMode.belongs_to(CoSimulation), "legal only in a state never entered");

@@ -46,6 +46,7 @@ pub unsafe fn get_int32<M: Model, C: CallTable>(
     // SAFETY: the caller keeps the standard's contract.
     unsafe {
         get_values(c, call, (vr, nvr, values, n_values), |instance: &Instance<M>, references, values| {
+            instance.check_get_after_set()?;
             crate::model::check_scalars(references.len(), values.len())?;
             instance.get_integer(references, values)
         })
@@ -63,6 +64,7 @@ pub unsafe fn set_int32<M: Model, C: CallTable>(
     // SAFETY: the caller keeps the standard's contract.
     unsafe {
         set_values(c, call, (vr, nvr, values, n_values), |instance: &mut Instance<M>, references, values| {
+            instance.note_set();
             crate::model::check_scalars(references.len(), values.len())?;
             instance.set_integer(references, values)
         })
@@ -104,7 +106,7 @@ macro_rules! no_variables_of {
             values: *mut $type,
             n_values: usize,
         ) -> CStatus {
-            no_variables::<M, C, _>(c, call, $name, (vr, nvr, values.cast_const(), n_values))
+            no_variables::<M, C, _>(c, call, ($name, true), (vr, nvr, values.cast_const(), n_values))
         }
 
         pub unsafe fn $set<M: Model, C: CallTable>(
@@ -115,7 +117,7 @@ macro_rules! no_variables_of {
             values: *const $type,
             n_values: usize,
         ) -> CStatus {
-            no_variables::<M, C, _>(c, call, $name, (vr, nvr, values, n_values))
+            no_variables::<M, C, _>(c, call, ($name, false), (vr, nvr, values, n_values))
         }
     )*};
 }
@@ -141,7 +143,7 @@ pub unsafe fn get_binary<M: Model, C: CallTable>(
     values: *mut fmi3Binary,
     n_values: usize,
 ) -> CStatus {
-    no_variables::<M, C, _>(c, call, "Binary", (vr, nvr, values.cast_const(), n_values))
+    no_variables::<M, C, _>(c, call, ("Binary", true), (vr, nvr, values.cast_const(), n_values))
 }
 
 pub unsafe fn set_binary<M: Model, C: CallTable>(
@@ -153,7 +155,7 @@ pub unsafe fn set_binary<M: Model, C: CallTable>(
     values: *const fmi3Binary,
     n_values: usize,
 ) -> CStatus {
-    no_variables::<M, C, _>(c, call, "Binary", (vr, nvr, values, n_values))
+    no_variables::<M, C, _>(c, call, ("Binary", false), (vr, nvr, values, n_values))
 }
 
 pub unsafe fn get_clock<M: Model, C: CallTable>(
@@ -163,7 +165,7 @@ pub unsafe fn get_clock<M: Model, C: CallTable>(
     nvr: usize,
     values: *mut fmi3Clock,
 ) -> CStatus {
-    no_variables::<M, C, _>(c, call, "Clock", (vr, nvr, values.cast_const(), nvr))
+    no_variables::<M, C, _>(c, call, ("Clock", true), (vr, nvr, values.cast_const(), nvr))
 }
 
 pub unsafe fn set_clock<M: Model, C: CallTable>(
@@ -173,7 +175,7 @@ pub unsafe fn set_clock<M: Model, C: CallTable>(
     nvr: usize,
     values: *const fmi3Clock,
 ) -> CStatus {
-    no_variables::<M, C, _>(c, call, "Clock", (vr, nvr, values, nvr))
+    no_variables::<M, C, _>(c, call, ("Clock", false), (vr, nvr, values, nvr))
 }
 
 /// The dependencies are in the modelDescription.xml's ModelStructure, which every importer reads;
