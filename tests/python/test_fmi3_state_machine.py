@@ -5,11 +5,14 @@ containing "illegal call sequence" where the table forbids it, and never gets th
 the table allows it (an allowed call may still fail for a documented reason: no clocks, no
 structural parameters, no event mode in Co-Simulation).
 
+Intermediate Update Mode is entered by the FMU itself, calling the intermediate-update callback
+during fmi3DoStep of an instance that registered intermediate variables (its six inputs): there the
+calls are made from inside the callback.
+
 States out of reach: the FMU has no structural parameters, so Configuration Mode and
 Reconfiguration Mode are never entered (fmi3EnterConfigurationMode fails); it refuses
-eventModeUsed = fmi3True, so a Co-Simulation instance has no Event Mode; it never calls the
-intermediate-update callback, so there is no Intermediate Update Mode. test_states_out_of_reach
-checks each of those, and the table's rows for them are not exercised.
+eventModeUsed = fmi3True, so a Co-Simulation instance has no Event Mode (the brief of issue #15).
+test_states_out_of_reach checks both, and the table's rows for them are not exercised.
 
 The binding is plain ctypes on the shared library (no FMPy in between): FMI 3.0's logMessage has
 fixed arguments, so a ctypes callback receives them as they are.
@@ -131,7 +134,8 @@ class Library:
     def __getattr__(self, name):
         return getattr(self.dll, name)
 
-    def instantiate(self, interface, *, event_mode_used=False, token=None, intermediate_update=None):
+    def instantiate(self, interface, *, event_mode_used=False, token=None, intermediate_update=None,
+                    intermediate_variables=()):
         """(instance handle or None, the list its messages go to)."""
         environment = next(_environments)
         log = _messages.setdefault(environment, [])
@@ -141,8 +145,9 @@ class Library:
             handle = self.dll.fmi3InstantiateModelExchange(name, token, self.resources, False, True, environment, LOG)
         else:
             handle = self.dll.fmi3InstantiateCoSimulation(
-                name, token, self.resources, False, True, event_mode_used, False, None, 0, environment, LOG,
-                intermediate_update or IntermediateUpdate())
+                name, token, self.resources, False, True, event_mode_used, False,
+                (VR * len(intermediate_variables))(*intermediate_variables), len(intermediate_variables),
+                environment, LOG, intermediate_update or IntermediateUpdate())
         return handle, log
 
 
@@ -153,9 +158,9 @@ def ok(status):
 class Instance:
     """A fresh instance driven into one state; `call(function)` makes a harmless call of it."""
 
-    def __init__(self, library, interface, state):
+    def __init__(self, library, interface, state, **instantiate):
         self.lib, self.interface = library, interface
-        self.handle, self.messages = library.instantiate(interface)
+        self.handle, self.messages = library.instantiate(interface, **instantiate)
         assert self.handle, f"fmi3Instantiate{interface} failed: {self.messages}"
         self.live = True
         for function in PATHS[interface][state]:
@@ -166,6 +171,12 @@ class Instance:
         if self.live:
             self.lib.fmi3FreeInstance(self.handle)
             self.live = False
+
+    def logged_call(self, function):
+        """call(function)'s status and the messages logged meanwhile."""
+        logged_before = len(self.messages)
+        status = self.call(function)
+        return status, self.messages[logged_before:]
 
     def call(self, function):
         """The status of one call of `function` with valid arguments (an FMU state made first
@@ -265,6 +276,52 @@ class Instance:
                 lib.fmi3FreeFMUState(h, byref(state))
 
 
+class InIntermediateUpdate(Instance):
+    """A Co-Simulation instance in Step Mode with its six intermediate inputs registered, whose
+    logged_call makes the call from inside the intermediate-update callback of one fmi3DoStep, in
+    Intermediate Update Mode (4.2.2). `flags`: the callback's intermediateVariableSetRequested and
+    intermediateVariableGetAllowed."""
+
+    def __init__(self, library):
+        self.pending, self.result, self.flags = None, None, None
+        self.callback = IntermediateUpdate(self._update)
+        inputs = [library.vr[name] for name in INTERMEDIATE_INPUTS]
+        super().__init__(library, CS, table.STEP_MODE, intermediate_update=self.callback,
+                         intermediate_variables=inputs)
+
+    def _update(self, environment, time, set_requested, get_allowed, finished, can_return_early, *early):
+        if self.pending is not None:
+            function, self.pending = self.pending, None
+            self.flags = (set_requested, get_allowed)
+            self.result = Instance.logged_call(self, function)
+
+    def logged_call(self, function):
+        self.pending, self.result = function, None
+        status, messages = Instance.logged_call(self, "fmi3DoStep")
+        assert self.result is not None, f"no intermediate update in fmi3DoStep ({STATUS_NAMES[status]}, {messages})"
+        return self.result
+
+
+INTERMEDIATE_INPUTS = ("z0l", "z0r", "dz0l", "dz0r", "Fa_l", "Fa_r")  # intermediateUpdate = "true"
+
+
+def intermediate_verdict(function, verdict, set_requested, get_allowed):
+    """4.2.2 lets Intermediate Update Mode get only intermediate variables (intermediateUpdate =
+    "true" and registered: here the six inputs) when the callback says intermediateVariableGetAllowed,
+    and set them when it says intermediateVariableSetRequested. The calls of `Instance.call` get zv
+    and contact_l (not intermediate) and set z0l (intermediate); the empty calls of the other types
+    can get or set nothing, so they may be taken either way."""
+    if verdict != "allowed":
+        return verdict
+    if function in ("fmi3GetFloat64", "fmi3GetBoolean", "fmi3GetOutputDerivatives"):
+        return "must refuse"
+    if function in table.GETTERS:
+        return "allowed" if get_allowed else "ambiguous"
+    if function == "fmi3SetFloat64":
+        return "allowed" if set_requested else "must refuse"
+    return "ambiguous"  # the other setters
+
+
 TERMINATED_BY_ERROR = "TerminatedByAnError"
 # How a fresh instance gets into each state the FMU can be in: the calls after instantiation.
 PATHS = {
@@ -297,6 +354,8 @@ def lib(fmi3_unzipdir, fmi3_model_description):
 
 def fresh(lib, interface, state):
     """A new instance in `state` (TERMINATED_BY_ERROR: after a refused call)."""
+    if state == table.INTERMEDIATE_UPDATE_MODE:
+        return InIntermediateUpdate(lib)
     if state != TERMINATED_BY_ERROR:
         return Instance(lib, interface, state)
     instance = Instance(lib, interface, ERROR_FROM[interface])
@@ -317,34 +376,41 @@ def judge(function, interface, verdict, status, messages):
     if verdict == "forbidden":
         if status != fmi3Error or not illegal:
             return f"forbidden, expected fmi3Error and '{ILLEGAL}'; got {STATUS_NAMES[status]}, log {texts}"
-    elif verdict in ("allowed", "must refuse"):
+    elif verdict == "allowed":
         if illegal:
             return f"allowed here, yet logged {illegal} ({STATUS_NAMES[status]})"
         if not ok(status) and not [m for s, _, m in messages if s == status]:
             return f"{STATUS_NAMES[status]} without a log message of that status: {texts}"
-        if verdict == "must refuse" and status != fmi3Error:
-            why = table.must_refuse(function, interface)
-            return f"must fail ({why}), got {STATUS_NAMES[status]}"
+    elif verdict == "must refuse":  # whatever the message says
+        if status != fmi3Error or not [m for s, _, m in messages if s == fmi3Error]:
+            why = table.must_refuse(function, interface) or "see intermediate_verdict"
+            return f"must fail with a message ({why}), got {STATUS_NAMES[status]}, log {texts}"
     return None
 
 
 CASES = [(interface, state) for interface in (ME, CS) for state in [*PATHS[interface], TERMINATED_BY_ERROR]]
+CASES.insert(CASES.index((CS, table.TERMINATED)), (CS, table.INTERMEDIATE_UPDATE_MODE))
 
 
 @pytest.mark.parametrize("interface, state", CASES, ids=[f"{i}-{s}" for i, s in CASES])
 def test_every_function_in_every_reachable_state(lib, interface, state):
-    """One fresh instance per function: a refused call moves the FMU to Terminated (2.3.1)."""
+    """One fresh instance per function: a refused call moves the FMU to Terminated (2.3.1).
+    fmi3FreeInstance is not called from inside the intermediate-update callback: it returns
+    nothing to judge, and freeing the instance under its own fmi3DoStep would end the test."""
     rule_state = table.TERMINATED if state == TERMINATED_BY_ERROR else state
     wrong = []
     for function in table.INSTANCE_FUNCTIONS:
+        if state == table.INTERMEDIATE_UPDATE_MODE and function == "fmi3FreeInstance":
+            continue
         verdict = table.verdict(function, interface, rule_state)
         instance = fresh(lib, interface, state)
-        logged_before = len(instance.messages)
         try:
-            status = instance.call(function)
+            status, messages = instance.logged_call(function)
         finally:
             instance.free()
-        problem = judge(function, interface, verdict, status, instance.messages[logged_before:])
+        if state == table.INTERMEDIATE_UPDATE_MODE:
+            verdict = intermediate_verdict(function, verdict, *instance.flags)
+        problem = judge(function, interface, verdict, status, messages)
         if problem:
             wrong.append(f"{function}: {problem}")
     assert not wrong, f"{interface} in {state}, against the FMI 3.0 state table:\n  " + "\n  ".join(wrong)
@@ -420,8 +486,8 @@ def test_states_out_of_reach(lib, fmi3_model_description):
     handle, log = lib.instantiate(CS, event_mode_used=True)
     assert not handle, "fmi3InstantiateCoSimulation with eventModeUsed = fmi3True must return NULL"
     assert [m for s, _, m in log if s == fmi3Error], f"NULL without a message: {log}"
-    # Intermediate Update Mode: only the FMU enters it, by calling intermediateUpdate during
-    # fmi3DoStep; it never does, over a second of steps with the callback given.
+    # Intermediate Update Mode only for an importer that registered intermediate variables: given
+    # the callback alone, the FMU never calls it, over a second of steps.
     calls = []
     callback = IntermediateUpdate(lambda *args: calls.append(args[1]))
     handle, log = lib.instantiate(CS, intermediate_update=callback)
