@@ -332,12 +332,19 @@ fn the_studys_modes_are_body_roll_body_bounce_axle_hop_axle_tramp() {
     assert_eq!(names, ["body roll", "body bounce", "axle hop", "axle tramp"]);
     let got = modes_of(&p);
     assert_modes(&got, reference.map(|m| m.0.omega_n), reference.map(|m| m.0.zeta), 1e-12, "study");
-    // docs/model.md, "Natural modes": the table's values to its digits.
-    let documented = [(5.504, 0.876, 0.256), (6.631, 1.055, 0.260), (45.05, 7.171, 0.567), (72.67, 11.57, 0.388)];
-    for (i, (omega_n, hz, zeta)) in documented.into_iter().enumerate() {
-        assert!((got.omega_n[i] - omega_n).abs() < 0.006 * omega_n.max(1.0), "{got:?}");
-        assert!((got.omega_n[i] / (2.0 * PI) - hz).abs() < 0.0006 * hz.max(10.0), "{got:?}");
-        assert!((got.zeta[i] - zeta).abs() < 0.0006, "{got:?}");
+    // docs/model.md, "Natural modes": the table's values to its digits (ω_n, f, ζ, undamped f).
+    let table = [
+        (5.504, 0.876, 0.256, 0.863),
+        (6.631, 1.055, 0.260, 1.011),
+        (45.05, 7.171, 0.567, 7.481),
+        (72.67, 11.57, 0.388, 11.74),
+    ];
+    let undamped_hz = undamped(&Physics { c: 0.0, ..p }).map(|w| w / (2.0 * PI));
+    for (i, (omega_n, hz, zeta, undamped)) in table.into_iter().enumerate() {
+        let close = |got: f64, documented: f64| (got - documented).abs() <= 1e-3 * documented;
+        assert!(close(got.omega_n[i], omega_n) && close(got.omega_n[i] / (2.0 * PI), hz), "{got:?}");
+        assert!((got.zeta[i] - zeta).abs() <= 6e-4, "{got:?}");
+        assert!(close(undamped_hz[i], undamped), "{undamped_hz:?} Hz");
     }
 }
 
