@@ -1,28 +1,36 @@
 //! The natural modes of a mode's equations (docs/model.md, "Natural modes"): the undamped natural
 //! frequency ω_n and damping ratio ζ of each of the four modes, from the eigenvalues of A.
 //!
-//! A complex pair λ, λ̄ is one mode: ω_n = |λ|, ζ = −Re λ/|λ|. Real eigenvalues come in an even
-//! number and are paired by their mode shapes: the pairing whose position parts are most nearly
-//! parallel, summed over the pairs (the two real eigenvalues of one overdamped mode share its
-//! shape exactly under proportional damping and nearly otherwise); a pair l₁, l₂ gives
-//! ω_n = √(l₁l₂), ζ = −(l₁ + l₂)/(2√(l₁l₂)).
+//! For the symmetric vehicle heave and roll decouple: A is two 2-DOF systems, (z_v, z_a, ż_v, ż_a)
+//! and (θ_v, θ_a, θ̇_v, θ̇_a), two modes each, whose eigenvalues are computed apart, so that a heave
+//! and a roll eigenvalue that happen to (nearly) coincide cannot be mixed up. In each, a complex
+//! pair λ, λ̄ is one mode: ω_n = |λ|, ζ = −Re λ/|λ|. Real eigenvalues l₁, l₂ of one mode give
+//! ω_n = √(l₁l₂), ζ = −(l₁ + l₂)/(2√(l₁l₂)); when all four of a system's are real, they are
+//! paired by their mode shapes, the pairing whose shapes are most nearly parallel (the two
+//! eigenvalues of one overdamped mode share its shape exactly under proportional damping, nearly
+//! otherwise).
 
 use std::fmt;
 
-use nalgebra::{Complex, Matrix4, SMatrix, Schur, Vector4, SVD};
+use nalgebra::{Complex, Matrix2, Matrix4, Schur, Vector2};
 
 use super::state_space::{StateSpace, STATES};
 
 /// Four degrees of freedom, four modes.
 pub const MODES: usize = STATES / 2;
 
-/// The slowest mode, relative to the balanced A's largest entry, told apart from a zero
-/// eigenvalue: rounding splits the double zero of a rigid-body motion into a pair of up to √ε
-/// (1.5·10⁻⁸) times that entry, 3·10⁻⁹ on the modes with wheels in the air. Ten times the split's
-/// bound; the study's mode that slow needs parameters some 10⁷ apart.
+/// Where heave's and roll's states are in x: (z_v, z_a, ż_v, ż_a) and (θ_v, θ_a, θ̇_v, θ̇_a).
+const SYSTEMS: [[usize; 4]; 2] = [[0, 2, 4, 6], [1, 3, 5, 7]];
+
+/// The slowest mode, relative to its balanced system matrix's largest entry, told apart from a
+/// zero eigenvalue: rounding splits the double zero of a rigid-body motion into a pair of up to
+/// √ε (1.5·10⁻⁸) times that entry, 3·10⁻⁹ on the modes with both wheels in the air. Ten times the
+/// split's bound. A slower mode loses digits as its ratio r falls (against LAPACK, over random
+/// parameters 10¹² apart: at worst 10⁻⁸ relative for r ≥ 10⁻⁴, 10⁻⁴ for r ≥ 10⁻⁶, 4·10⁻³ at the
+/// limit).
 pub const RESOLUTION: f64 = 1e-7;
 
-/// The Schur iteration's limit: an 8×8 converges in a few dozen sweeps; far more means the
+/// The Schur iteration's limit: a 4×4 converges in a few dozen sweeps; far more means the
 /// iteration cycles (the matrix is not one the model builds), and it would otherwise run forever.
 const MAX_SCHUR_ITERATIONS: usize = 1_000;
 
@@ -43,13 +51,16 @@ pub struct NaturalModes {
 pub enum ModalError {
     /// A has an entry that is not finite, or the modes' values are not (they overflow).
     NotFinite,
+    /// Heave and roll are coupled (one wheel off the road, or one suspension on a stop): not a
+    /// mode whose natural modes the model computes.
+    Coupled,
     /// The eigenvalue iteration did not converge.
     NoConvergence,
     /// A mode of two real eigenvalues that are not both < 0: a zero eigenvalue (a rigid-body
     /// motion) or a growing one, so no natural frequency.
     NotOscillating { eigenvalues: [f64; 2] },
-    /// A mode slower than [`RESOLUTION`] times A's largest balanced entry `scale`, which the
-    /// eigenvalues cannot tell from a zero one.
+    /// A mode slower than [`RESOLUTION`] times its balanced system matrix's largest entry
+    /// `scale`, which the eigenvalues cannot tell from a zero one.
     Unresolved { omega_n: f64, scale: f64 },
 }
 
@@ -57,6 +68,7 @@ impl fmt::Display for ModalError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::NotFinite => write!(f, "the natural modes are not finite: the system matrix overflows"),
+            Self::Coupled => write!(f, "heave and roll are coupled in this mode: its natural modes are not computed"),
             Self::NoConvergence => write!(f, "the eigenvalues of the system matrix did not converge"),
             Self::NotOscillating { eigenvalues: [l1, l2] } => write!(
                 f,
@@ -72,89 +84,104 @@ impl fmt::Display for ModalError {
 
 impl std::error::Error for ModalError {}
 
+/// One mode's (ω_n, ζ).
+type OmegaZeta = (f64, f64);
+
 impl StateSpace {
-    /// The natural modes of ẋ = A x: ω_n and ζ of each, sorted by ω_n.
+    /// The natural modes of ẋ = A x: ω_n and ζ of each, sorted by ω_n. For a mode in which heave
+    /// and roll decouple: the study's, and any other symmetric one.
     pub fn natural_modes(&self) -> Result<NaturalModes, ModalError> {
-        let (eigenvalues, scale) = self.eigenvalues()?;
+        if !super::all_finite(self.a.as_slice()) {
+            return Err(ModalError::NotFinite);
+        }
+        let [heave, roll] = SYSTEMS;
+        let coupled = heave.iter().any(|&i| roll.iter().any(|&j| self.a[(i, j)] != 0.0 || self.a[(j, i)] != 0.0));
+        if coupled {
+            return Err(ModalError::Coupled);
+        }
         let mut modes = [(0.0, 0.0); MODES];
-        let mut count = 0;
-        let mut reals = [0.0; STATES];
-        let mut real_count = 0;
-        for lambda in &eigenvalues {
-            // The 2×2 blocks of the real Schur form give a pair λ, λ̄ with exactly opposite
-            // imaginary parts; its 1×1 blocks give exactly real eigenvalues.
-            if lambda.im > 0.0 {
-                let omega = lambda.norm();
-                modes[count] = (omega, -lambda.re / omega);
-                count += 1;
-            } else if lambda.im == 0.0 {
-                reals[real_count] = lambda.re;
-                real_count += 1;
-            }
+        for (pair, states) in modes.chunks_exact_mut(2).zip(SYSTEMS) {
+            pair.copy_from_slice(&two_dof_modes(&Matrix4::from_fn(|i, j| self.a[(states[i], states[j])]))?);
         }
-        let reals = &reals[..real_count];
-        let mut shapes = [Vector4::zeros(); STATES];
-        for (shape, &lambda) in shapes.iter_mut().zip(reals) {
-            *shape = self.mode_shape(lambda);
-        }
-        for (i, j) in best_pairing(&shapes[..real_count]).iter().take(real_count / 2) {
-            let (l1, l2) = (reals[*i], reals[*j]);
-            if !(l1 < 0.0 && l2 < 0.0) {
-                return Err(ModalError::NotOscillating { eigenvalues: [l1, l2] });
-            }
-            let omega = (l1 * l2).sqrt();
-            modes[count] = (omega, -(l1 + l2) / (2.0 * omega));
-            count += 1;
-        }
-        debug_assert_eq!(count, MODES, "eigenvalues {eigenvalues:?}");
         modes.sort_by(|a, b| a.0.total_cmp(&b.0));
         let result = NaturalModes { omega_n: modes.map(|m| m.0), zeta: modes.map(|m| m.1) };
         if !super::all_finite(&result.omega_n) || !super::all_finite(&result.zeta) {
             return Err(ModalError::NotFinite);
         }
-        if result.omega_n[0] < RESOLUTION * scale {
-            return Err(ModalError::Unresolved { omega_n: result.omega_n[0], scale });
-        }
         Ok(result)
     }
+}
 
-    /// The eigenvalues of A, of a balanced copy, and that copy's largest entry: nalgebra does
-    /// not balance, and A's entries span the squares of its frequencies (1 above, M⁻¹K below),
-    /// which costs a slow mode digits (3·10⁻¹⁰ relative for one 6000 times slower than the
-    /// fastest with one scale for all rates, 10⁻¹⁵ balanced per state).
-    fn eigenvalues(&self) -> Result<([Complex<f64>; STATES], f64), ModalError> {
-        if !super::all_finite(self.a.as_slice()) {
-            return Err(ModalError::NotFinite);
+/// The two modes of one 2-DOF system ẋ = A x, x = (q₁, q₂, q̇₁, q̇₂), from the eigenvalues of A
+/// balanced: nalgebra does not balance, and A's entries span the squares of its frequencies
+/// (1 above, M⁻¹K below), which costs a slow mode digits (3·10⁻¹⁰ relative for one 6000 times
+/// slower than the fastest, with one scale for all rates; 10⁻¹⁵ balanced state by state).
+fn two_dof_modes(a: &Matrix4<f64>) -> Result<[OmegaZeta; 2], ModalError> {
+    let balanced = balance(*a);
+    let scale = balanced.amax();
+    let schur = Schur::try_new(balanced, f64::EPSILON, MAX_SCHUR_ITERATIONS).ok_or(ModalError::NoConvergence)?;
+    let eigenvalues: [Complex<f64>; 4] = schur.complex_eigenvalues().into();
+    // The 2×2 blocks of the real Schur form give a pair λ, λ̄ with exactly opposite imaginary
+    // parts; its 1×1 blocks give exactly real eigenvalues.
+    let complex = eigenvalues.iter().filter(|l| l.im > 0.0).map(|l| (l.norm(), -l.re / l.norm()));
+    let mut real = [0.0; 4];
+    let mut real_count = 0;
+    for l in eigenvalues.iter().filter(|l| l.im == 0.0) {
+        real[real_count] = l.re;
+        real_count += 1;
+    }
+    let pairs: &[(usize, usize)] = match real_count {
+        0 => &[],
+        2 => &[(0, 1)],
+        _ => {
+            let shapes = real.map(|l| mode_shape(a, l));
+            let cosine = |(i, j): (usize, usize)| shapes[i].dot(&shapes[j]).abs();
+            static PAIRINGS: [[(usize, usize); 2]; 3] = [[(0, 1), (2, 3)], [(0, 2), (1, 3)], [(0, 3), (1, 2)]];
+            let score = |pairing: &[(usize, usize); 2]| cosine(pairing[0]) + cosine(pairing[1]);
+            PAIRINGS.iter().max_by(|x, y| score(x).total_cmp(&score(y))).expect("three pairings")
         }
-        let balanced = balance(self.a);
-        let schur = Schur::try_new(balanced, f64::EPSILON, MAX_SCHUR_ITERATIONS).ok_or(ModalError::NoConvergence)?;
-        Ok((schur.complex_eigenvalues().into(), balanced.amax()))
+    };
+    let mut modes = [(0.0, 0.0); 2];
+    let overdamped = pairs.iter().map(|&(i, j)| {
+        let (l1, l2) = (real[i], real[j]);
+        if !(l1 < 0.0 && l2 < 0.0) {
+            return Err(ModalError::NotOscillating { eigenvalues: [l1, l2] });
+        }
+        let omega = (l1 * l2).sqrt();
+        Ok((omega, -(l1 + l2) / (2.0 * omega)))
+    });
+    for (mode, value) in modes.iter_mut().zip(complex.map(Ok).chain(overdamped)) {
+        *mode = value?;
     }
+    for &(omega_n, _) in &modes {
+        if omega_n < RESOLUTION * scale {
+            return Err(ModalError::Unresolved { omega_n, scale });
+        }
+    }
+    Ok(modes)
+}
 
-    /// The position part φ of the eigenvector of a real eigenvalue λ (the eigenvector is
-    /// (φ, λφ)), unit length: the null vector of λ²I + λ M⁻¹C_d + M⁻¹K, read from A's lower half
-    /// (−M⁻¹K, −M⁻¹C_d). Its smallest singular vector, which stays defined when rounding leaves
-    /// the matrix not quite singular.
-    fn mode_shape(&self, lambda: f64) -> Vector4<f64> {
-        let stiffness = self.a.fixed_view::<4, 4>(4, 0);
-        let damping = self.a.fixed_view::<4, 4>(4, 4);
-        let quadratic = Matrix4::identity() * (lambda * lambda) - damping * lambda - stiffness;
-        let svd = SVD::new(quadratic, false, true);
-        let smallest = svd.singular_values.imin();
-        let v_t = svd.v_t.expect("asked for V");
-        v_t.row(smallest).transpose()
-    }
+/// The shape φ (unit length) of a real eigenvalue λ of a 2-DOF system: the eigenvector is
+/// (φ, λφ), so φ is the null vector of λ²I − λA_vv − A_vq (A's lower blocks: −M⁻¹C_d, −M⁻¹K),
+/// orthogonal to its larger row (rounding leaves the matrix not quite singular).
+fn mode_shape(a: &Matrix4<f64>, lambda: f64) -> Vector2<f64> {
+    let quadratic =
+        Matrix2::identity() * (lambda * lambda) - a.fixed_view::<2, 2>(2, 2) * lambda - a.fixed_view::<2, 2>(2, 0);
+    let [first, second] = [quadratic.row(0), quadratic.row(1)];
+    let row = if first.norm() >= second.norm() { first } else { second };
+    // A zero matrix (every shape a null vector) leaves the pairing arbitrary: any unit vector.
+    Vector2::new(row[1], -row[0]).try_normalize(0.0).unwrap_or_else(Vector2::x)
 }
 
 /// D⁻¹ A D for the diagonal D of powers of 2 that makes each state's row and column of similar
 /// size (the Parlett–Reinsch balancing that LAPACK's eigensolvers apply first): a similarity, so
 /// the same eigenvalues, and exact, since powers of 2 only shift exponents.
-fn balance(mut a: SMatrix<f64, STATES, STATES>) -> SMatrix<f64, STATES, STATES> {
+fn balance(mut a: Matrix4<f64>) -> Matrix4<f64> {
     // A sweep that changes nothing ends it; each scaling reduces the summed row and column norms
     // by 5 %, so a finite matrix settles in a few sweeps (the limit is a guard, not expected).
     for _ in 0..100 {
         let mut changed = false;
-        for i in 0..STATES {
+        for i in 0..4 {
             let off_diagonal = |sum: f64, (j, x): (usize, &f64)| if j == i { sum } else { sum + x.abs() };
             let mut column = a.column(i).iter().enumerate().fold(0.0, off_diagonal);
             let row = a.row(i).iter().enumerate().fold(0.0, off_diagonal);
@@ -184,64 +211,34 @@ fn balance(mut a: SMatrix<f64, STATES, STATES>) -> SMatrix<f64, STATES, STATES> 
     a
 }
 
-/// The pairs (indices into `shapes`) of the perfect matching that maximises the summed |cos| of
-/// the angles between paired shapes; the first `shapes.len() / 2` entries are used. At most 105
-/// matchings of eight: an exhaustive search.
-fn best_pairing(shapes: &[Vector4<f64>]) -> [(usize, usize); MODES] {
-    struct Search<'a> {
-        shapes: &'a [Vector4<f64>],
-        pairs: [(usize, usize); MODES],
-        best: (f64, [(usize, usize); MODES]),
-    }
-    impl Search<'_> {
-        fn extend(&mut self, unpaired: u32, depth: usize, score: f64) {
-            if unpaired == 0 {
-                if score > self.best.0 {
-                    self.best = (score, self.pairs);
-                }
-                return;
-            }
-            let i = unpaired.trailing_zeros() as usize;
-            let rest = unpaired & !(1 << i);
-            let mut others = rest;
-            while others != 0 {
-                let j = others.trailing_zeros() as usize;
-                others &= !(1 << j);
-                self.pairs[depth] = (i, j);
-                let similarity = self.shapes[i].dot(&self.shapes[j]).abs();
-                self.extend(rest & !(1 << j), depth + 1, score + similarity);
-            }
-        }
-    }
-    let mut search = Search { shapes, pairs: [(0, 0); MODES], best: (f64::NEG_INFINITY, [(0, 0); MODES]) };
-    search.extend((1 << shapes.len()) - 1, 0, 0.0);
-    search.best.1
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::Parameters;
+    use crate::model::{Mode, Parameters, SideMode, Stop, Tyre};
 
     #[test]
-    fn shapes_pair_the_real_eigenvalues_they_share() {
-        let x = Vector4::new(1.0, 0.0, 0.0, 0.0);
-        let y = Vector4::new(0.0, 1.0, 0.0, 0.0);
-        let tilted = Vector4::new(0.99, 0.141, 0.0, 0.0).normalize();
-        let pairs = best_pairing(&[x, y, -tilted, Vector4::new(0.1, -0.995, 0.0, 0.0).normalize()]);
-        assert_eq!(&pairs[..2], &[(0, 2), (1, 3)]);
-        assert_eq!(best_pairing(&[]), [(0, 0); MODES], "nothing to pair");
+    fn both_wheels_in_the_air_leave_rigid_body_motions() {
+        let both_in_air = Mode([SideMode { tyre: Tyre::Air, stop: Stop::Free }; 2]);
+        for c_t in [0.0, 1e3] {
+            let system = StateSpace::of_mode(&Parameters { c_t, ..Parameters::default() }, both_in_air);
+            // Nothing holds the vehicle: heave and roll of the whole have double zero eigenvalues,
+            // which rounding splits into a tiny pair, real or complex.
+            let modes = system.natural_modes();
+            assert!(
+                matches!(modes, Err(ModalError::NotOscillating { .. } | ModalError::Unresolved { .. })),
+                "{modes:?}"
+            );
+        }
     }
 
     #[test]
-    fn a_wheel_off_the_road_leaves_a_rigid_body_mode() {
-        use crate::model::{Mode, SideMode, Stop, Tyre};
-        let both_in_air = Mode([SideMode { tyre: Tyre::Air, stop: Stop::Free }; 2]);
-        let system = StateSpace::of_mode(&Parameters::default(), both_in_air);
-        // Nothing holds the vehicle: heave and roll of the whole have double zero eigenvalues,
-        // which rounding splits into a tiny pair, real or complex.
-        let modes = system.natural_modes();
-        assert!(matches!(modes, Err(ModalError::NotOscillating { .. } | ModalError::Unresolved { .. })), "{modes:?}");
+    fn one_wheel_in_the_air_couples_heave_and_roll() {
+        let one =
+            Mode([SideMode { tyre: Tyre::Air, stop: Stop::Free }, SideMode { tyre: Tyre::Contact, stop: Stop::Free }]);
+        assert_eq!(StateSpace::of_mode(&Parameters::default(), one).natural_modes(), Err(ModalError::Coupled));
+        let both_on_stops = Mode([SideMode { tyre: Tyre::Contact, stop: Stop::Jounce }; 2]);
+        let stiffer = StateSpace::of_mode(&Parameters { k_stop: 1e6, ..Parameters::default() }, both_on_stops);
+        assert!(stiffer.natural_modes().is_ok(), "symmetric: heave and roll stay apart");
     }
 
     #[test]

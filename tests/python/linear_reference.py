@@ -8,8 +8,9 @@ does: reference.rhs for A and B, and for C, D and y0 the 25 signals below, built
 reference.outputs and tyre_reference.mode_outputs in the study's mode (the linear tyre on the road,
 no bump stop touched). y0 is the signals at x = 0, u = 0: the static tyre loads F_s in F_z.
 
-The modes come from numpy's eigenvalues of A (LAPACK, balanced); real eigenvalues are paired by
-docs/model.md's rule, the pairing whose eigenvectors' position parts are most nearly parallel.
+The modes come from numpy's eigenvalues (LAPACK, balanced) of A's heave and roll systems apart;
+real eigenvalues are paired by docs/model.md's rule, the pairing whose eigenvectors' position
+parts are most nearly parallel.
 
 Orders (the FMI 3.0 model description's; arrays are row-major there, flatten() here):
   x = (zv, theta_v, za, theta_a, zv_dot, theta_v_dot, za_dot, theta_a_dot)
@@ -73,43 +74,51 @@ def linear_system(p) -> dict:
     return {"A": a, "B": b, "C": y[:, 1:9] - y0[:, None], "D": y[:, 9:] - y0[:, None], "y0": y0}
 
 
-def pair_reals(values, shapes):
-    """The perfect matching of the real eigenvalues (indices) whose shapes' |cos| sum is largest."""
-    def matchings(indices):
-        if not indices:
-            yield []
-            return
-        first, rest = indices[0], indices[1:]
-        for k, other in enumerate(rest):
-            for tail in matchings(rest[:k] + rest[k + 1:]):
-                yield [(first, other)] + tail
+# Where heave's and roll's states are in x: for the symmetric vehicle they decouple (docs/model.md,
+# "The scalar equations"), and each 2-DOF system's modes are computed apart.
+SYSTEMS = {"heave": [0, 2, 4, 6], "roll": [1, 3, 5, 7]}
 
+
+def pair_reals(shapes):
+    """The pairing of four real eigenvalues (indices) whose shapes' summed |cos| is largest."""
     units = [s / np.linalg.norm(s) for s in shapes]
-    return max(matchings(list(range(len(values)))),
-               key=lambda pairs: sum(abs(units[i] @ units[j]) for i, j in pairs))
+    pairings = ([(0, 1), (2, 3)], [(0, 2), (1, 3)], [(0, 3), (1, 2)])
+    return max(pairings, key=lambda pairs: sum(abs(units[i] @ units[j]) for i, j in pairs))
 
 
-def modes_of(a):
-    """(omega_n, zeta, shapes) of x' = A x, ascending in omega_n; shapes[i] is the mode's complex
-    position shape (4,) (for a real pair, the first eigenvalue's)."""
+def two_dof_modes(a):
+    """[(omega_n, zeta, shape)] of the 2-DOF system x' = A x, x = (q1, q2, q1', q2'), shape the
+    complex (q1, q2) amplitudes (for a real pair, the first eigenvalue's)."""
     values, vectors = np.linalg.eig(a)
     # A is real: complex eigenvalues come in exact conjugate pairs, real ones with im exactly 0
     # when LAPACK finds them in a 1x1 block.
+    modes = [(abs(l), -l.real / abs(l), vectors[:2, i]) for i, l in enumerate(values) if l.imag > 0]
+    reals = [(values[i].real, vectors[:2, i].real) for i in range(4) if values[i].imag == 0]
+    pairs = {0: [], 2: [(0, 1)], 4: None}[len(reals)]
+    if pairs is None:
+        pairs = pair_reals([r[1] for r in reals])
+    for i, j in pairs:
+        l1, l2 = reals[i][0], reals[j][0]
+        if not (l1 < 0 and l2 < 0):
+            raise ValueError(f"real eigenvalues {l1}, {l2}: no natural frequency")
+        w = np.sqrt(l1 * l2)
+        modes.append((w, -(l1 + l2) / (2 * w), reals[i][1].astype(complex)))
+    assert len(modes) == 2, values
+    return modes
+
+
+def modes_of(a):
+    """(omega_n, zeta, names) of x' = A x, ascending in omega_n: each mode named by its system
+    (heave or roll) and by whether the body or the axle moves more in its shape."""
+    names = {("heave", True): "body bounce", ("heave", False): "axle hop",
+             ("roll", True): "body roll", ("roll", False): "axle tramp"}
+    heave, roll = SYSTEMS.values()
+    if a[np.ix_(heave, roll)].any() or a[np.ix_(roll, heave)].any():
+        raise ValueError("heave and roll are coupled")
     modes = []
-    reals = [(values[i].real, vectors[:4, i].real) for i in range(8) if values[i].imag == 0]
-    for i in range(8):
-        lam = values[i]
-        if lam.imag > 0:
-            modes.append((abs(lam), -lam.real / abs(lam), vectors[:4, i]))
-    if reals:
-        pairs = pair_reals([r[0] for r in reals], [r[1] for r in reals])
-        for i, j in pairs:
-            l1, l2 = reals[i][0], reals[j][0]
-            if not (l1 < 0 and l2 < 0):
-                raise ValueError(f"real eigenvalues {l1}, {l2}: no natural frequency")
-            w = np.sqrt(l1 * l2)
-            modes.append((w, -(l1 + l2) / (2 * w), reals[i][1].astype(complex)))
-    assert len(modes) == MODES, values
+    for system, states in SYSTEMS.items():
+        for w, z, shape in two_dof_modes(a[np.ix_(states, states)]):
+            modes.append((w, z, names[(system, abs(shape[0]) > abs(shape[1]))]))
     modes.sort(key=lambda m: m[0])
     return (np.array([m[0] for m in modes]), np.array([m[1] for m in modes]), [m[2] for m in modes])
 
@@ -135,17 +144,8 @@ def undamped_frequencies(p):
 
 
 def mode_names(p):
-    """Each mode's name by its shape: heave (z) or roll (theta) by which coordinates move, body or
-    axle by the larger amplitude."""
-    _, _, shapes = modes_of(linear_system(p)["A"])
-    names = {(True, True): "body bounce", (True, False): "axle hop",
-             (False, True): "body roll", (False, False): "axle tramp"}
-    result = []
-    for s in shapes:
-        heave = np.linalg.norm(s[[0, 2]]) > np.linalg.norm(s[[1, 3]])
-        body, axle = (abs(s[0]), abs(s[2])) if heave else (abs(s[1]), abs(s[3]))
-        result.append(names[(heave, body > axle)])
-    return result
+    """Each mode's name ("body roll", ...), in ascending omega_n."""
+    return modes_of(linear_system(p)["A"])[2]
 
 
 def calculated_parameters(p) -> dict:

@@ -108,8 +108,8 @@ def test_the_studys_modes_as_documented():
 
 
 def test_real_eigenvalues_pair_by_shape():
-    x, y = np.array([1.0, 0.0, 0, 0]), np.array([0.0, 1.0, 0, 0])
-    assert sorted(lin.pair_reals([-1, -2, -3, -4], [x, y, -x + 0.1 * y, y + 0.1 * x])) == [(0, 2), (1, 3)]
+    x, y = np.array([1.0, 0.0]), np.array([0.0, 1.0])
+    assert sorted(lin.pair_reals([x, y, -x + 0.1 * y, y + 0.1 * x])) == [(0, 2), (1, 3)]
 
 
 def test_a_vehicle_in_the_air_has_rigid_body_modes():
