@@ -23,7 +23,7 @@ const FORMAT_VERSION: u16 = 4;
 /// The codes of the interfaces and phases in the bytes: written down here, so that a phase added to
 /// the enum cannot change the meaning of a stored code.
 const INTERFACES: [Interface; 2] = [Interface::CoSimulation, Interface::ModelExchange];
-const PHASES: [Phase; 7] = [
+const PHASES: [Phase; 8] = [
     Phase::Instantiated,
     Phase::InitializationMode,
     Phase::StepComplete,
@@ -31,6 +31,8 @@ const PHASES: [Phase; 7] = [
     Phase::ContinuousTimeMode,
     Phase::Terminated,
     Phase::Error,
+    // No state is taken within a step, where this phase lives; its code keeps the table whole.
+    Phase::IntermediateUpdateMode,
 ];
 /// Interface, phase, stop-time flag, start time, stop time, time, the last step's start.
 const LAYER_LENGTH: usize = 3 + 8 * 4;
@@ -101,8 +103,12 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
     }
     let interface = *INTERFACES.get(usize::from(reader.u8()?)).ok_or("unknown interface code")?;
     let phase = *PHASES.get(usize::from(reader.u8()?)).ok_or("unknown instance state code")?;
-    if !phase.is_of(interface) {
-        return Err(format!("state {} is not one of {}", phase.name(), interface.name()));
+    if !phase.is_of(interface) || phase == Phase::IntermediateUpdateMode {
+        return Err(format!(
+            "state {} is not one of {} in which an FMU state is taken",
+            phase.name(),
+            interface.name()
+        ));
     }
     let stop_defined = match reader.u8()? {
         0 => false,
@@ -242,6 +248,7 @@ mod tests {
             (Phase::ContinuousTimeMode, 4),
             (Phase::Terminated, 5),
             (Phase::Error, 6),
+            (Phase::IntermediateUpdateMode, 7),
         ];
         for (phase, code) in codes {
             assert_eq!(PHASES[code], phase);

@@ -33,9 +33,9 @@ pub(crate) fn instantiate_checked<M: Model, C: CallTable>(
         logger.log(Status::Error, Category::StatusError, &format!("{}: {message}", request.function));
         std::ptr::null_mut()
     };
-    let (expected, token_name) = match C::VERSION {
-        Version::Fmi2 => (M::GUID, "GUID"),
-        Version::Fmi3 => (M::INSTANTIATION_TOKEN, "instantiationToken"),
+    let (expected, token_name, model_exchange) = match C::VERSION {
+        Version::Fmi2 => (M::GUID, "GUID", "fmuType fmi2ModelExchange"),
+        Version::Fmi3 => (M::INSTANTIATION_TOKEN, "instantiationToken", "Model Exchange"),
     };
     match request.name {
         None => return refuse("instanceName is NULL".into()),
@@ -46,7 +46,7 @@ pub(crate) fn instantiate_checked<M: Model, C: CallTable>(
     }
     let interface = match request.interface {
         Ok(Interface::ModelExchange) if !M::MODEL_EXCHANGE => {
-            return refuse(format!("{} offers Co-Simulation only; Model Exchange refused", M::MODEL_IDENTIFIER))
+            return refuse(format!("{} offers Co-Simulation only; {model_exchange} refused", M::MODEL_IDENTIFIER))
         }
         Ok(interface) => interface,
         Err(message) => return refuse(message),
