@@ -48,9 +48,23 @@ pub enum InputChannel {
     ActuatorRight,
 }
 
-/// The linear output signals, rows of C and D.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Signal {
+/// The enum of the signals and [`Signal::ALL`] from one list, so the two cannot drift apart.
+macro_rules! signals {
+    ($($(#[$doc:meta])* $signal:ident,)*) => {
+        /// The linear output signals, rows of C and D.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub enum Signal {
+            $($(#[$doc])* $signal,)*
+        }
+
+        impl Signal {
+            /// Every signal, in order: the rows of C and D.
+            pub const ALL: [Signal; SIGNALS] = [$(Signal::$signal),*];
+        }
+    };
+}
+
+signals! {
     Zv,
     ThetaV,
     Za,
@@ -105,38 +119,6 @@ impl InputChannel {
 }
 
 impl Signal {
-    /// Every signal, in order: the rows of C and D.
-    pub const ALL: [Signal; SIGNALS] = {
-        use Signal::*;
-        [
-            Zv,
-            ThetaV,
-            Za,
-            ThetaA,
-            ZvDot,
-            ThetaVDot,
-            ZaDot,
-            ThetaADot,
-            ZvDdot,
-            ThetaVDdot,
-            ZaDdot,
-            ThetaADdot,
-            AxleOverRoadLeft,
-            AxleOverRoadRight,
-            BodyOverAxle,
-            SpringDeflectionLeft,
-            SpringDeflectionRight,
-            SuspensionForceLeft,
-            SuspensionForceRight,
-            TyreForceLeft,
-            TyreForceRight,
-            TyreLoadLeft,
-            TyreLoadRight,
-            StopForceLeft,
-            StopForceRight,
-        ]
-    };
-
     /// The dynamic tyre force F_t on `side`.
     pub const fn tyre_force(side: Side) -> Self {
         [Self::TyreForceLeft, Self::TyreForceRight][side as usize]

@@ -20,6 +20,7 @@
 
 pub mod boundary;
 mod error;
+mod export_shims;
 pub mod exports;
 pub mod fmi2;
 pub mod fmi3;

@@ -132,9 +132,15 @@ pub trait CallTable: Copy + std::fmt::Debug + 'static {
     fn name(self) -> &'static str;
     /// Where an instance goes when a call fails: FMI 2.0's error state, FMI 3.0's Terminated.
     const AFTER_ERROR: Phase;
+    /// The version's name of [`Phase::StepComplete`] (FMI 3.0's Step Mode).
+    const STEP_COMPLETE_NAME: &'static str;
+
     /// The version's name of a phase.
     fn phase_name(phase: Phase) -> &'static str {
-        phase.name()
+        match phase {
+            Phase::StepComplete => Self::STEP_COMPLETE_NAME,
+            other => other.name(),
+        }
     }
 
     #[inline]
@@ -150,11 +156,12 @@ pub trait CallTable: Copy + std::fmt::Debug + 'static {
 }
 
 /// A `Call` enum from a version's list of calls (`fmi2_instance_calls!`, `fmi3_instance_calls!`):
-/// its variants, names (`$prefix` + the variant) and legal phases.
+/// its variants, names (`$prefix` + the variant) and legal phases, as the version's [`CallTable`].
 #[doc(hidden)]
 #[macro_export]
 macro_rules! call_table {
-    ([$prefix:literal] $($call:ident($($arg:ident: $type:ty),*) -> $ret:ty => $body:ident, $cs:expr, $me:expr;)*) => {
+    ([$prefix:literal, $version:expr, after_error = $after_error:expr, step_complete = $step:literal]
+     $($call:ident($($arg:ident: $type:ty),*) -> $ret:ty => $body:ident, $cs:expr, $me:expr;)*) => {
         /// Every exported function that takes an instance.
         #[derive(Clone, Copy, Debug, PartialEq, Eq)]
         pub enum Call {
@@ -171,12 +178,24 @@ macro_rules! call_table {
                 }
             }
 
+        }
+
+        impl CallTable for Call {
+            const VERSION: Version = $version;
+            const AFTER_ERROR: Phase = $after_error;
+            const STEP_COMPLETE_NAME: &'static str = $step;
+
             #[inline]
-            const fn allowed_phases(self, interface: Interface) -> u16 {
+            fn allowed(self, interface: Interface) -> u16 {
                 match (interface, self) {
                     $((Interface::CoSimulation, Call::$call) => $cs,)*
                     $((Interface::ModelExchange, Call::$call) => $me,)*
                 }
+            }
+
+            #[inline]
+            fn name(self) -> &'static str {
+                Call::name(self)
             }
         }
     };

@@ -73,22 +73,7 @@ macro_rules! fmi2_instance_calls {
     };
 }
 
-crate::fmi2_instance_calls!(call_table "fmi2");
-
-impl CallTable for Call {
-    const VERSION: Version = Version::Fmi2;
-    const AFTER_ERROR: Phase = Phase::Error;
-
-    #[inline]
-    fn allowed(self, interface: Interface) -> u16 {
-        self.allowed_phases(interface)
-    }
-
-    #[inline]
-    fn name(self) -> &'static str {
-        Call::name(self)
-    }
-}
+crate::fmi2_instance_calls!(call_table "fmi2", Version::Fmi2, after_error = Phase::Error, step_complete = "StepComplete");
 
 #[cfg(test)]
 mod tests {

@@ -51,42 +51,13 @@ pub const fn declares_log_categories(declared: &[&str], logs_events: bool) -> bo
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty, log_categories = $categories:expr, model_exchange = $model_exchange:expr) => {
-        const _: () = assert!(
-            $crate::declares_log_categories($categories, <$model as $crate::Model>::LOGS_EVENTS),
-            "LogCategories in modelDescription.xml must be the FMI layer's: logStatusError, logStatusWarning, logCalls, and logEvents if the model logs events"
-        );
-        const _: () = {
-            let (declared, states, indicators) = $model_exchange;
-            assert!(
-                declared == <$model as $crate::Model>::MODEL_EXCHANGE
-                    && states == <$model as $crate::Model>::CONTINUOUS_STATES
-                    && indicators == <$model as $crate::Model>::EVENT_INDICATORS,
-                "the Model must serve the Model Exchange that modelDescription.xml declares, with as many continuous states and event indicators"
-            );
-        };
+        $crate::check_declarations!($model, $categories, $model_exchange);
         #[allow(unused_imports)]
         use $crate::fmi2::types::*;
-        $crate::fmi2_instance_calls!(export_fmi2_shims $model);
-        /// `fmi2Instantiate`: see `instantiate` in the FMI layer.
-        ///
-        /// # Safety
-        /// The FMI 2.0 standard's contract for this function.
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn fmi2Instantiate(
-            instanceName: fmi2String,
-            fmuType: fmi2Type,
-            fmuGUID: fmi2String,
-            fmuResourceLocation: fmi2String,
-            functions: *const fmi2CallbackFunctions,
-            visible: fmi2Boolean,
-            loggingOn: fmi2Boolean,
-        ) -> fmi2Component {
-            // SAFETY: the caller keeps the standard's contract, which is the body's.
-            unsafe {
-                $crate::fmi2::bodies::instantiate::<$model>(instanceName, fmuType, fmuGUID, fmuResourceLocation, functions, visible, loggingOn)
-            }
-        }
-        const _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
+        $crate::fmi2_instance_calls!(export_shims fmi2 $model);
+        $crate::export_shims!(plain [fmi2 $model]
+            Instantiate(instanceName: fmi2String, fmuType: fmi2Type, fmuGUID: fmi2String, fmuResourceLocation: fmi2String, functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, loggingOn: fmi2Boolean) -> fmi2Component => instantiate;
+        );
         /// `fmi2GetTypesPlatform`: the standard's default types.
         #[unsafe(no_mangle)]
         pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::ffi::c_char {
@@ -99,31 +70,5 @@ macro_rules! export_fmi2 {
             $crate::fmi2::VERSION.as_ptr()
         }
         const _: fmi2GetVersionTYPE = Some(fmi2GetVersion);
-    };
-}
-
-/// The `extern "C"` shims of the listed calls for `$model`, each named `fmi2` + the call and checked
-/// against the header's `fmi2…TYPE` (the list's last columns, the legal phases, are the state
-/// table's). Each hands its body the call, so that the bodies both versions share know which one
-/// they serve.
-#[doc(hidden)]
-#[macro_export]
-macro_rules! export_fmi2_shims {
-    ([$model:ty] $($call:ident($($arg:ident: $type:ty),*) -> $ret:ty => $body:ident, $($allowed:expr),*;)*) => {
-        $crate::paste::paste! {
-            $(
-                #[doc = concat!("`fmi2", stringify!($call), "`: see `", stringify!($body), "` in the FMI layer.")]
-                ///
-                /// # Safety
-                /// The FMI 2.0 standard's contract for this function.
-                #[unsafe(no_mangle)]
-                #[allow(non_snake_case)]
-                pub unsafe extern "C" fn [<fmi2 $call>]($($arg: $type),*) -> $ret {
-                    // SAFETY: the caller keeps the standard's contract, which is the body's.
-                    unsafe { $crate::fmi2::bodies::$body::<$model, _>($crate::fmi2::Call::$call, $($arg),*) }
-                }
-                const _: [<fmi2 $call TYPE>] = Some([<fmi2 $call>]);
-            )*
-        }
     };
 }

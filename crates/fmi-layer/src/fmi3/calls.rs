@@ -114,29 +114,7 @@ macro_rules! fmi3_instance_calls {
     };
 }
 
-crate::fmi3_instance_calls!(call_table "fmi3");
-
-impl CallTable for Call {
-    const VERSION: Version = Version::Fmi3;
-    const AFTER_ERROR: Phase = Phase::Terminated;
-
-    #[inline]
-    fn allowed(self, interface: Interface) -> u16 {
-        self.allowed_phases(interface)
-    }
-
-    #[inline]
-    fn name(self) -> &'static str {
-        Call::name(self)
-    }
-
-    fn phase_name(phase: Phase) -> &'static str {
-        match phase {
-            Phase::StepComplete => "StepMode",
-            other => other.name(),
-        }
-    }
-}
+crate::fmi3_instance_calls!(call_table "fmi3", Version::Fmi3, after_error = Phase::Terminated, step_complete = "StepMode");
 
 #[cfg(test)]
 mod tests {

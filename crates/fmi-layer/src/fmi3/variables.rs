@@ -247,51 +247,30 @@ unsafe fn derivative<M: Model, C: CallTable>(
     })
 }
 
-pub unsafe fn get_directional_derivative<M: Model, C: CallTable>(
-    call: C,
-    c: Component,
-    unknowns: *const fmi3ValueReference,
-    nUnknowns: usize,
-    knowns: *const fmi3ValueReference,
-    nKnowns: usize,
-    seed: *const fmi3Float64,
-    nSeed: usize,
-    sensitivity: *mut fmi3Float64,
-    nSensitivity: usize,
-) -> CStatus {
-    // SAFETY: the caller keeps the standard's contract.
-    unsafe {
-        derivative::<M, C>(
-            call,
-            c,
-            (unknowns, nUnknowns, knowns, nKnowns),
-            (seed, nSeed, sensitivity, nSensitivity),
-            false,
-        )
-    }
+/// The directional derivative J·seed (the seed over the knowns) and the adjoint seedᵀ·J (the seed
+/// over the unknowns): the same arguments, one body.
+macro_rules! derivative_bodies {
+    ($($name:ident: adjoint = $adjoint:literal;)*) => {$(
+        pub unsafe fn $name<M: Model, C: CallTable>(
+            call: C,
+            c: Component,
+            unknowns: *const fmi3ValueReference,
+            nUnknowns: usize,
+            knowns: *const fmi3ValueReference,
+            nKnowns: usize,
+            seed: *const fmi3Float64,
+            nSeed: usize,
+            sensitivity: *mut fmi3Float64,
+            nSensitivity: usize,
+        ) -> CStatus {
+            let references = (unknowns, nUnknowns, knowns, nKnowns);
+            // SAFETY: the caller keeps the standard's contract.
+            unsafe { derivative::<M, C>(call, c, references, (seed, nSeed, sensitivity, nSensitivity), $adjoint) }
+        }
+    )*};
 }
 
-/// vᵀ J: the seed is over the unknowns, the sensitivity over the knowns.
-pub unsafe fn get_adjoint_derivative<M: Model, C: CallTable>(
-    call: C,
-    c: Component,
-    unknowns: *const fmi3ValueReference,
-    nUnknowns: usize,
-    knowns: *const fmi3ValueReference,
-    nKnowns: usize,
-    seed: *const fmi3Float64,
-    nSeed: usize,
-    sensitivity: *mut fmi3Float64,
-    nSensitivity: usize,
-) -> CStatus {
-    // SAFETY: the caller keeps the standard's contract.
-    unsafe {
-        derivative::<M, C>(
-            call,
-            c,
-            (unknowns, nUnknowns, knowns, nKnowns),
-            (seed, nSeed, sensitivity, nSensitivity),
-            true,
-        )
-    }
+derivative_bodies! {
+    get_directional_derivative: adjoint = false;
+    get_adjoint_derivative: adjoint = true;
 }
