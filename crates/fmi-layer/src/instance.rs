@@ -92,12 +92,32 @@ pub struct Instance<M: Model> {
     /// handle is only ever compared with these addresses, never followed, so a foreign or freed
     /// one is refused safely. (Boxed, so an address stays put while the list grows.)
     saved_states: Vec<Box<Simulation<M>>>,
+    /// FMI 3.0 Co-Simulation's intermediate update, as instantiated: not part of an FMU state.
+    intermediate_update: Option<IntermediateUpdate>,
+    /// Whether FMI 3.0's Step Mode has seen a set since the last step: a get must not follow it.
+    set_since_step: bool,
+}
+
+/// The importer's intermediate-update callback (FMI 3.0 Co-Simulation) and the inputs it
+/// registered, which it may set from there.
+#[derive(Clone, Debug)]
+pub struct IntermediateUpdate {
+    pub callback: unsafe extern "C" fn(*mut std::ffi::c_void, f64, bool, bool, bool, bool, *mut bool, *mut f64),
+    pub environment: *mut std::ffi::c_void,
+    pub inputs: Vec<u32>,
 }
 
 impl<M: Model> Instance<M> {
     pub fn new(logger: Logger, interface: Interface) -> CallResult<Self> {
         let simulation = Simulation::new(interface)?;
-        Ok(Self { logger, status: Status::Ok, simulation, saved_states: Vec::new() })
+        Ok(Self {
+            logger,
+            status: Status::Ok,
+            simulation,
+            saved_states: Vec::new(),
+            intermediate_update: None,
+            set_since_step: false,
+        })
     }
 
     pub fn phase(&self) -> Phase {
@@ -216,6 +236,7 @@ impl<M: Model> Instance<M> {
     /// interface stay.
     pub fn reset(&mut self) -> CallResult {
         self.simulation = Simulation::new(self.interface())?;
+        self.set_since_step = false;
         Ok(())
     }
 
@@ -255,6 +276,7 @@ impl<M: Model> Instance<M> {
             fail!("the FMUstate is a {} state; this instance is for {}", saved.name(), self.interface().name());
         }
         self.simulation.clone_from(&self.saved_states[index]);
+        self.set_since_step = false;
         Ok(())
     }
 
@@ -275,16 +297,41 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_float64(&self, references: &[u32], values: &mut [f64]) -> CallResult {
+        self.check_get_after_set()?;
         self.simulation.model.get_float64(self.simulation.time, references, values)
     }
 
+    /// FMI 3.0's Step Mode: "calling fmi3Get{VariableType} is not allowed after
+    /// fmi3Set{VariableType} without calling fmi3DoStep in between" (section 4.2.1).
+    pub fn check_get_after_set(&self) -> CallResult {
+        if self.set_since_step && self.simulation.phase == Phase::StepComplete {
+            fail!("illegal call sequence: in StepMode a get may not follow a set without fmi3DoStep in between");
+        }
+        Ok(())
+    }
+
+    /// A set in FMI 3.0's Step Mode: gets wait for the next step.
+    pub fn note_set(&mut self) {
+        self.set_since_step |= self.simulation.phase == Phase::StepComplete;
+    }
+
     pub fn set_float64(&mut self, references: &[u32], values: &[f64]) -> CallResult {
+        self.note_set();
+        if self.simulation.phase == Phase::IntermediateUpdateMode {
+            let registered = self.intermediate_update.as_ref().map_or(&[][..], |u| &u.inputs[..]);
+            if let Some(vr) = references.iter().find(|vr| !registered.contains(vr)) {
+                fail!(
+                    "value reference {vr} is not among the inputs registered for intermediate update ({registered:?}): only those can be set in IntermediateUpdateMode"
+                );
+            }
+        }
         self.simulation.model.set_float64(self.simulation.phase, references, values)
     }
 
     /// `fmi3GetBoolean`: the model's Booleans (0 or 1) as C's `bool`, a few at a time through a
     /// buffer on the stack.
     pub fn get_bools(&self, references: &[u32], values: &mut [bool]) -> CallResult {
+        self.check_get_after_set()?;
         crate::model::check_scalars(references.len(), values.len())?;
         let mut buffer = [0i32; 32];
         for (references, values) in references.chunks(buffer.len()).zip(values.chunks_mut(buffer.len())) {
@@ -297,6 +344,7 @@ impl<M: Model> Instance<M> {
 
     /// `fmi3SetBoolean`, all or none, as the model's 0 and 1.
     pub fn set_bools(&mut self, references: &[u32], values: &[bool]) -> CallResult {
+        self.note_set();
         crate::model::check_scalars(references.len(), values.len())?;
         let as_integers: Vec<i32> = values.iter().map(|&b| i32::from(b)).collect();
         self.set_boolean(references, &as_integers)
@@ -357,7 +405,20 @@ impl<M: Model> Instance<M> {
     /// from where the last step started), that advances the time and ends within the stop time.
     #[inline]
     pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> CallResult {
+        let end = self.check_step(current_communication_point, step_size)?;
         let sim = &mut self.simulation;
+        sim.model.step(sim.time, step_size, &mut Notes::new(&self.logger, &mut self.status))?;
+        sim.step_start = sim.time;
+        sim.time = end;
+        self.set_since_step = false;
+        Ok(())
+    }
+
+    /// Where a step of `step_size` from `current_communication_point` ends, if [`Self::do_step`]
+    /// may take it.
+    #[inline]
+    pub fn check_step(&self, current_communication_point: f64, step_size: f64) -> CallResult<f64> {
+        let sim = &self.simulation;
         let t = current_communication_point;
         if !(step_size.is_finite() && step_size > 0.0) {
             fail!("communicationStepSize = {step_size} must be finite and > 0");
@@ -379,13 +440,36 @@ impl<M: Model> Instance<M> {
         if let Some(stop) = sim.experiment.stop_time {
             // The slack (never negative) is worked out only for a step that ends past the stop.
             if end > stop && end > stop + stop_slack(end, stop, sim.experiment.start_time) {
-                fail!("a step to {end} passes the stopTime {stop} given to fmi2SetupExperiment");
+                fail!("a step to {end} passes the stopTime {stop} given when the experiment was set up");
             }
         }
-        sim.model.step(sim.time, step_size, &mut Notes::new(&self.logger, &mut self.status))?;
-        sim.step_start = sim.time;
-        sim.time = end;
-        Ok(())
+        Ok(end)
+    }
+
+    /// FMI 3.0's intermediate update, if the importer asked for it.
+    pub fn intermediate_update(&self) -> Option<&IntermediateUpdate> {
+        self.intermediate_update.as_ref()
+    }
+
+    pub fn set_intermediate_update(&mut self, update: Option<IntermediateUpdate>) {
+        self.intermediate_update = update;
+    }
+
+    /// Before the importer's intermediate update: the inputs now are the ramp's start, and only
+    /// the registered inputs may be set until [`Self::end_intermediate_update`].
+    pub fn begin_intermediate_update(&mut self) {
+        self.simulation.model.hold_inputs_for_ramp();
+        self.simulation.phase = Phase::IntermediateUpdateMode;
+    }
+
+    /// After it: back in Step Mode, with the inputs it set as the end of the next step's ramp —
+    /// unless a call it made failed, which left the instance Terminated.
+    pub fn end_intermediate_update(&mut self, step_size: f64) -> CallResult {
+        if self.simulation.phase != Phase::IntermediateUpdateMode {
+            fail!("a call of the importer's intermediate update failed (see above): the step is not taken");
+        }
+        self.simulation.phase = Phase::StepComplete;
+        self.simulation.model.ramp_to_set_inputs(step_size)
     }
 
     pub fn time(&self) -> f64 {
@@ -395,8 +479,14 @@ impl<M: Model> Instance<M> {
     // Model Exchange: the master's solver owns the time and the continuous states; the FMU
     // evaluates its right-hand side where it is told. This model has no events of its own.
 
-    pub fn enter_event_mode(&mut self) {
+    /// Model Exchange's; Co-Simulation here has no event mode (hasEventMode is false, and an
+    /// instance with eventModeUsed is refused).
+    pub fn enter_event_mode(&mut self) -> CallResult {
+        if self.interface() == Interface::CoSimulation {
+            fail!("this instance was instantiated with eventModeUsed = false: Co-Simulation here has no event mode");
+        }
         self.simulation.phase = Phase::EventMode;
+        Ok(())
     }
 
     pub fn enter_continuous_time_mode(&mut self) {
