@@ -127,7 +127,7 @@ pub fn build_for(platforms: &[&Platform]) -> Result<(Vec<PackagedFor>, Vec<Cross
             libraries.push((*platform, read(&artifacts.library)?, artifacts.library));
         }
         let Some(model_description) = model_description else { continue };
-        let documentation = documentation::entries(fmu, &model_description)?;
+        let fmi2_files = [("modelDescription.xml".to_string(), model_description)];
         let binaries = |folder: fn(&Platform) -> Option<&'static str>| -> Vec<(String, &[u8])> {
             let named = libraries.iter().filter_map(|(platform, bytes, _)| {
                 let folder = folder(platform)?;
@@ -140,11 +140,12 @@ pub fn build_for(platforms: &[&Platform]) -> Result<(Vec<PackagedFor>, Vec<Cross
         let fmi2_binaries = binaries(|platform| platform.fmi2_folder);
         let fmi2 = (!fmi2_binaries.is_empty()).then(|| fmu_folder.join(&file_name));
         if let Some(path) = &fmi2 {
-            let files = [("modelDescription.xml".to_string(), model_description)];
-            package(path, &files, &fmi2_binaries, &documentation)?;
+            package(path, &fmi2_files, &fmi2_binaries, &documentation::entries(fmu, &fmi2_files)?)?;
         }
         let fmi3 = fmi3_files.map(|files| (fmu_folder.join("fmi3").join(&file_name), files));
         if let Some((path, files)) = &fmi3 {
+            // Its page is FMI 3.0's, from its own modelDescription.xml and terminals.
+            let documentation = documentation::entries(fmu, files)?;
             package(path, files, &binaries(|platform| Some(platform.fmi3_folder)), &documentation)?;
         }
         let libraries = libraries.into_iter().map(|(platform, _, path)| (platform.fmi3_folder, path)).collect();

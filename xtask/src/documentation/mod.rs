@@ -1,12 +1,15 @@
 //! `documentation/` inside each FMU, generated at packaging: `index.html`, the files it links to,
 //! and the workspace's licence files.
 //!
-//! The page is written from the packaged modelDescription.xml and the FMU's hand-written
-//! `page.html` (in its [`Fmu::documentation`] folder, beside the XML): a header from the
-//! attributes of `fmiModelDescription`, then `page.html`, an XHTML fragment in which
-//! - `<fmu-variables/>` becomes every ScalarVariable with its unit and display unit, and the unit
-//!   definitions; `<fmu-capabilities/>` every attribute of `<ModelExchange>` and `<CoSimulation>`, the default experiment
-//!   and the log categories (each must be there once);
+//! The page is written from the packaged modelDescription.xml (FMI 2.0 or FMI 3.0, each package
+//! its own: the FMI 3.0 package's page is FMI 3.0's, with its terminals and icon) and the FMU's
+//! hand-written `page.html` (in its [`Fmu::documentation`] folder, beside the XML), which both of
+//! an FMU's packages share: a header from the attributes of `fmiModelDescription` (with the icon),
+//! then `page.html`, an XHTML fragment in which
+//! - `<fmu-variables/>` becomes every variable with its unit and display unit (and an array's
+//!   dimensions), the terminals with their members, and the unit definitions;
+//!   `<fmu-capabilities/>` every attribute of `<ModelExchange>` and `<CoSimulation>`, the default
+//!   experiment and the log categories (each must be there once);
 //! - `<markdown-table file="…" section="…" index="N"/>` becomes the N-th table (default the first)
 //!   of that section of a Markdown file, `file` relative to `page.html`: numbers the README states
 //!   are packaged from the README, never copied (the table carries `data-source`, `data-section`,
@@ -20,6 +23,7 @@ mod fragment;
 mod markdown;
 mod model_description;
 mod tables;
+mod terminals;
 #[cfg(test)]
 mod tests;
 
@@ -43,12 +47,24 @@ vertical-align:top;text-align:left}th{background:#f2f2f2}tr.default td{color:#66
 monospace;font-size:.95em}figure{margin:1rem 0}figure img{max-width:100%;border:1px solid #ddd}\
 figcaption{font-size:.9rem;color:#444}footer{margin-top:3rem;border-top:1px solid #ccc;font-size:.9rem;color:#444}";
 
-/// The files of `documentation/` for `fmu`, whose packaged modelDescription.xml is
-/// `model_description`: (name in the FMU, bytes), `index.html` first, in a fixed order.
-pub fn entries(fmu: &Fmu, model_description: &[u8]) -> Result<Vec<(String, Vec<u8>)>> {
+/// A file of an FMU: its name there, its bytes.
+pub type File = (String, Vec<u8>);
+
+/// The files of `documentation/` for a package of `fmu` whose files but its binaries are
+/// `package`: its modelDescription.xml, FMI 2.0 or FMI 3.0, and FMI 3.0's terminals and icon.
+/// `index.html` first, in a fixed order.
+pub fn entries(fmu: &Fmu, package: &[File]) -> Result<Vec<File>> {
     let context = |e: String| format!("{}'s documentation: {e}", fmu.model_identifier);
-    let xml = std::str::from_utf8(model_description).map_err(|e| context(format!("modelDescription.xml: {e}")))?;
-    let md = model_description::parse(xml).map_err(context)?;
+    let file = |name: &str| package.iter().find(|(n, _)| n == name).map(|(_, bytes)| bytes);
+    let text = |name: &str, bytes: &[u8]| {
+        std::str::from_utf8(bytes).map(str::to_string).map_err(|e| context(format!("{name}: {e}")))
+    };
+    let xml = file("modelDescription.xml").ok_or_else(|| context("the package has no modelDescription.xml".into()))?;
+    let mut md = model_description::parse(&text("modelDescription.xml", xml)?).map_err(context)?;
+    if let Some(xml) = file(terminals::FILE) {
+        md.terminals = terminals::parse(&text(terminals::FILE, xml)?, &md).map_err(context)?;
+    }
+    md.icon = terminals::ICONS.into_iter().find(|icon| file(icon).is_some()).map(str::to_string);
     let root = workspace_root();
     let folder = root.join(fmu.documentation);
     let fragment = String::from_utf8(read(&folder.join(PAGE))?).map_err(|e| context(format!("{PAGE}: {e}")))?;
@@ -98,9 +114,14 @@ fn page(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
          <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n\
          <title>{name}: FMU documentation</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<header>\n\
-         <h1>{name}</h1>\n<p>{description}</p>\n<table id=\"model-description-table\">\n",
+         {icon}<h1>{name}</h1>\n<p>{description}</p>\n<table id=\"model-description-table\">\n",
         name = text("modelName"),
         description = text("description"),
+        // The icon is the FMU's own file, beside documentation/.
+        icon = md.icon.as_ref().map_or(String::new(), |icon| format!(
+            "<img src=\"../{}\" alt=\"The FMU's icon\" width=\"96\" style=\"float:right\">\n",
+            escape(icon)
+        )),
     );
     for (key, value) in md.attributes.iter().filter(|(key, _)| key != "description") {
         html.push_str(&format!("<tr><th>{}</th><td>{}</td></tr>\n", escape(key), escape(value)));
@@ -110,9 +131,10 @@ fn page(
     let licences: Vec<String> = LICENCES.iter().map(|(_, name)| format!("<a href=\"{name}\">{name}</a>")).collect();
     html.push_str(&format!(
         "\n</main>\n<footer>\n<p>Licence: {}; the licence texts: {}.</p>\n<p>Generated when the FMU was packaged, \
-         from its modelDescription.xml and the workspace's <code>{}/{PAGE}</code>.</p>\n</footer>\n</body>\n</html>\n",
+         from its modelDescription.xml{} and the workspace's <code>{}/{PAGE}</code>.</p>\n</footer>\n</body>\n</html>\n",
         text("license"),
         licences.join(", "),
+        if md.terminals.is_empty() { String::new() } else { format!(", {}", terminals::FILE) },
         escape(shown_folder),
     ));
     Ok((html, body.files))
