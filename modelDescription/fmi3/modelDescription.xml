@@ -1,9 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The FMI 3.0 interface of the same library that serves modelDescription/modelDescription.xml
      (FMI 2.0): every variable of that file with the same name, value reference, causality,
-     variability, unit, display unit, nominal, start and description, its ModelStructure translated
-     from indices to value references, and what only FMI 3.0 can say: the independent variable, the
-     study's linear mode as calculated array parameters, and the event indicators as variables.
+     variability, unit, display unit, nominal (here through its declaredType), start and
+     description, its ModelStructure translated from indices to value references, and what only
+     FMI 3.0 can say: the independent variable, the study's linear mode as calculated array
+     parameters, and the event indicators as variables.
      build.rs refuses this file when it could disagree with the FMI 2.0 one; the packaged copy has
      its instantiationToken filled in with a hash of this file. -->
 <fmiModelDescription
@@ -56,6 +57,39 @@
     <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="1"><BaseUnit/></Unit>
   </UnitDefinitions>
+  <!-- Why types: the Rust fmi crate (fmi-schema 0.8) refuses unit, displayUnit and nominal on a
+       Float64 variable, though FMI 3.0 allows them there, and reads them on a Float64Type. So
+       every Float64 takes them from its declaredType, one type per combination the variables use,
+       named Quantity[_displayUnit][_nominal_value] (the unit is the quantity's SI unit). build.rs
+       resolves them, compares them with the FMI 2.0 file's, and refuses them on a variable. -->
+  <TypeDefinitions>
+    <Float64Type name="Ratio" unit="1"/>
+    <Float64Type name="Force_nominal_5000" unit="N" nominal="5000"/>
+    <Float64Type name="Force_nominal_10000" unit="N" nominal="10000"/>
+    <Float64Type name="Damping_nominal_500" unit="N.s/m" nominal="500"/>
+    <Float64Type name="Damping_nominal_5000" unit="N.s/m" nominal="5000"/>
+    <Float64Type name="Stiffness_nominal_50000" unit="N/m" nominal="50000"/>
+    <Float64Type name="Stiffness_nominal_100000" unit="N/m" nominal="100000"/>
+    <Float64Type name="Stiffness_nominal_200000" unit="N/m" nominal="200000"/>
+    <Float64Type name="Mass_nominal_200" unit="kg" nominal="200"/>
+    <Float64Type name="Mass_nominal_2000" unit="kg" nominal="2000"/>
+    <Float64Type name="Inertia_nominal_50" unit="kg.m2" nominal="50"/>
+    <Float64Type name="Inertia_nominal_700" unit="kg.m2" nominal="700"/>
+    <Float64Type name="Length_nominal_0.5" unit="m" nominal="0.5"/>
+    <Float64Type name="Length_nominal_0.7" unit="m" nominal="0.7"/>
+    <Float64Type name="Length_mm_nominal_0.05" unit="m" displayUnit="mm" nominal="0.05"/>
+    <Float64Type name="Length_mm_nominal_0.1" unit="m" displayUnit="mm" nominal="0.1"/>
+    <Float64Type name="Velocity" unit="m/s"/>
+    <Float64Type name="Acceleration_nominal_10" unit="m/s2" nominal="10"/>
+    <Float64Type name="Acceleration_g_nominal_5" unit="m/s2" displayUnit="g" nominal="5"/>
+    <Float64Type name="Acceleration_g_nominal_30" unit="m/s2" displayUnit="g" nominal="30"/>
+    <Float64Type name="Angle_deg_nominal_0.05" unit="rad" displayUnit="deg" nominal="0.05"/>
+    <Float64Type name="AngularVelocity_Hz" unit="rad/s" displayUnit="Hz"/>
+    <Float64Type name="AngularVelocity_deg/s" unit="rad/s" displayUnit="deg/s"/>
+    <Float64Type name="AngularVelocity_deg/s_nominal_0.3" unit="rad/s" displayUnit="deg/s" nominal="0.3"/>
+    <Float64Type name="AngularAcceleration_deg/s2_nominal_5" unit="rad/s2" displayUnit="deg/s2" nominal="5"/>
+    <Float64Type name="AngularAcceleration_deg/s2_nominal_100" unit="rad/s2" displayUnit="deg/s2" nominal="100"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Calls that fail: bad arguments, wrong call order, invalid parameters"/>
     <Category name="logStatusWarning" description="Calls that succeed with a warning"/>
@@ -69,143 +103,143 @@
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous"
       description="Simulation time (in s, the independent variable's implicit unit)"/>
     <Float64 name="z0l" valueReference="1" causality="input" variability="continuous" intermediateUpdate="true"
-      description="Road height under the left tyre, z_0l" unit="m" displayUnit="mm" nominal="0.05" start="0"/>
+      description="Road height under the left tyre, z_0l" declaredType="Length_mm_nominal_0.05" start="0"/>
     <Float64 name="z0r" valueReference="2" causality="input" variability="continuous" intermediateUpdate="true"
-      description="Road height under the right tyre, z_0r" unit="m" displayUnit="mm" nominal="0.05" start="0"/>
+      description="Road height under the right tyre, z_0r" declaredType="Length_mm_nominal_0.05" start="0"/>
     <Float64 name="dz0l" valueReference="3" causality="input" variability="continuous" intermediateUpdate="true"
-      description="Road height rate under the left tyre, dz_0l/dt (drives tyre damping c_t)" unit="m/s" start="0"/>
+      description="Road height rate under the left tyre, dz_0l/dt (drives tyre damping c_t)" declaredType="Velocity" start="0"/>
     <Float64 name="dz0r" valueReference="4" causality="input" variability="continuous" intermediateUpdate="true"
-      description="Road height rate under the right tyre, dz_0r/dt (drives tyre damping c_t)" unit="m/s" start="0"/>
+      description="Road height rate under the right tyre, dz_0r/dt (drives tyre damping c_t)" declaredType="Velocity" start="0"/>
     <Float64 name="Fa_l" valueReference="5" causality="input" variability="continuous" intermediateUpdate="true"
-      description="Actuator force at the left spring (y = +d), positive pushing body up and axle down" unit="N" nominal="5000" start="0"/>
+      description="Actuator force at the left spring (y = +d), positive pushing body up and axle down" declaredType="Force_nominal_5000" start="0"/>
     <Float64 name="Fa_r" valueReference="6" causality="input" variability="continuous" intermediateUpdate="true"
-      description="Actuator force at the right spring (y = -d), positive pushing body up and axle down" unit="N" nominal="5000" start="0"/>
+      description="Actuator force at the right spring (y = -d), positive pushing body up and axle down" declaredType="Force_nominal_5000" start="0"/>
     <Float64 name="zv" valueReference="101" causality="output" variability="continuous"
-      description="Body heave at the centre of gravity, z_v" unit="m" displayUnit="mm" nominal="0.05"/>
+      description="Body heave at the centre of gravity, z_v" declaredType="Length_mm_nominal_0.05"/>
     <Float64 name="zv_dot" valueReference="102" causality="output" variability="continuous"
-      description="Body heave velocity, dz_v/dt" derivative="101" unit="m/s"/>
+      description="Body heave velocity, dz_v/dt" derivative="101" declaredType="Velocity"/>
     <Float64 name="zv_ddot" valueReference="103" causality="output" variability="continuous"
-      description="Body heave acceleration, d2z_v/dt2" derivative="102" unit="m/s2" displayUnit="g" nominal="5"/>
+      description="Body heave acceleration, d2z_v/dt2" derivative="102" declaredType="Acceleration_g_nominal_5"/>
     <Float64 name="theta_v" valueReference="104" causality="output" variability="continuous"
-      description="Body roll angle, theta_v (positive lifts the left side)" unit="rad" displayUnit="deg" nominal="0.05"/>
+      description="Body roll angle, theta_v (positive lifts the left side)" declaredType="Angle_deg_nominal_0.05"/>
     <Float64 name="theta_v_dot" valueReference="105" causality="output" variability="continuous"
-      description="Body roll rate, dtheta_v/dt" derivative="104" unit="rad/s" displayUnit="deg/s" nominal="0.3"/>
+      description="Body roll rate, dtheta_v/dt" derivative="104" declaredType="AngularVelocity_deg/s_nominal_0.3"/>
     <Float64 name="theta_v_ddot" valueReference="106" causality="output" variability="continuous"
-      description="Body roll acceleration, d2theta_v/dt2" derivative="105" unit="rad/s2" displayUnit="deg/s2" nominal="5"/>
+      description="Body roll acceleration, d2theta_v/dt2" derivative="105" declaredType="AngularAcceleration_deg/s2_nominal_5"/>
     <Float64 name="za" valueReference="107" causality="output" variability="continuous"
-      description="Axle heave, z_a" unit="m" displayUnit="mm" nominal="0.05"/>
+      description="Axle heave, z_a" declaredType="Length_mm_nominal_0.05"/>
     <Float64 name="za_dot" valueReference="108" causality="output" variability="continuous"
-      description="Axle heave velocity, dz_a/dt" derivative="107" unit="m/s"/>
+      description="Axle heave velocity, dz_a/dt" derivative="107" declaredType="Velocity"/>
     <Float64 name="za_ddot" valueReference="109" causality="output" variability="continuous"
-      description="Axle heave acceleration, d2z_a/dt2" derivative="108" unit="m/s2" displayUnit="g" nominal="30"/>
+      description="Axle heave acceleration, d2z_a/dt2" derivative="108" declaredType="Acceleration_g_nominal_30"/>
     <Float64 name="theta_a" valueReference="110" causality="output" variability="continuous"
-      description="Axle roll angle, theta_a" unit="rad" displayUnit="deg" nominal="0.05"/>
+      description="Axle roll angle, theta_a" declaredType="Angle_deg_nominal_0.05"/>
     <Float64 name="theta_a_dot" valueReference="111" causality="output" variability="continuous"
-      description="Axle roll rate, dtheta_a/dt" derivative="110" unit="rad/s" displayUnit="deg/s"/>
+      description="Axle roll rate, dtheta_a/dt" derivative="110" declaredType="AngularVelocity_deg/s"/>
     <Float64 name="theta_a_ddot" valueReference="112" causality="output" variability="continuous"
-      description="Axle roll acceleration, d2theta_a/dt2" derivative="111" unit="rad/s2" displayUnit="deg/s2" nominal="100"/>
+      description="Axle roll acceleration, d2theta_a/dt2" derivative="111" declaredType="AngularAcceleration_deg/s2_nominal_100"/>
     <Float64 name="f1" valueReference="113" causality="output" variability="continuous"
-      description="Ride comfort f1 = |d2z_v/dt2|" unit="m/s2" displayUnit="g" nominal="5"/>
+      description="Ride comfort f1 = |d2z_v/dt2|" declaredType="Acceleration_g_nominal_5"/>
     <Float64 name="f2l" valueReference="114" causality="output" variability="continuous"
-      description="Road holding, left f2l = |z_a - z_0l|" unit="m" displayUnit="mm" nominal="0.05"/>
+      description="Road holding, left f2l = |z_a - z_0l|" declaredType="Length_mm_nominal_0.05"/>
     <Float64 name="f2r" valueReference="115" causality="output" variability="continuous"
-      description="Road holding, right f2r = |z_a - z_0r|" unit="m" displayUnit="mm" nominal="0.05"/>
+      description="Road holding, right f2r = |z_a - z_0r|" declaredType="Length_mm_nominal_0.05"/>
     <Float64 name="f3" valueReference="116" causality="output" variability="continuous"
-      description="Suspension working space f3 = |z_v - z_a|" unit="m" displayUnit="mm" nominal="0.05"/>
+      description="Suspension working space f3 = |z_v - z_a|" declaredType="Length_mm_nominal_0.05"/>
     <Float64 name="f4" valueReference="117" causality="output" variability="continuous"
-      description="Body roll f4 = |theta_v|" unit="rad" displayUnit="deg" nominal="0.05"/>
+      description="Body roll f4 = |theta_v|" declaredType="Angle_deg_nominal_0.05"/>
     <Float64 name="spring_defl_l" valueReference="118" causality="output" variability="continuous"
-      description="Left spring deflection z_v + d theta_v - z_a - d theta_a (positive: extension)" unit="m" displayUnit="mm" nominal="0.05"/>
+      description="Left spring deflection z_v + d theta_v - z_a - d theta_a (positive: extension)" declaredType="Length_mm_nominal_0.05"/>
     <Float64 name="spring_defl_r" valueReference="119" causality="output" variability="continuous"
-      description="Right spring deflection z_v - d theta_v - z_a + d theta_a (positive: extension)" unit="m" displayUnit="mm" nominal="0.05"/>
+      description="Right spring deflection z_v - d theta_v - z_a + d theta_a (positive: extension)" declaredType="Length_mm_nominal_0.05"/>
     <Float64 name="Fs_l" valueReference="120" causality="output" variability="continuous"
-      description="Left suspension force on the body F_s,l, spring, damper and actuator (positive: pushes body up)" unit="N" nominal="10000"/>
+      description="Left suspension force on the body F_s,l, spring, damper and actuator (positive: pushes body up)" declaredType="Force_nominal_10000"/>
     <Float64 name="Fs_r" valueReference="121" causality="output" variability="continuous"
-      description="Right suspension force on the body F_s,r, spring, damper and actuator (positive: pushes body up)" unit="N" nominal="10000"/>
+      description="Right suspension force on the body F_s,r, spring, damper and actuator (positive: pushes body up)" declaredType="Force_nominal_10000"/>
     <Float64 name="Ft_l" valueReference="122" causality="output" variability="continuous"
-      description="Left dynamic tyre force F_t,l = k_t (z_0l - z_a - b theta_a) + c_t (dz_0l - dz_a - b dtheta_a) (positive: pushes axle up)" unit="N" nominal="10000"/>
+      description="Left dynamic tyre force F_t,l = k_t (z_0l - z_a - b theta_a) + c_t (dz_0l - dz_a - b dtheta_a) (positive: pushes axle up)" declaredType="Force_nominal_10000"/>
     <Float64 name="Ft_r" valueReference="123" causality="output" variability="continuous"
-      description="Right dynamic tyre force F_t,r = k_t (z_0r - z_a + b theta_a) + c_t (dz_0r - dz_a + b dtheta_a) (positive: pushes axle up)" unit="N" nominal="10000"/>
+      description="Right dynamic tyre force F_t,r = k_t (z_0r - z_a + b theta_a) + c_t (dz_0r - dz_a + b dtheta_a) (positive: pushes axle up)" declaredType="Force_nominal_10000"/>
     <Float64 name="Fz_l" valueReference="124" causality="output" variability="continuous"
-      description="Total vertical load of the left tyre F_z,l = F_s + F_t,l, F_s = (m_v + m_a) g / 2 the static load (0 off the road with tyre_lift_off; may go negative, outside the model's validity, without)" unit="N" nominal="10000"/>
+      description="Total vertical load of the left tyre F_z,l = F_s + F_t,l, F_s = (m_v + m_a) g / 2 the static load (0 off the road with tyre_lift_off; may go negative, outside the model's validity, without)" declaredType="Force_nominal_10000"/>
     <Float64 name="Fz_r" valueReference="125" causality="output" variability="continuous"
-      description="Total vertical load of the right tyre F_z,r = F_s + F_t,r" unit="N" nominal="10000"/>
+      description="Total vertical load of the right tyre F_z,r = F_s + F_t,r" declaredType="Force_nominal_10000"/>
     <Float64 name="LTR" valueReference="126" causality="output" variability="continuous"
-      description="Load transfer ratio (F_z,l - F_z,r)/(F_z,l + F_z,r), the roll-plane rollover index: +-1 when one wheel carries everything (0 when neither carries a load)" unit="1"/>
+      description="Load transfer ratio (F_z,l - F_z,r)/(F_z,l + F_z,r), the roll-plane rollover index: +-1 when one wheel carries everything (0 when neither carries a load)" declaredType="Ratio"/>
     <Float64 name="Fstop_l" valueReference="127" causality="output" variability="continuous"
-      description="Left bump-stop force on the body F_stop,l (positive: pushes body up; 0 off the stops, and always with k_stop = 0)" unit="N" nominal="10000"/>
+      description="Left bump-stop force on the body F_stop,l (positive: pushes body up; 0 off the stops, and always with k_stop = 0)" declaredType="Force_nominal_10000"/>
     <Float64 name="Fstop_r" valueReference="128" causality="output" variability="continuous"
-      description="Right bump-stop force on the body F_stop,r (positive: pushes body up)" unit="N" nominal="10000"/>
+      description="Right bump-stop force on the body F_stop,r (positive: pushes body up)" declaredType="Force_nominal_10000"/>
     <Boolean name="contact_l" valueReference="129" causality="output" variability="discrete"
       description="Whether the left wheel is on the road: with tyre_lift_off its contact state; without, whether its load F_z,l is &gt;= 0 (false: the linear tyre pulls, outside the model's validity)"/>
     <Boolean name="contact_r" valueReference="130" causality="output" variability="discrete"
       description="Whether the right wheel is on the road (as contact_l)"/>
     <Float64 name="m_v" valueReference="201" causality="parameter" variability="tunable" initial="exact"
-      description="Sprung (body) mass m_v" unit="kg" nominal="2000" start="2125"/>
+      description="Sprung (body) mass m_v" declaredType="Mass_nominal_2000" start="2125"/>
     <Float64 name="I_vx" valueReference="202" causality="parameter" variability="tunable" initial="exact"
-      description="Sprung-mass roll inertia I_vx" unit="kg.m2" nominal="700" start="744"/>
+      description="Sprung-mass roll inertia I_vx" declaredType="Inertia_nominal_700" start="744"/>
     <Float64 name="m_a" valueReference="203" causality="parameter" variability="tunable" initial="exact"
-      description="Unsprung mass (axle with two wheels) m_a" unit="kg" nominal="200" start="232"/>
+      description="Unsprung mass (axle with two wheels) m_a" declaredType="Mass_nominal_200" start="232"/>
     <Float64 name="I_ax" valueReference="204" causality="parameter" variability="tunable" initial="exact"
-      description="Unsprung-mass roll inertia I_ax" unit="kg.m2" nominal="50" start="45.08"/>
+      description="Unsprung-mass roll inertia I_ax" declaredType="Inertia_nominal_50" start="45.08"/>
     <Float64 name="k" valueReference="205" causality="parameter" variability="tunable" initial="exact"
-      description="Suspension spring stiffness k, each side" unit="N/m" nominal="50000" start="55000"/>
+      description="Suspension spring stiffness k, each side" declaredType="Stiffness_nominal_50000" start="55000"/>
     <Float64 name="c" valueReference="206" causality="parameter" variability="tunable" initial="exact"
-      description="Suspension damping c, each side" unit="N.s/m" nominal="5000" start="5700"/>
+      description="Suspension damping c, each side" declaredType="Damping_nominal_5000" start="5700"/>
     <Float64 name="k_t" valueReference="207" causality="parameter" variability="tunable" initial="exact"
-      description="Tyre stiffness k_t, each side" unit="N/m" nominal="200000" start="200000"/>
+      description="Tyre stiffness k_t, each side" declaredType="Stiffness_nominal_200000" start="200000"/>
     <Float64 name="c_t" valueReference="208" causality="parameter" variability="tunable" initial="exact"
-      description="Tyre damping c_t, each side" unit="N.s/m" nominal="500" start="0"/>
+      description="Tyre damping c_t, each side" declaredType="Damping_nominal_500" start="0"/>
     <Float64 name="d" valueReference="209" causality="parameter" variability="tunable" initial="exact"
-      description="Half the lateral distance between the spring/damper units d (not published by the study: chosen to match its roll amplitude)" unit="m" nominal="0.5" start="0.47"/>
+      description="Half the lateral distance between the spring/damper units d (not published by the study: chosen to match its roll amplitude)" declaredType="Length_nominal_0.5" start="0.47"/>
     <Float64 name="b" valueReference="210" causality="parameter" variability="tunable" initial="exact"
-      description="Half track, half the lateral distance between the tyre contact points b (half of the Defender 110's 1.486 m track)" unit="m" nominal="0.7" start="0.743"/>
+      description="Half track, half the lateral distance between the tyre contact points b (half of the Defender 110's 1.486 m track)" declaredType="Length_nominal_0.7" start="0.743"/>
     <Float64 name="g" valueReference="211" causality="parameter" variability="tunable" initial="exact"
-      description="Gravitational acceleration g, for the static tyre loads F_s = (m_v + m_a) g / 2" unit="m/s2" nominal="10" start="9.81"/>
+      description="Gravitational acceleration g, for the static tyre loads F_s = (m_v + m_a) g / 2" declaredType="Acceleration_nominal_10" start="9.81"/>
     <Float64 name="k_stop" valueReference="212" causality="parameter" variability="tunable" initial="exact"
-      description="Bump-stop stiffness k_stop, each side, in parallel with the spring beyond a clearance (0: no bump stops)" unit="N/m" nominal="100000" start="0"/>
+      description="Bump-stop stiffness k_stop, each side, in parallel with the spring beyond a clearance (0: no bump stops)" declaredType="Stiffness_nominal_100000" start="0"/>
     <Float64 name="clearance_jounce" valueReference="213" causality="parameter" variability="tunable" initial="exact"
-      description="Jounce clearance s_j: the suspension compression from the static position at which the jounce stop is met" unit="m" displayUnit="mm" nominal="0.1" start="0.1"/>
+      description="Jounce clearance s_j: the suspension compression from the static position at which the jounce stop is met" declaredType="Length_mm_nominal_0.1" start="0.1"/>
     <Float64 name="clearance_rebound" valueReference="214" causality="parameter" variability="tunable" initial="exact"
-      description="Rebound clearance s_r: the suspension extension from the static position at which the rebound stop is met" unit="m" displayUnit="mm" nominal="0.1" start="0.1"/>
+      description="Rebound clearance s_r: the suspension extension from the static position at which the rebound stop is met" declaredType="Length_mm_nominal_0.1" start="0.1"/>
     <Boolean name="tyre_lift_off" valueReference="215" causality="parameter" variability="fixed" initial="exact"
       description="Whether a tyre lifts off the road instead of pulling the wheel down (false: the study's linear tyre)" start="false"/>
     <Float64 name="zv_start" valueReference="301" causality="parameter" variability="fixed" initial="exact"
-      description="Initial body heave z_v(0), deviation from static equilibrium" unit="m" displayUnit="mm" nominal="0.05" start="0"/>
+      description="Initial body heave z_v(0), deviation from static equilibrium" declaredType="Length_mm_nominal_0.05" start="0"/>
     <Float64 name="theta_v_start" valueReference="302" causality="parameter" variability="fixed" initial="exact"
-      description="Initial body roll theta_v(0)" unit="rad" displayUnit="deg" nominal="0.05" start="0"/>
+      description="Initial body roll theta_v(0)" declaredType="Angle_deg_nominal_0.05" start="0"/>
     <Float64 name="za_start" valueReference="303" causality="parameter" variability="fixed" initial="exact"
-      description="Initial axle heave z_a(0)" unit="m" displayUnit="mm" nominal="0.05" start="0"/>
+      description="Initial axle heave z_a(0)" declaredType="Length_mm_nominal_0.05" start="0"/>
     <Float64 name="theta_a_start" valueReference="304" causality="parameter" variability="fixed" initial="exact"
-      description="Initial axle roll theta_a(0)" unit="rad" displayUnit="deg" nominal="0.05" start="0"/>
+      description="Initial axle roll theta_a(0)" declaredType="Angle_deg_nominal_0.05" start="0"/>
     <Float64 name="zv_dot_start" valueReference="305" causality="parameter" variability="fixed" initial="exact"
-      description="Initial body heave velocity dz_v/dt(0)" unit="m/s" start="0"/>
+      description="Initial body heave velocity dz_v/dt(0)" declaredType="Velocity" start="0"/>
     <Float64 name="theta_v_dot_start" valueReference="306" causality="parameter" variability="fixed" initial="exact"
-      description="Initial body roll rate dtheta_v/dt(0)" unit="rad/s" displayUnit="deg/s" nominal="0.3" start="0"/>
+      description="Initial body roll rate dtheta_v/dt(0)" declaredType="AngularVelocity_deg/s_nominal_0.3" start="0"/>
     <Float64 name="za_dot_start" valueReference="307" causality="parameter" variability="fixed" initial="exact"
-      description="Initial axle heave velocity dz_a/dt(0)" unit="m/s" start="0"/>
+      description="Initial axle heave velocity dz_a/dt(0)" declaredType="Velocity" start="0"/>
     <Float64 name="theta_a_dot_start" valueReference="308" causality="parameter" variability="fixed" initial="exact"
-      description="Initial axle roll rate dtheta_a/dt(0)" unit="rad/s" displayUnit="deg/s" start="0"/>
+      description="Initial axle roll rate dtheta_a/dt(0)" declaredType="AngularVelocity_deg/s" start="0"/>
 
     <!-- The event indicators of Model Exchange, in docs/model.md's order (ModelStructure lists
          them as EventIndicators): each switching function signed to be >= 0 while the current
          mode holds, or 1 while the mode does not watch it. -->
     <Float64 name="event_F_lin_l" valueReference="401" causality="local" variability="continuous"
-      description="Event indicator of the left tyre's linear load F_lin,l = k_t delta_t,l + c_t d(delta_t,l)/dt (lift-off)" unit="N" nominal="10000"/>
+      description="Event indicator of the left tyre's linear load F_lin,l = k_t delta_t,l + c_t d(delta_t,l)/dt (lift-off)" declaredType="Force_nominal_10000"/>
     <Float64 name="event_F_lin_r" valueReference="402" causality="local" variability="continuous"
-      description="Event indicator of the right tyre's linear load F_lin,r (lift-off)" unit="N" nominal="10000"/>
+      description="Event indicator of the right tyre's linear load F_lin,r (lift-off)" declaredType="Force_nominal_10000"/>
     <Float64 name="event_delta_t_l" valueReference="403" causality="local" variability="continuous"
-      description="Event indicator of the left tyre's compression delta_t,l = F_s/k_t + z_0l - z_a - b theta_a (touch-down)" unit="m" displayUnit="mm" nominal="0.05"/>
+      description="Event indicator of the left tyre's compression delta_t,l = F_s/k_t + z_0l - z_a - b theta_a (touch-down)" declaredType="Length_mm_nominal_0.05"/>
     <Float64 name="event_delta_t_r" valueReference="404" causality="local" variability="continuous"
-      description="Event indicator of the right tyre's compression delta_t,r = F_s/k_t + z_0r - z_a + b theta_a (touch-down)" unit="m" displayUnit="mm" nominal="0.05"/>
+      description="Event indicator of the right tyre's compression delta_t,r = F_s/k_t + z_0r - z_a + b theta_a (touch-down)" declaredType="Length_mm_nominal_0.05"/>
     <Float64 name="event_sigma_j_l" valueReference="405" causality="local" variability="continuous"
-      description="Event indicator of the left jounce stop, sigma_j,l = delta_l + s_j (delta_l the left spring deflection)" unit="m" displayUnit="mm" nominal="0.1"/>
+      description="Event indicator of the left jounce stop, sigma_j,l = delta_l + s_j (delta_l the left spring deflection)" declaredType="Length_mm_nominal_0.1"/>
     <Float64 name="event_sigma_j_r" valueReference="406" causality="local" variability="continuous"
-      description="Event indicator of the right jounce stop, sigma_j,r = delta_r + s_j" unit="m" displayUnit="mm" nominal="0.1"/>
+      description="Event indicator of the right jounce stop, sigma_j,r = delta_r + s_j" declaredType="Length_mm_nominal_0.1"/>
     <Float64 name="event_sigma_r_l" valueReference="407" causality="local" variability="continuous"
-      description="Event indicator of the left rebound stop, sigma_r,l = s_r - delta_l" unit="m" displayUnit="mm" nominal="0.1"/>
+      description="Event indicator of the left rebound stop, sigma_r,l = s_r - delta_l" declaredType="Length_mm_nominal_0.1"/>
     <Float64 name="event_sigma_r_r" valueReference="408" causality="local" variability="continuous"
-      description="Event indicator of the right rebound stop, sigma_r,r = s_r - delta_r" unit="m" displayUnit="mm" nominal="0.1"/>
+      description="Event indicator of the right rebound stop, sigma_r,r = s_r - delta_r" declaredType="Length_mm_nominal_0.1"/>
     <!-- The study's linear mode (both tyres on the road, no bump stop) at the current parameters,
          x' = A x + B u, y = C x + D u + y0, with
          x = (zv, theta_v, za, theta_a, zv_dot, theta_v_dot, za_dot, theta_a_dot),
@@ -241,12 +275,12 @@
     </Float64>
     <Float64 name="omega_n" valueReference="506" causality="calculatedParameter" variability="tunable" initial="calculated"
       description="Undamped natural frequencies of the study's linear mode's four modes, ascending: |lambda| of a complex pair lambda, sqrt(l1 l2) of two real eigenvalues l1, l2 paired as one mode"
-      unit="rad/s" displayUnit="Hz">
+      declaredType="AngularVelocity_Hz">
       <Dimension start="4"/>
     </Float64>
     <Float64 name="zeta" valueReference="507" causality="calculatedParameter" variability="tunable" initial="calculated"
       description="Damping ratios of the same four modes: -Re(lambda)/|lambda| of a complex pair, -(l1 + l2)/(2 sqrt(l1 l2)) of a real pair"
-      unit="1">
+      declaredType="Ratio">
       <Dimension start="4"/>
     </Float64>
   </ModelVariables>

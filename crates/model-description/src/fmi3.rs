@@ -11,16 +11,20 @@
 //! What is compared, attribute by attribute: the root's descriptive attributes, the capability
 //! flags FMI 3.0 shares with FMI 2.0 (spelt differently), UnitDefinitions (FMI 3.0 may add units
 //! and display units), LogCategories, DefaultExperiment, every FMI 2.0 variable (a Real as a
-//! Float64, `derivative` as the state's value reference), and ModelStructure (indices become
-//! value references). The variables only FMI 3.0 has are the independent variable, calculated
-//! parameters and locals, computed by the FMU (no start), scalars or arrays of fixed size.
-//! `variables.rs` checks the variables, `structure.rs` ModelStructure, `terminals.rs` the
-//! terminals and icon, `rust_source.rs` writes `fmi3_variables.rs`.
+//! Float64, `derivative` as the state's value reference, unit, display unit and nominal as they
+//! hold through the declaredType), and ModelStructure (indices become value references). The
+//! variables only FMI 3.0 has are the independent variable, calculated parameters and locals,
+//! computed by the FMU (no start), scalars or arrays of fixed size. A Float64 takes its unit,
+//! display unit and nominal from a Float64Type of TypeDefinitions, never writes them itself: the
+//! Rust `fmi` crate refuses them there. `types.rs` checks the types, `variables.rs` the
+//! variables, `structure.rs` ModelStructure, `terminals.rs` the terminals and icon,
+//! `rust_source.rs` writes `fmi3_variables.rs`.
 
 mod rust_source;
 mod structure;
 mod terminals;
 mod tree;
+mod types;
 mod variables;
 
 use std::collections::{BTreeMap, BTreeSet};
@@ -132,7 +136,9 @@ fn check(
     root(&fmi2, &fmi3, &mut errors);
     interfaces(&fmi2, &fmi3, model_identifier, &mut errors);
     let units = definitions(&fmi2, &fmi3, &mut errors);
-    let variables = variables::check(&fmi2, &fmi3, &units, &mut errors);
+    let types = types::check(&fmi3, &units, &mut errors);
+    let variables = variables::check(&fmi2, &fmi3, &types, &mut errors);
+    errors.extend(types.unused(fmi3.grandchildren("ModelVariables").filter_map(|v| v.attribute("declaredType"))));
     let event_indicators = structure::check(&fmi2, &fmi3, &variables, &mut errors);
     terminals::check(terminals.as_ref(), &fmi3, icons, &variables, &mut errors);
     let intermediate_inputs: Vec<u32> =
@@ -268,10 +274,6 @@ fn agree<T: PartialEq + std::fmt::Display>(
 /// UnitDefinitions, LogCategories and DefaultExperiment are the FMI 2.0 file's (FMI 3.0 may add
 /// units and display units); returns the units, checked as the FMI 2.0 ones are.
 fn definitions(fmi2: &Element, fmi3: &Element, errors: &mut Vec<String>) -> ModelDescription {
-    if fmi3.child("TypeDefinitions").is_some() {
-        errors
-            .push("TypeDefinitions are not supported: the checks could not compare them with the FMI 2.0 file".into());
-    }
     let units3: Vec<&Element> = fmi3.grandchildren("UnitDefinitions").collect();
     for unit2 in fmi2.grandchildren("UnitDefinitions") {
         let name = unit2.attribute("name").unwrap_or_default();
@@ -376,17 +378,23 @@ mod tests {
     <Unit name="m"><BaseUnit m="1"/><DisplayUnit name="mm" factor="1000"/><DisplayUnit name="cm" factor="100"/></Unit>
     <Unit name="1"><BaseUnit/></Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="Length" unit="m"/>
+    <Float64Type name="Length_mm" unit="m" displayUnit="mm"/>
+    <Float64Type name="Length_cm" unit="m" displayUnit="cm"/>
+    <Float64Type name="Ratio" unit="1"/>
+  </TypeDefinitions>
   <LogCategories><Category name="logStatusError" description="errors"/></LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.1"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="time"/>
-    <Float64 name="u" valueReference="11" causality="input" variability="continuous" description="in" unit="m" start="0"/>
-    <Float64 name="y" valueReference="12" causality="output" variability="continuous" description="out" unit="m" displayUnit="mm"/>
-    <Float64 name="dy" valueReference="13" causality="output" variability="continuous" description="rate" unit="m" derivative="12"/>
-    <Float64 name="p" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="real" unit="m" start="2"/>
+    <Float64 name="u" valueReference="11" causality="input" variability="continuous" description="in" declaredType="Length" start="0"/>
+    <Float64 name="y" valueReference="12" causality="output" variability="continuous" description="out" declaredType="Length_mm"/>
+    <Float64 name="dy" valueReference="13" causality="output" variability="continuous" description="rate" declaredType="Length" derivative="12"/>
+    <Float64 name="p" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="real" declaredType="Length" start="2"/>
     <Boolean name="on" valueReference="15" causality="parameter" variability="fixed" initial="exact" description="switch" start="true"/>
-    <Float64 name="event_y" valueReference="21" causality="local" variability="continuous" description="crossing" unit="m" displayUnit="cm"/>
-    <Float64 name="K" valueReference="31" causality="calculatedParameter" variability="fixed" initial="calculated" description="gains" unit="1">
+    <Float64 name="event_y" valueReference="21" causality="local" variability="continuous" description="crossing" declaredType="Length_cm"/>
+    <Float64 name="K" valueReference="31" causality="calculatedParameter" variability="fixed" initial="calculated" description="gains" declaredType="Ratio">
       <Dimension start="2"/>
       <Dimension start="3"/>
     </Float64>
@@ -576,13 +584,6 @@ mod tests {
         refused(
             sources().fmi3(r#"stopTime="1""#, r#"stopTime="2""#),
             r#"DefaultExperiment: stopTime is "2"; by the FMI 2.0 file it is "1""#,
-        );
-        refused(
-            sources().fmi3(
-                "<LogCategories>",
-                r#"<TypeDefinitions><Float64Type name="T"/></TypeDefinitions><LogCategories>"#,
-            ),
-            "TypeDefinitions are not supported",
         );
     }
 

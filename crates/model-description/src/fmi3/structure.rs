@@ -277,8 +277,8 @@ mod tests {
             "EventIndicator 31: K is not a continuous Float64",
         );
         let array = sources().fmi2(r#"numberOfEventIndicators="1""#, r#"numberOfEventIndicators="3""#).fmi3(
-            r#"description="crossing" unit="m" displayUnit="cm"/>"#,
-            r#"description="crossing" unit="m" displayUnit="cm"><Dimension start="3"/></Float64>"#,
+            r#"description="crossing" declaredType="Length_cm"/>"#,
+            r#"description="crossing" declaredType="Length_cm"><Dimension start="3"/></Float64>"#,
         );
         assert_eq!(array.check().unwrap().event_indicators, [21]);
         refused(

@@ -1,15 +1,17 @@
 //! ModelVariables: every FMI 2.0 variable as it is there (a Real as a Float64, an Integer as an
-//! Int32, `derivative` as the state's value reference), and the variables only FMI 3.0 has.
+//! Int32, `derivative` as the state's value reference, unit, display unit and nominal through its
+//! declaredType, see `types.rs`), and the variables only FMI 3.0 has.
 
 use std::collections::BTreeSet;
 
+use super::types::{self, Types};
 use super::{differences, Element};
-use crate::{is_identifier, units, ModelDescription};
+use crate::is_identifier;
 
 /// The attributes a variable only FMI 3.0 has may carry: it is computed by the FMU (no start), and
-/// nothing else of it is checked.
-const ONLY_ATTRIBUTES: [&str; 9] =
-    ["name", "valueReference", "description", "causality", "variability", "initial", "unit", "displayUnit", "nominal"];
+/// nothing else of it is checked. Its unit attributes come from its declaredType.
+const ONLY_ATTRIBUTES: [&str; 7] =
+    ["name", "valueReference", "description", "causality", "variability", "initial", "declaredType"];
 
 /// A variable of the FMI 3.0 description, as the other checks need it.
 #[derive(Debug)]
@@ -80,12 +82,7 @@ fn value_reference(element: &Element, name: &str) -> Result<u32, String> {
     text.parse().map_err(|_| format!("{name}: valueReference {text:?} is not an unsigned 32-bit integer"))
 }
 
-pub(crate) fn check<'a>(
-    fmi2: &Element,
-    fmi3: &'a Element,
-    units: &ModelDescription,
-    errors: &mut Vec<String>,
-) -> Variables<'a> {
+pub(crate) fn check<'a>(fmi2: &Element, fmi3: &'a Element, types: &Types, errors: &mut Vec<String>) -> Variables<'a> {
     let fmi2_variables: Vec<&Element> = fmi2.grandchildren("ModelVariables").collect();
     let value_reference_of_index = fmi2_variables
         .iter()
@@ -104,13 +101,18 @@ pub(crate) fn check<'a>(
                 continue;
             }
         };
+        errors.extend(types::written_on_variable(element, name));
+        let ty = types.of(element, name).unwrap_or_else(|e| {
+            errors.push(e);
+            None
+        });
         let twin = fmi2_variables.iter().find(|sv| sv.attribute("name") == Some(name));
         let dimensions = match twin {
             Some(sv) => {
-                errors.extend(compare(sv, element, name, &variables));
+                errors.extend(compare(fmi2, sv, element, ty, name, &variables));
                 Vec::new()
             }
-            None => only(element, name, units, errors),
+            None => only(element, name, errors),
         };
         let causality = element.attribute("causality").unwrap_or("local");
         variables.all.push(Variable { element, name, value_reference, causality, shared: twin.is_some(), dimensions });
@@ -143,8 +145,16 @@ pub(crate) fn check<'a>(
 }
 
 /// A variable of the FMI 2.0 file (`sv`, its ScalarVariable) here: the FMI 3.0 element of its type
-/// with the same attributes, a scalar.
-fn compare(sv: &Element, element: &Element, name: &str, variables: &Variables) -> Vec<String> {
+/// with the same attributes, a scalar. The unit attributes are compared as they hold for each, `ty`
+/// being the Float64Type the element declares.
+fn compare(
+    fmi2: &Element,
+    sv: &Element,
+    element: &Element,
+    ty: Option<&Element>,
+    name: &str,
+    variables: &Variables,
+) -> Vec<String> {
     let Some(typed) = sv.children.first() else { return vec![format!("{name}: no type in the FMI 2.0 file")] };
     let kind = match typed.name.as_str() {
         "Real" => "Float64",
@@ -157,18 +167,18 @@ fn compare(sv: &Element, element: &Element, name: &str, variables: &Variables) -
         errors.push(format!("{name}: a <{}> here, the FMI 2.0 file's <{}> is a <{kind}>", element.name, typed.name));
     }
     let mut expected = sv.attributes.clone();
-    for (key, value) in &typed.attributes {
+    for (key, value) in types::resolved(&typed.attributes, types::fmi2_type(fmi2, typed)) {
         let value = match key.as_str() {
-            "derivative" => match variables.translate(value) {
+            "derivative" => match variables.translate(&value) {
                 Ok(vr) => vr.to_string(),
                 Err(e) => return vec![format!("{name}: derivative: {e}")],
             },
-            _ => value.clone(),
+            _ => value,
         };
-        expected.insert(key.clone(), value);
+        expected.insert(key, value);
     }
     // FMI 3.0's intermediate update has no FMI 2.0 counterpart: a continuous input may take it.
-    let mut found = element.attributes.clone();
+    let mut found = types::resolved(&element.attributes, ty);
     if let Some(value) = found.remove("intermediateUpdate") {
         let continuous_input = expected.get("causality").map(String::as_str) == Some("input")
             && expected.get("variability").map(String::as_str) == Some("continuous");
@@ -178,7 +188,11 @@ fn compare(sv: &Element, element: &Element, name: &str, variables: &Variables) -
             ));
         }
     }
-    errors.extend(differences(name, &expected, &found));
+    let what = match element.attribute("declaredType") {
+        Some(declared) => format!("{name} (declaredType {declared})"),
+        None => name.to_owned(),
+    };
+    errors.extend(differences(&what, &expected, &found));
     if let Some(child) = element.children.first() {
         errors.push(format!("{name}: <{}> inside: a variable of the FMI 2.0 file is a plain scalar here", child.name));
     }
@@ -187,12 +201,14 @@ fn compare(sv: &Element, element: &Element, name: &str, variables: &Variables) -
 
 /// A variable only FMI 3.0 has: the independent variable, a calculated parameter or a local, a
 /// Float64 computed by the FMU. Returns its dimensions.
-fn only(element: &Element, name: &str, units: &ModelDescription, errors: &mut Vec<String>) -> Vec<usize> {
+fn only(element: &Element, name: &str, errors: &mut Vec<String>) -> Vec<usize> {
     let attribute = |key: &str| element.attribute(key);
     if element.name != "Float64" {
         errors.push(format!("{name}: a variable only FMI 3.0 has is a Float64, not a <{}>", element.name));
     }
-    for key in element.attributes.keys().filter(|k| !ONLY_ATTRIBUTES.contains(&k.as_str())) {
+    // The unit attributes are refused on their own, with the reason.
+    let unsupported = element.attributes.keys().filter(|k| !ONLY_ATTRIBUTES.contains(&k.as_str()));
+    for key in unsupported.filter(|k| !types::UNIT_ATTRIBUTES.contains(&k.as_str())) {
         errors.push(format!(
             "{name}: {key} is not supported on a variable the FMI 2.0 file lacks (it is computed by the FMU: no start; \
              allowed: {})",
@@ -228,11 +244,6 @@ fn only(element: &Element, name: &str, units: &ModelDescription, errors: &mut Ve
     }
     if causality != "independent" && !is_identifier(name) {
         errors.push(format!("{name}: a name must be a Rust identifier (it becomes an Fmi3Only variant)"));
-    }
-    errors.extend(units::unit_and_display_unit(units, attribute("unit"), attribute("displayUnit"), name));
-    match units::optional_number(&element.attributes, "nominal", name) {
-        Ok(nominal) => errors.extend(nominal.and_then(|x| units::positive(x, &format!("{name}: nominal")))),
-        Err(e) => errors.push(e),
     }
 
     let mut dimensions = Vec::new();
@@ -272,44 +283,39 @@ mod tests {
     #[test]
     fn every_fmi2_variable_is_here_as_it_is_there() {
         refused(
-            sources().fmi3(r#"<Float64 name="p" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="real" unit="m" start="2"/>"#, ""),
+            sources().fmi3(r#"<Float64 name="p" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="real" declaredType="Length" start="2"/>"#, ""),
             "p: a variable of the FMI 2.0 file is missing",
         );
         for (from, to, expected) in [
             (
                 r#""u" valueReference="11""#,
                 r#""u" valueReference="16""#,
-                r#"u: valueReference is "16"; by the FMI 2.0 file it is "11""#,
+                r#"u (declaredType Length): valueReference is "16"; by the FMI 2.0 file it is "11""#,
             ),
             (
-                r#"description="in" unit="m" start="0""#,
-                r#"description="in" unit="m" start="0.5""#,
-                r#"u: start is "0.5"; by the FMI 2.0 file it is "0""#,
+                r#"description="in" declaredType="Length" start="0""#,
+                r#"description="in" declaredType="Length" start="0.5""#,
+                r#"u (declaredType Length): start is "0.5"; by the FMI 2.0 file it is "0""#,
             ),
             (
-                r#"description="out" unit="m" displayUnit="mm""#,
-                r#"description="out" unit="m""#,
-                r#"y: displayUnit is absent; by the FMI 2.0 file it is "mm""#,
+                r#"description="out" declaredType="Length_mm""#,
+                r#"description="out" declaredType="Length""#,
+                r#"y (declaredType Length): displayUnit is absent; by the FMI 2.0 file it is "mm""#,
             ),
             (
                 r#"description="out""#,
                 r#"description="output""#,
-                r#"y: description is "output"; by the FMI 2.0 file it is "out""#,
+                r#"y (declaredType Length_mm): description is "output"; by the FMI 2.0 file it is "out""#,
             ),
             (
                 r#"initial="exact" description="real""#,
                 r#"description="real""#,
-                r#"p: initial is absent; by the FMI 2.0 file it is "exact""#,
-            ),
-            (
-                r#"description="real" unit="m""#,
-                r#"description="real" unit="m" nominal="2""#,
-                r#"p: nominal is "2"; by the FMI 2.0 file it is absent"#,
+                r#"p (declaredType Length): initial is absent; by the FMI 2.0 file it is "exact""#,
             ),
             (
                 r#""p" valueReference="14" causality="parameter" variability="fixed""#,
                 r#""p" valueReference="14" causality="parameter" variability="tunable""#,
-                r#"p: variability is "tunable"; by the FMI 2.0 file it is "fixed""#,
+                r#"p (declaredType Length): variability is "tunable"; by the FMI 2.0 file it is "fixed""#,
             ),
             (
                 r#"<Boolean name="on""#,
@@ -317,12 +323,19 @@ mod tests {
                 "on: a <Float64> here, the FMI 2.0 file's <Boolean> is a <Boolean>",
             ),
             // FMI 3.0's derivative is the state's value reference, not its index.
-            (r#"derivative="12""#, r#"derivative="2""#, r#"dy: derivative is "2"; by the FMI 2.0 file it is "12""#),
+            (
+                r#"derivative="12""#,
+                r#"derivative="2""#,
+                r#"dy (declaredType Length): derivative is "2"; by the FMI 2.0 file it is "12""#,
+            ),
         ] {
             refused(sources().fmi3(from, to), expected);
         }
         refused(
-            sources().fmi3(r#"unit="m" start="2"/>"#, r#"unit="m" start="2"><Dimension start="1"/></Float64>"#),
+            sources().fmi3(
+                r#"declaredType="Length" start="2"/>"#,
+                r#"declaredType="Length" start="2"><Dimension start="1"/></Float64>"#,
+            ),
             "p: <Dimension> inside: a variable of the FMI 2.0 file is a plain scalar here",
         );
         refused(
@@ -334,8 +347,11 @@ mod tests {
 
     #[test]
     fn one_difference_is_one_message_and_kinds_translate() {
-        let start = sources().fmi3(r#"description="in" unit="m" start="0""#, r#"description="in" unit="m" start="1""#);
-        assert_eq!(start.check().unwrap_err(), [r#"u: start is "1"; by the FMI 2.0 file it is "0""#]);
+        let start = sources().fmi3(r#"declaredType="Length" start="0""#, r#"declaredType="Length" start="1""#);
+        assert_eq!(
+            start.check().unwrap_err(),
+            [r#"u (declaredType Length): start is "1"; by the FMI 2.0 file it is "0""#]
+        );
         // An FMI 2.0 Integer is an Int32.
         let integer = |kind: &str| {
             sources()
@@ -374,24 +390,12 @@ mod tests {
             "event_y: causality input: the inputs",
         );
         refused(
-            sources().fmi3(r#"unit="m" displayUnit="cm"/>"#, r#"unit="m" displayUnit="cm" start="1"/>"#),
+            sources().fmi3(r#"declaredType="Length_cm"/>"#, r#"declaredType="Length_cm" start="1"/>"#),
             "event_y: start is not supported",
         );
         refused(
             sources().fmi3(r#"<Float64 name="event_y""#, r#"<Int32 name="event_y""#),
             "event_y: a variable only FMI 3.0 has is a Float64",
-        );
-        refused(
-            sources().fmi3(r#"displayUnit="cm""#, r#"displayUnit="km""#),
-            "event_y: displayUnit km is not a DisplayUnit of unit m",
-        );
-        refused(
-            sources().fmi3(r#"description="gains" unit="1""#, r#"description="gains" unit="N""#),
-            "K: unit N is not in UnitDefinitions",
-        );
-        refused(
-            sources().fmi3(r#"description="gains" unit="1""#, r#"description="gains" unit="1" nominal="0""#),
-            "K: nominal 0 must be finite and positive",
         );
         refused(sources().fmi3(r#"description="gains""#, r#"description=" ""#), "K: empty description");
         refused(sources().fmi3(r#"name="K""#, r#"name="K-1""#), "K-1: a name must be a Rust identifier");
