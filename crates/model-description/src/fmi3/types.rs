@@ -159,6 +159,11 @@ mod tests {
             sources().fmi3(TYPE, r#"<Float64Type unit="m" displayUnit="mm"/>"#),
             "a <Float64Type> in TypeDefinitions has no name",
         );
+        refused(
+            sources()
+                .fmi3(TYPE, r#"<Float64Type name="Length_mm" unit="m" displayUnit="mm"><Annotations/></Float64Type>"#),
+            "Float64Type Length_mm: <Annotations> inside is not supported",
+        );
     }
 
     #[test]
