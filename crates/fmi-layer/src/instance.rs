@@ -310,13 +310,10 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// A set in FMI 3.0's Step Mode: gets wait for the next step.
-    pub fn note_set(&mut self) {
+    /// An FMI 3.0 set of `references`: in Step Mode, gets wait for the next step; in Intermediate
+    /// Update Mode only the registered inputs (Float64s all) may be set.
+    pub fn note_set(&mut self, references: &[u32]) -> CallResult {
         self.set_since_step |= self.simulation.phase == Phase::StepComplete;
-    }
-
-    pub fn set_float64(&mut self, references: &[u32], values: &[f64]) -> CallResult {
-        self.note_set();
         if self.simulation.phase == Phase::IntermediateUpdateMode {
             let registered = self.intermediate_update.as_ref().map_or(&[][..], |u| &u.inputs[..]);
             if let Some(vr) = references.iter().find(|vr| !registered.contains(vr)) {
@@ -325,6 +322,11 @@ impl<M: Model> Instance<M> {
                 );
             }
         }
+        Ok(())
+    }
+
+    pub fn set_float64(&mut self, references: &[u32], values: &[f64]) -> CallResult {
+        self.note_set(references)?;
         self.simulation.model.set_float64(self.simulation.phase, references, values)
     }
 
@@ -344,7 +346,7 @@ impl<M: Model> Instance<M> {
 
     /// `fmi3SetBoolean`, all or none, as the model's 0 and 1.
     pub fn set_bools(&mut self, references: &[u32], values: &[bool]) -> CallResult {
-        self.note_set();
+        self.note_set(references)?;
         crate::model::check_scalars(references.len(), values.len())?;
         let as_integers: Vec<i32> = values.iter().map(|&b| i32::from(b)).collect();
         self.set_boolean(references, &as_integers)

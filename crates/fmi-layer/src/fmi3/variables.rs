@@ -64,7 +64,7 @@ pub unsafe fn set_int32<M: Model, C: CallTable>(
     // SAFETY: the caller keeps the standard's contract.
     unsafe {
         set_values(c, call, (vr, nvr, values, n_values), |instance: &mut Instance<M>, references, values| {
-            instance.note_set();
+            instance.note_set(references)?;
             crate::model::check_scalars(references.len(), values.len())?;
             instance.set_integer(references, values)
         })
