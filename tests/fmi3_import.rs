@@ -5,8 +5,6 @@
 
 mod common;
 
-use std::path::PathBuf;
-
 use fmi::fmi2::instance::{CoSimulation as _, Common as _};
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet, ModelExchange};
@@ -14,22 +12,14 @@ use fmi::traits::FmiImport;
 use fmi::EventFlags;
 use roads::{Road, RoadName};
 
+use common::packages::packaged_fmi3_fmu;
 use common::physics::{DERIVATIVES, INPUTS, STATES};
 use common::{import_packaged, output_vrs, real_outputs};
 
 const STEP: f64 = 1e-3;
 
-/// The FMI 3.0 package `cargo xtask test` just made (or `target/fmu/fmi3` after `cargo xtask fmu`).
-fn packaged_fmi3() -> PathBuf {
-    let path = std::env::var_os("HALFVEHICLEROLL_FMI3_FMU")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu/fmi3/HalfVehicleRoll.fmu"));
-    assert!(path.exists(), "{} is missing: run `cargo xtask test` (or `cargo xtask fmu` first)", path.display());
-    path
-}
-
 fn import_fmi3() -> Fmi3Import {
-    fmi::import::from_path(packaged_fmi3()).expect("the FMI 3.0 package loads")
+    fmi::import::from_path(packaged_fmi3_fmu()).expect("the FMI 3.0 package loads")
 }
 
 /// A variable's value reference in the FMI 3.0 model description, by name.
