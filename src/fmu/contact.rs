@@ -16,12 +16,12 @@ impl HalfVehicleFmu {
             let truth = match variable {
                 Variable::Output(output) => match output_source(output) {
                     OutputSource::Contact(side) => self.vehicle.in_contact(side, &self.inputs),
-                    _ => fail!("{} is a Real: it is read with fmi2GetReal", variable.name()),
+                    _ => fail!("{} is a Real: it is read with fmi2GetReal (fmi3GetFloat64)", variable.name()),
                 },
                 Variable::Parameter(parameter) if parameter.is_boolean() => {
                     parameter_value(parameter, self.vehicle.parameters(), &self.initial_state) != 0.0
                 }
-                _ => fail!("{} is a Real: it is read with fmi2GetReal", variable.name()),
+                _ => fail!("{} is a Real: it is read with fmi2GetReal (fmi3GetFloat64)", variable.name()),
             };
             *value = i32::from(truth);
         }
@@ -40,7 +40,7 @@ impl HalfVehicleFmu {
                 Variable::Output(output) if matches!(output_source(output), OutputSource::Contact(_)) => {
                     return Err(fmi_layer::output_not_settable(output.name()))
                 }
-                other => fail!("{} is a Real: it is set with fmi2SetReal", other.name()),
+                other => fail!("{} is a Real: it is set with fmi2SetReal (fmi3SetFloat64)", other.name()),
             }
         }
         self.apply_parameters(phase, parameters, initial_state)

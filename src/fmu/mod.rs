@@ -500,7 +500,10 @@ impl HalfVehicleFmu {
 
 #[cold]
 fn boolean_not_real(variable: Variable) -> CallError {
-    CallError(format!("{} is a Boolean: it is read with fmi2GetBoolean and set with fmi2SetBoolean", variable.name()))
+    CallError(format!(
+        "{} is a Boolean: it is read with fmi2GetBoolean and set with fmi2SetBoolean (fmi3GetBoolean, fmi3SetBoolean)",
+        variable.name()
+    ))
 }
 
 #[cold]

@@ -194,7 +194,7 @@ impl<M: Model> Instance<M> {
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) {
         let unknown = self.logger.set_debug_logging(on, categories);
         if !unknown.is_empty() {
-            self.report(Status::Warning, &format!("fmi2SetDebugLogging: unknown log categories {unknown:?} ignored"));
+            self.report(Status::Warning, &format!("SetDebugLogging: unknown log categories {unknown:?} ignored"));
         }
     }
 

@@ -249,7 +249,7 @@ pub fn check_settable(name: &str, tunable: bool, phase: Phase) -> CallResult {
             "{name} is a parameter: in continuous-time mode only continuous inputs can be set (fmi2EnterEventMode first)"
         ),
         Phase::StepComplete | Phase::EventMode if !tunable => {
-            fail!("{name} is a fixed parameter: it can be set only before fmi2ExitInitializationMode")
+            fail!("{name} is a fixed parameter: it can be set only before initialisation ends (fmi2ExitInitializationMode, fmi3ExitInitializationMode)")
         }
         _ => Ok(()),
     }
