@@ -2,7 +2,7 @@
  * so that tests/aarch64.rs and tests/windows.rs can run the same script through the FMI 3.0
  * binaries of one FMU (x86_64-linux, aarch64-linux under qemu, x86_64-windows under wine) and
  * compare the outputs bit for bit. Its scripts are those of the FMI 2.0 master
- * (tests/windows/master.c, tests/common/master_script.rs), less `integer`; each step's line also
+ * (tests/windows/master.c; tests/common/masters.rs writes them), less `integer`; each step's line also
  * gives lastSuccessfulTime.
  *
  * usage: master LIBRARY SCRIPT
@@ -22,18 +22,7 @@
  * logged on stderr like every message), and a step that asks for event handling, returns early or
  * asks to terminate (none of which this master allowed), ends the run with exit status 1 and a
  * message on stderr. */
-#include <inttypes.h>
-#include <stdbool.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-#ifdef _WIN32
-#include <fcntl.h>
-#include <io.h>
-#include <windows.h>
-#else
-#include <dlfcn.h>
-#endif
+#include "../common/master.h"
 
 /* The FMI 3.0 C types this master needs (fmi3PlatformTypes.h, fmi3FunctionTypes.h). */
 typedef void *fmi3Instance;
@@ -49,80 +38,14 @@ typedef void (*fmi3LogMessageCallback)(fmi3InstanceEnvironment, fmi3Status, fmi3
 typedef void (*fmi3IntermediateUpdateCallback)(fmi3InstanceEnvironment, fmi3Float64, fmi3Boolean, fmi3Boolean,
                                                fmi3Boolean, fmi3Boolean, fmi3Boolean *, fmi3Float64 *);
 
-#define MAX_VARIABLES 64
-#define MAX_LINE 4096
-
-static void fail(const char *what) {
-    fprintf(stderr, "master: %s\n", what);
-    exit(1);
-}
-
 static void log_message(fmi3InstanceEnvironment environment, fmi3Status status, fmi3String category,
                         fmi3String message) {
     (void)environment;
     fprintf(stderr, "[%s] (status %d): %s\n", category, (int)status, message);
 }
 
-#ifdef _WIN32
-static void *open_library(const char *path) { return (void *)LoadLibraryA(path); }
-static void *symbol(void *library, const char *name) { return (void *)GetProcAddress((HMODULE)library, name); }
-#else
-static void *open_library(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
-static void *symbol(void *library, const char *name) { return dlsym(library, name); }
-#endif
-
-static void *library;
-
-static void *function(const char *name) {
-    void *f = symbol(library, name);
-    if (!f) {
-        fprintf(stderr, "master: the library does not export %s\n", name);
-        exit(1);
-    }
-    return f;
-}
-
-static void check(fmi3Status status, const char *call) {
-    if (status > fmi3Warning) {
-        fprintf(stderr, "master: %s returned status %d\n", call, (int)status);
-        exit(1);
-    }
-}
-
-static double real_of(const char *bits) {
-    uint64_t u = strtoull(bits, NULL, 16);
-    double d;
-    memcpy(&d, &u, sizeof d);
-    return d;
-}
-
-static void print_bits(double value, bool first) {
-    uint64_t u;
-    memcpy(&u, &value, sizeof u);
-    printf(first ? "%016" PRIx64 : " %016" PRIx64, u);
-}
-
-/* Reads N value references from the rest of the line into vrs. */
-static size_t read_references(char *rest, fmi3ValueReference *vrs) {
-    size_t n = strtoul(strtok(rest, " \n"), NULL, 10);
-    if (n > MAX_VARIABLES) fail("too many variables");
-    for (size_t i = 0; i < n; i++) {
-        char *token = strtok(NULL, " \n");
-        if (!token) fail("fewer value references than announced");
-        vrs[i] = (fmi3ValueReference)strtoul(token, NULL, 10);
-    }
-    return n;
-}
-
 int main(int argc, char **argv) {
-    if (argc != 3) fail("usage: master LIBRARY SCRIPT");
-#ifdef _WIN32
-    _setmode(_fileno(stdout), _O_BINARY); /* "\n", not "\r\n": the builds' outputs must be equal bytes */
-#endif
-    library = open_library(argv[1]);
-    if (!library) fail("cannot load the library");
-    FILE *script = fopen(argv[2], "r");
-    if (!script) fail("cannot open the script");
+    FILE *script = open_master(argc, argv);
 
     typedef fmi3Instance (*Instantiate)(fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, fmi3Boolean,
                                         fmi3Boolean, const fmi3ValueReference *, size_t, fmi3InstanceEnvironment,
@@ -164,11 +87,7 @@ int main(int argc, char **argv) {
         } else if (!strcmp(command, "step")) {
             fmi3Float64 t = real_of(strtok(rest, " ")), h = real_of(strtok(NULL, " \n"));
             fmi3Float64 values[MAX_VARIABLES];
-            for (size_t i = 0; i < n_inputs; i++) {
-                char *token = strtok(NULL, " \n");
-                if (!token) fail("fewer input values than inputs");
-                values[i] = real_of(token);
-            }
+            read_inputs(n_inputs, values);
             if (n_inputs)
                 check(((SetFloat64)function("fmi3SetFloat64"))(c, inputs, n_inputs, values, n_inputs),
                       "fmi3SetFloat64");
@@ -194,16 +113,11 @@ int main(int argc, char **argv) {
             if (!bytes) fail("out of memory");
             check(((Serialize)function("fmi3SerializeFMUState"))(c, state, bytes, size), "fmi3SerializeFMUState");
             check(((FreeState)function("fmi3FreeFMUState"))(c, &state), "fmi3FreeFMUState");
-            FILE *out = fopen(rest, "wb");
-            if (!out || fwrite(bytes, 1, size, out) != size || fclose(out)) fail("cannot write the state file");
+            write_state(rest, bytes, size);
             free(bytes);
         } else if (!strcmp(command, "restore")) {
-            FILE *in = fopen(rest, "rb");
-            if (!in) fail("cannot open the state file");
-            fmi3Byte *bytes = malloc(1 << 20);
-            if (!bytes) fail("out of memory");
-            size_t size = fread(bytes, 1, 1 << 20, in);
-            fclose(in);
+            size_t size = 0;
+            fmi3Byte *bytes = read_state(rest, &size);
             fmi3FMUState state = NULL;
             check(((Deserialize)function("fmi3DeserializeFMUState"))(c, bytes, size, &state),
                   "fmi3DeserializeFMUState");

@@ -17,18 +17,9 @@
  *   restore FILE              fmi2DeSerializeFMUstate from FILE, fmi2SetFMUstate
  * Anything but fmi2OK or fmi2Warning (the linear tyre's negative-load warning on the double bump,
  * logged on stderr like every message) ends the run with exit status 1 and a message on stderr. */
-#include <inttypes.h>
 #include <stdarg.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-#ifdef _WIN32
-#include <fcntl.h>
-#include <io.h>
-#include <windows.h>
-#else
-#include <dlfcn.h>
-#endif
+
+#include "../common/master.h"
 
 /* The FMI 2.0 C types this master needs (fmi2TypesPlatform.h, fmi2FunctionTypes.h). */
 typedef void *fmi2Component;
@@ -47,14 +38,6 @@ typedef struct {
     void *componentEnvironment;
 } fmi2CallbackFunctions;
 
-#define MAX_VARIABLES 64
-#define MAX_LINE 4096
-
-static void fail(const char *what) {
-    fprintf(stderr, "master: %s\n", what);
-    exit(1);
-}
-
 static void logger(void *environment, const char *instance, fmi2Status status, const char *category,
                    const char *message, ...) {
     (void)environment;
@@ -66,60 +49,8 @@ static void logger(void *environment, const char *instance, fmi2Status status, c
     va_end(arguments);
 }
 
-#ifdef _WIN32
-static void *open_library(const char *path) { return (void *)LoadLibraryA(path); }
-static void *symbol(void *library, const char *name) { return (void *)GetProcAddress((HMODULE)library, name); }
-#else
-static void *open_library(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
-static void *symbol(void *library, const char *name) { return dlsym(library, name); }
-#endif
-
-static void *library;
-
-static void *function(const char *name) {
-    void *f = symbol(library, name);
-    if (!f) {
-        fprintf(stderr, "master: the library does not export %s\n", name);
-        exit(1);
-    }
-    return f;
-}
-
-static void check(fmi2Status status, const char *call) {
-    if (status > 1) {
-        fprintf(stderr, "master: %s returned status %d\n", call, status);
-        exit(1);
-    }
-}
-
-static double real_of(const char *bits) {
-    uint64_t u = strtoull(bits, NULL, 16);
-    double d;
-    memcpy(&d, &u, sizeof d);
-    return d;
-}
-
-/* Reads N value references from the rest of the line into vrs. */
-static size_t read_references(char *rest, fmi2ValueReference *vrs) {
-    size_t n = strtoul(strtok(rest, " \n"), NULL, 10);
-    if (n > MAX_VARIABLES) fail("too many variables");
-    for (size_t i = 0; i < n; i++) {
-        char *token = strtok(NULL, " \n");
-        if (!token) fail("fewer value references than announced");
-        vrs[i] = (fmi2ValueReference)strtoul(token, NULL, 10);
-    }
-    return n;
-}
-
 int main(int argc, char **argv) {
-    if (argc != 3) fail("usage: master LIBRARY SCRIPT");
-#ifdef _WIN32
-    _setmode(_fileno(stdout), _O_BINARY); /* "\n", not "\r\n": the two builds' outputs must be equal bytes */
-#endif
-    library = open_library(argv[1]);
-    if (!library) fail("cannot load the library");
-    FILE *script = fopen(argv[2], "r");
-    if (!script) fail("cannot open the script");
+    FILE *script = open_master(argc, argv);
 
     typedef fmi2Component (*Instantiate)(const char *, int, const char *, const char *,
                                          const fmi2CallbackFunctions *, fmi2Boolean, fmi2Boolean);
@@ -166,19 +97,11 @@ int main(int argc, char **argv) {
         } else if (!strcmp(command, "step")) {
             fmi2Real t = real_of(strtok(rest, " ")), h = real_of(strtok(NULL, " \n"));
             fmi2Real values[MAX_VARIABLES];
-            for (size_t i = 0; i < n_inputs; i++) {
-                char *token = strtok(NULL, " \n");
-                if (!token) fail("fewer input values than inputs");
-                values[i] = real_of(token);
-            }
+            read_inputs(n_inputs, values);
             if (n_inputs) check(((SetReal)function("fmi2SetReal"))(c, inputs, n_inputs, values), "fmi2SetReal");
             check(((DoStep)function("fmi2DoStep"))(c, t, h, 1), "fmi2DoStep");
             check(((GetReal)function("fmi2GetReal"))(c, outputs, n_outputs, values), "fmi2GetReal");
-            for (size_t i = 0; i < n_outputs; i++) {
-                uint64_t u;
-                memcpy(&u, &values[i], sizeof u);
-                printf(i ? " %016" PRIx64 : "%016" PRIx64, u);
-            }
+            for (size_t i = 0; i < n_outputs; i++) print_bits(values[i], i == 0);
             printf("\n");
         } else if (!strcmp(command, "save")) {
             fmi2FMUstate state = NULL;
@@ -188,16 +111,11 @@ int main(int argc, char **argv) {
             char *bytes = malloc(size);
             if (!bytes) fail("out of memory");
             check(((Serialize)function("fmi2SerializeFMUstate"))(c, state, bytes, size), "fmi2SerializeFMUstate");
-            FILE *out = fopen(rest, "wb");
-            if (!out || fwrite(bytes, 1, size, out) != size || fclose(out)) fail("cannot write the state file");
+            write_state(rest, bytes, size);
             free(bytes);
         } else if (!strcmp(command, "restore")) {
-            FILE *in = fopen(rest, "rb");
-            if (!in) fail("cannot open the state file");
-            char *bytes = malloc(1 << 20);
-            if (!bytes) fail("out of memory");
-            size_t size = fread(bytes, 1, 1 << 20, in);
-            fclose(in);
+            size_t size = 0;
+            char *bytes = read_state(rest, &size);
             fmi2FMUstate state = NULL;
             check(((Deserialize)function("fmi2DeSerializeFMUstate"))(c, bytes, size, &state), "fmi2DeSerializeFMUstate");
             check(((SetState)function("fmi2SetFMUstate"))(c, state), "fmi2SetFMUstate");

@@ -7,6 +7,11 @@ use crate::logger::{Category, Logger, Status};
 use crate::model::{Model, Notes};
 use crate::state_machine::{CallTable, Interface, Phase};
 
+mod fmi3;
+mod model_exchange;
+
+pub use fmi3::IntermediateUpdate;
+
 /// A master's rounding of its time points, in units of the last place: FMPy sums t + h or
 /// computes n·h, libcosim converts integer nanoseconds; each is off by an ulp or two.
 const ROUNDING_ULPS: f64 = 16.0;
@@ -96,15 +101,6 @@ pub struct Instance<M: Model> {
     intermediate_update: Option<IntermediateUpdate>,
     /// Whether FMI 3.0's Step Mode has seen a set since the last step: a get must not follow it.
     set_since_step: bool,
-}
-
-/// The importer's intermediate-update callback (FMI 3.0 Co-Simulation) and the inputs it
-/// registered, which it may set from there.
-#[derive(Clone, Debug)]
-pub struct IntermediateUpdate {
-    pub callback: unsafe extern "C" fn(*mut std::ffi::c_void, f64, bool, bool, bool, bool, *mut bool, *mut f64),
-    pub environment: *mut std::ffi::c_void,
-    pub inputs: Vec<u32>,
 }
 
 impl<M: Model> Instance<M> {
@@ -296,79 +292,6 @@ impl<M: Model> Instance<M> {
         self.simulation.model.set_real(self.simulation.phase, references, values)
     }
 
-    pub fn get_float64(&self, references: &[u32], values: &mut [f64]) -> CallResult {
-        self.check_get_after_set()?;
-        self.simulation.model.get_float64(self.simulation.time, references, values)
-    }
-
-    /// FMI 3.0's Step Mode: "calling fmi3Get{VariableType} is not allowed after
-    /// fmi3Set{VariableType} without calling fmi3DoStep in between" (section 4.2.1).
-    pub fn check_get_after_set(&self) -> CallResult {
-        if self.set_since_step && self.simulation.phase == Phase::StepComplete {
-            fail!("illegal call sequence: in StepMode a get may not follow a set without fmi3DoStep in between");
-        }
-        Ok(())
-    }
-
-    /// An FMI 3.0 set of `references`: in Step Mode, gets wait for the next step; in Intermediate
-    /// Update Mode only the registered inputs (Float64s all) may be set.
-    pub fn note_set(&mut self, references: &[u32]) -> CallResult {
-        self.set_since_step |= self.simulation.phase == Phase::StepComplete;
-        if self.simulation.phase == Phase::IntermediateUpdateMode {
-            let registered = self.intermediate_update.as_ref().map_or(&[][..], |u| &u.inputs[..]);
-            if let Some(vr) = references.iter().find(|vr| !registered.contains(vr)) {
-                fail!(
-                    "value reference {vr} is not among the inputs registered for intermediate update ({registered:?}): only those can be set in IntermediateUpdateMode"
-                );
-            }
-        }
-        Ok(())
-    }
-
-    pub fn set_float64(&mut self, references: &[u32], values: &[f64]) -> CallResult {
-        self.note_set(references)?;
-        self.simulation.model.set_float64(self.simulation.phase, references, values)
-    }
-
-    /// `fmi3GetBoolean`: the model's Booleans (0 or 1) as C's `bool`, a few at a time through a
-    /// buffer on the stack.
-    pub fn get_bools(&self, references: &[u32], values: &mut [bool]) -> CallResult {
-        self.check_get_after_set()?;
-        crate::model::check_scalars(references.len(), values.len())?;
-        let mut buffer = [0i32; 32];
-        for (references, values) in references.chunks(buffer.len()).zip(values.chunks_mut(buffer.len())) {
-            let buffer = &mut buffer[..references.len()];
-            self.simulation.model.get_boolean(references, buffer)?;
-            values.iter_mut().zip(buffer.iter()).for_each(|(value, &b)| *value = b != 0);
-        }
-        Ok(())
-    }
-
-    /// `fmi3SetBoolean`, all or none, as the model's 0 and 1.
-    pub fn set_bools(&mut self, references: &[u32], values: &[bool]) -> CallResult {
-        self.note_set(references)?;
-        crate::model::check_scalars(references.len(), values.len())?;
-        let as_integers: Vec<i32> = values.iter().map(|&b| i32::from(b)).collect();
-        self.set_boolean(references, &as_integers)
-    }
-
-    /// `fmi3GetAdjointDerivative`: vᵀ J for the seed v over the unknowns, from the directional
-    /// derivatives along each known's unit vector (the columns of J), so exact wherever those are.
-    pub fn get_adjoint_derivative(
-        &self,
-        unknowns: &[u32],
-        knowns: &[u32],
-        seed: &[f64],
-        result: &mut [f64],
-    ) -> CallResult {
-        let mut column = vec![0.0; unknowns.len()];
-        for (j, known) in knowns.iter().enumerate() {
-            self.get_directional_derivative(unknowns, std::slice::from_ref(known), &[1.0], &mut column)?;
-            result[j] = seed.iter().zip(&column).map(|(v, c)| v * c).sum();
-        }
-        Ok(())
-    }
-
     pub fn get_integer(&self, references: &[u32], values: &mut [i32]) -> CallResult {
         self.simulation.model.get_integer(references, values)
     }
@@ -448,107 +371,8 @@ impl<M: Model> Instance<M> {
         Ok(end)
     }
 
-    /// FMI 3.0's intermediate update, if the importer asked for it.
-    pub fn intermediate_update(&self) -> Option<&IntermediateUpdate> {
-        self.intermediate_update.as_ref()
-    }
-
-    pub fn set_intermediate_update(&mut self, update: Option<IntermediateUpdate>) {
-        self.intermediate_update = update;
-    }
-
-    /// Before the importer's intermediate update: the inputs now are the ramp's start, and only
-    /// the registered inputs may be set until [`Self::end_intermediate_update`].
-    pub fn begin_intermediate_update(&mut self) {
-        self.simulation.model.hold_inputs_for_ramp();
-        self.simulation.phase = Phase::IntermediateUpdateMode;
-    }
-
-    /// After it: back in Step Mode, with the inputs it set as the end of the next step's ramp —
-    /// unless a call it made failed, which left the instance Terminated.
-    pub fn end_intermediate_update(&mut self, step_size: f64) -> CallResult {
-        if self.simulation.phase != Phase::IntermediateUpdateMode {
-            fail!("a call of the importer's intermediate update failed (see above): the step is not taken");
-        }
-        self.simulation.phase = Phase::StepComplete;
-        self.simulation.model.ramp_to_set_inputs(step_size)
-    }
-
     pub fn time(&self) -> f64 {
         self.simulation.time
-    }
-
-    // Model Exchange: the master's solver owns the time and the continuous states; the FMU
-    // evaluates its right-hand side where it is told. This model has no events of its own.
-
-    /// Model Exchange's; Co-Simulation here has no event mode (hasEventMode is false, and an
-    /// instance with eventModeUsed is refused).
-    pub fn enter_event_mode(&mut self) -> CallResult {
-        if self.interface() == Interface::CoSimulation {
-            fail!("this instance was instantiated with eventModeUsed = false: Co-Simulation here has no event mode");
-        }
-        self.simulation.phase = Phase::EventMode;
-        Ok(())
-    }
-
-    pub fn enter_continuous_time_mode(&mut self) {
-        self.simulation.phase = Phase::ContinuousTimeMode;
-    }
-
-    /// `fmi2SetTime`: any finite time from the start on (a solver may go back after a rejected step).
-    pub fn set_time(&mut self, time: f64) -> CallResult {
-        let start = self.simulation.experiment.start_time;
-        if !(time.is_finite() && time >= start) {
-            fail!("time = {time} must be finite and not before the startTime {start}");
-        }
-        self.simulation.time = time;
-        Ok(())
-    }
-
-    pub fn set_continuous_states(&mut self, states: &[f64]) -> CallResult {
-        self.check_state_count(states.len(), "nx")?;
-        if let Some((i, x)) = states.iter().enumerate().find(|(_, x)| !x.is_finite()) {
-            fail!("x[{i}] = {x} is not a finite number");
-        }
-        self.simulation.model.set_continuous_states(states)
-    }
-
-    pub fn continuous_states(&self, states: &mut [f64]) -> CallResult {
-        self.check_state_count(states.len(), "nx")?;
-        self.simulation.model.continuous_states(states)
-    }
-
-    pub fn derivatives(&self, derivatives: &mut [f64]) -> CallResult {
-        self.check_state_count(derivatives.len(), "nx")?;
-        self.simulation.model.derivatives(self.simulation.time, derivatives)
-    }
-
-    pub fn nominals_of_continuous_states(&self, nominals: &mut [f64]) -> CallResult {
-        self.check_state_count(nominals.len(), "nx")?;
-        self.simulation.model.nominals_of_continuous_states(nominals)
-    }
-
-    pub fn event_indicators(&self, indicators: &mut [f64]) -> CallResult {
-        if indicators.len() != M::EVENT_INDICATORS {
-            fail!("ni = {}, but this FMU has {} event indicators", indicators.len(), M::EVENT_INDICATORS);
-        }
-        if indicators.is_empty() {
-            return Ok(());
-        }
-        self.simulation.model.event_indicators(self.simulation.time, indicators)
-    }
-
-    /// `fmi2NewDiscreteStates`: the model's event update.
-    pub fn new_discrete_states(&mut self) -> CallResult {
-        let time = self.simulation.time;
-        self.simulation.model.update_discrete_states(time, &mut Notes::new(&self.logger, &mut self.status))
-    }
-
-    fn check_state_count(&self, n: usize, what: &str) -> CallResult {
-        if n != M::CONTINUOUS_STATES {
-            fail!("{what} = {n}, but this FMU has {} continuous states", M::CONTINUOUS_STATES);
-        }
-        Ok(())
     }
 }
 
