@@ -1,5 +1,5 @@
-//! Once a step size has been seen, a communication step — set the inputs, fmi2DoStep, read the
-//! outputs — allocates nothing: a counting global allocator proves it.
+//! Once a step size has been seen, a communication step — set the inputs, fmi2DoStep or
+//! fmi3DoStep, read the outputs — allocates nothing: a counting global allocator proves it.
 
 mod common;
 
@@ -10,6 +10,7 @@ use std::ptr::null;
 
 use fmi_sys::fmi2::*;
 use halfvehicleroll::fmi2::exports::*;
+use halfvehicleroll::fmi3_variables::INSTANTIATION_TOKEN;
 use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
 
 /// Counts the allocations made by the current thread (the test harness's other threads allocate
@@ -122,5 +123,85 @@ fn a_step_with_mode_switches_allocates_nothing() {
         assert_eq!(allocations() - before, 0, "allocations in 2000 steps with switches");
         assert!(landings >= 1, "{landings} landings: the wheels do switch");
         fmi2FreeInstance(c);
+    }
+}
+
+/// The FMI 3.0 step allocates nothing either, with the importer's intermediate update setting the
+/// road at each step's end, nor do its Float64 and Boolean reads.
+#[test]
+fn an_fmi3_step_with_intermediate_update_allocates_nothing() {
+    use std::sync::atomic::{AtomicPtr, Ordering};
+
+    use fmi_sys::fmi3::*;
+    use halfvehicleroll::fmi3::exports::*;
+
+    const ROAD: [u32; 2] = [Input::z0l.value_reference(), Input::z0r.value_reference()];
+    /// The instance, for the callback: it exists only after instantiate, which takes the callback.
+    static INSTANCE: AtomicPtr<std::ffi::c_void> = AtomicPtr::new(std::ptr::null_mut());
+
+    /// Sets the road at the step's end.
+    unsafe extern "C" fn update(
+        _environment: fmi3InstanceEnvironment,
+        time: fmi3Float64,
+        set_requested: fmi3Boolean,
+        _get_allowed: fmi3Boolean,
+        _finished: fmi3Boolean,
+        _can_return_early: fmi3Boolean,
+        _early_return_requested: *mut fmi3Boolean,
+        _early_return_time: *mut fmi3Float64,
+    ) {
+        assert!(set_requested);
+        let values = [0.01 * time.sin(), -0.02 * time.cos()];
+        let instance = INSTANCE.load(Ordering::Relaxed);
+        // SAFETY: the live instance this test made, and arrays of the announced lengths.
+        let status = unsafe { fmi3SetFloat64(instance, ROAD.as_ptr(), 2, values.as_ptr(), 2) };
+        assert_eq!(status, fmi3Status_fmi3OK);
+    }
+
+    let (name, token) = (CString::new("allocations-fmi3").unwrap(), CString::new(INSTANTIATION_TOKEN).unwrap());
+    let states = common::MOTION_OUTPUTS.map(Output::value_reference);
+    let contact = [Output::contact_l, Output::contact_r].map(Output::value_reference);
+    let (mut outputs, mut flags) = ([0.0; 12], [false; 2]);
+    let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
+    // SAFETY: a live instance and arrays of the announced lengths throughout.
+    unsafe {
+        let (registered, environment) = (ROAD.as_ptr(), std::ptr::null_mut());
+        let c = fmi3InstantiateCoSimulation(
+            name.as_ptr(),
+            token.as_ptr(),
+            null(),
+            false,
+            false,
+            false,
+            false,
+            registered,
+            2,
+            environment,
+            None,
+            Some(update),
+        );
+        assert!(!c.is_null());
+        INSTANCE.store(c, Ordering::Relaxed);
+        assert_eq!(fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0), fmi3Status_fmi3OK);
+        assert_eq!(fmi3ExitInitializationMode(c), fmi3Status_fmi3OK);
+        let mut t = 0.0;
+        let mut step = |h: f64, t: &mut f64| {
+            let status = fmi3DoStep(c, *t, h, true, &mut event, &mut terminate, &mut early, &mut last);
+            assert_eq!(status, fmi3Status_fmi3OK);
+            assert_eq!(fmi3GetFloat64(c, states.as_ptr(), 12, outputs.as_mut_ptr(), 12), fmi3Status_fmi3OK);
+            assert_eq!(fmi3GetBoolean(c, contact.as_ptr(), 2, flags.as_mut_ptr(), 2), fmi3Status_fmi3OK);
+            *t += h;
+        };
+        // Warm-up: the first step at each size computes and caches its discretisation.
+        for h in [1e-3, 2e-3] {
+            step(h, &mut t);
+        }
+        let before = allocations();
+        for i in 0..2000 {
+            step(if i % 2 == 0 { 1e-3 } else { 2e-3 }, &mut t);
+        }
+        assert_eq!(allocations() - before, 0, "allocations in 2000 FMI 3.0 steps");
+        assert!(outputs.iter().any(|&y| y != 0.0), "the road set in the callback moves the vehicle");
+        fmi3FreeInstance(c);
     }
 }
