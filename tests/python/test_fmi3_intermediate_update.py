@@ -119,3 +119,26 @@ def test_only_intermediate_update_inputs_can_be_registered(fmi3_fmu_path, fmi3_u
 def test_setting_an_unregistered_input_in_the_callback_fails_the_step(fmi3_fmu_path, fmi3_unzipdir, fmi3_model_description):
     with pytest.raises(FMICallException):
         run(fmi3_fmu_path, fmi3_unzipdir, fmi3_model_description, [1], sets_in_callback=[1, 2])
+
+
+def test_freeing_the_instance_from_the_callback_is_refused_and_the_step_fails(fmi3_unzipdir, fmi3_model_description):
+    """The step resumes on the instance when the callback returns: it must outlive the callback."""
+    md = fmi3_model_description
+    fmu = FMU3Slave(guid=md.instantiationToken, unzipDirectory=fmi3_unzipdir,
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="iu")
+    messages = []
+
+    def update(env, time, set_requested, get_allowed, finished, can_return_early, early, early_time):
+        fmu.fmi3FreeInstance(fmu.component)
+
+    fmu.instantiate(intermediateUpdate=update, requiredIntermediateVariables=[1],
+                    logMessage=lambda env, status, category, message: messages.append(message.decode()))
+    try:
+        fmu.enterInitializationMode(startTime=0.0, stopTime=STOP)
+        fmu.exitInitializationMode()
+        with pytest.raises(FMICallException):
+            fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=H)
+        assert any("fmi3FreeInstance" in m and "IntermediateUpdateMode" in m for m in messages), messages
+        fmu.getFloat64([101])  # still alive, in Terminated: the values stay readable
+    finally:
+        fmu.freeInstance()

@@ -8,7 +8,7 @@ use crate::error::CallError;
 use crate::instance::Instance;
 use crate::logger::{read_c_string, Category, Logger, Status};
 use crate::model::Model;
-use crate::state_machine::{CallTable, Interface, Version};
+use crate::state_machine::{CallTable, Interface, Phase, Version};
 
 /// What an instantiate call asks for, read from its arguments.
 pub struct Request<'a> {
@@ -77,6 +77,15 @@ pub unsafe fn free_instance<M: Model, C: CallTable>(call: C, c: Component) {
     guard((), || {
         if let Some(handle) = handle::<M, C>(c) {
             handle.instance.trace(call.name(), String::new);
+            // Within a step's intermediate update the step resumes on this instance when the
+            // callback returns: freeing it now would leave that step on freed memory.
+            if handle.instance.phase() == Phase::IntermediateUpdateMode {
+                let refused = CallError(
+                    "not allowed in IntermediateUpdateMode: the step in progress resumes on this instance".into(),
+                );
+                handle.instance.finish(call, Err(refused));
+                return;
+            }
             handle.tag = 0;
             // SAFETY: `c` came from Box::into_raw in instantiate and is freed exactly once: the
             // tag was live and is now cleared.
