@@ -151,6 +151,10 @@ impl Model for HalfVehicleFmu {
         Ok(())
     }
 
+    fn end_ramp(&mut self) {
+        self.input_slopes = InputVector::zeros();
+    }
+
     /// One exact step; the inputs follow their ramp to the new communication point.
     #[inline]
     fn step(&mut self, time: f64, step_size: f64, notes: &mut Notes) -> CallResult {

@@ -486,3 +486,61 @@ def test_output_and_partial_derivatives(make_fmi3, fmi3_model_description):
 
 if __name__ == "__main__" and sys.argv[1] == "serialize":
     serialize_in_this_process(sys.argv[3], sys.argv[4])
+
+
+def fmi2_state_at_the_save_point(make_slave, input_slopes=None, fail_first=False):
+    """The FMI 2.0 interface's serialized state on the double bump at SAVE_AT, and its own
+    continuation's bits; with `input_slopes`, set by fmi2SetRealInputDerivatives at the save point;
+    with `fail_first`, taken in FMI 2.0's error state (after a refused NaN)."""
+    slave = make_slave()
+    slave.initialize()
+    for n, u in enumerate(bump_inputs(0, SAVE_AT)):
+        slave.set_inputs(u)
+        slave.step(n * H, H)
+    if input_slopes is not None:
+        vrs = [slave.vr[n] for n in ref.INPUT_NAMES]
+        slave.fmu.setRealInputDerivatives(vrs, [1] * len(vrs), list(input_slopes))
+    if fail_first:
+        with pytest.raises(FMICallException):
+            slave.set(k=float("nan"))
+    state = slave.fmu.getFMUstate()
+    data = slave.fmu.serializeFMUstate(state)
+    rows = []
+    if not fail_first:
+        outputs = [slave.vr[n] for n in REAL_OUTPUTS]
+        for k, u in enumerate(bump_inputs(SAVE_AT, CONTINUE)):
+            slave.set_inputs(u)
+            slave.step((SAVE_AT + k) * H, H)
+            rows.append(slave.fmu.getReal(outputs))
+    return data, np.array(rows).view(np.uint64)
+
+
+def restored(make_fmi3, data):
+    b = make_fmi3()
+    copy = b.fmu.deserializeFMUState(data)
+    b.fmu.setFMUState(copy)
+    b.fmu.freeFMUState(copy)
+    return b
+
+
+def test_a_state_of_the_fmi2_interface_continues_bit_for_bit_in_fmi3(make_slave, make_fmi3):
+    data, fmi2_continuation = fmi2_state_at_the_save_point(make_slave)
+    b = restored(make_fmi3, data)
+    assert np.array_equal(continuation(b), fmi2_continuation), "FMI 3.0 continues FMI 2.0's state differently"
+    assert not b.errors(), b.log_text()
+
+
+def test_fmi2_input_slopes_do_not_come_across_to_fmi3(make_slave, make_fmi3):
+    """FMI 3.0 has no call that sets or clears input slopes: a restored state holds its inputs."""
+    plain, _ = fmi2_state_at_the_save_point(make_slave)
+    sloped, _ = fmi2_state_at_the_save_point(make_slave, input_slopes=[0.5, -0.5, 1.0, -1.0, 100.0, -100.0])
+    assert np.array_equal(continuation(restored(make_fmi3, sloped)), continuation(restored(make_fmi3, plain)))
+
+
+def test_a_state_in_fmi2s_error_state_is_refused_by_fmi3(make_slave, make_fmi3):
+    data, _ = fmi2_state_at_the_save_point(make_slave, fail_first=True)
+    b = make_fmi3()
+    copy = b.fmu.deserializeFMUState(data)
+    with pytest.raises(FMICallException):
+        b.fmu.setFMUState(copy)
+    assert any("error state" in m and "FMI 3.0" in m for m in b.errors()), b.log_text()

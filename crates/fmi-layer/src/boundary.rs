@@ -70,8 +70,9 @@ pub(crate) fn with_instance<M: Model, C: CallTable>(
 }
 
 /// [`with_instance`] for the part of a call after a callback into the importer (FMI 3.0's
-/// intermediate update within fmi3DoStep): the call was checked when it began, and its statuses
-/// fold on from there.
+/// intermediate update within fmi3DoStep): the call was checked when it began, so only its
+/// status starts afresh (the importer's calls in between had their own); the caller folds the
+/// two parts' statuses.
 pub(crate) fn with_instance_resumed<M: Model, C: CallTable>(
     c: Component,
     call: C,
@@ -91,7 +92,7 @@ fn run<M: Model, C: CallTable>(
     };
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         let instance = &mut handle.instance;
-        let began = if begins { instance.begin(call) } else { Ok(()) };
+        let began = if begins { instance.begin(call) } else { instance.resume() };
         let result = began.and_then(|()| body(instance));
         instance.finish(call, result)
     }));

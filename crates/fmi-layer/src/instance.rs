@@ -150,6 +150,12 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// Resumes a call after a callback into the importer, whose own calls reset the status.
+    pub fn resume(&mut self) -> CallResult {
+        self.status = Status::Ok;
+        Ok(())
+    }
+
     /// Ends a call: the worst status it reported, or `fmi2Error` (and the error state) if it failed.
     #[inline]
     pub fn finish<C: CallTable>(&mut self, call: C, result: CallResult) -> Status {

@@ -206,6 +206,10 @@ pub trait Model: Clone + Sized + 'static {
         Ok(())
     }
 
+    /// FMI 3.0, after a ramped step or when a state is restored: no input slopes from here on
+    /// (FMI 3.0 has no call that sets or clears them).
+    fn end_ramp(&mut self) {}
+
     /// Advances the model from `time` by `step_size`, both already checked: finite, the step > 0,
     /// the time the instance's own, the end within the experiment's stop time.
     fn step(&mut self, time: f64, step_size: f64, notes: &mut Notes) -> CallResult;

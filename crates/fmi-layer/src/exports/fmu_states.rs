@@ -5,7 +5,7 @@ use crate::error::{CallError, CallResult};
 use crate::instance::{Instance, Simulation, StateHandle};
 use crate::model::Model;
 use crate::state_codec;
-use crate::state_machine::CallTable;
+use crate::state_machine::{CallTable, Version};
 
 /// A byte of a serialized state: FMI 2.0's `char`, FMI 3.0's `uint8_t`.
 pub trait Byte {}
@@ -40,7 +40,11 @@ pub unsafe fn get_fmu_state<M: Model, C: CallTable>(call: C, c: Component, FMUst
 pub unsafe fn set_fmu_state<M: Model, C: CallTable>(call: C, c: Component, FMUstate: StateHandle) -> CStatus {
     with_instance::<M, C>(c, call, |instance| {
         instance.trace(call.name(), || format!("FMUstate={FMUstate:?}"));
-        instance.restore_state(FMUstate)
+        instance.restore_state(FMUstate)?;
+        match C::VERSION {
+            Version::Fmi2 => Ok(()),
+            Version::Fmi3 => instance.adapt_restored_state_to_fmi3(),
+        }
     })
 }
 

@@ -48,8 +48,9 @@ pub unsafe fn do_step<M: Model, C: CallTable>(
         let end = instance.check_step(t, h)?;
         match instance.intermediate_update() {
             Some(registered) => {
-                update = Some((registered.callback, registered.environment, end));
+                let callback = (registered.callback, registered.environment, end);
                 instance.begin_intermediate_update();
+                update = Some(callback);
                 Ok(())
             }
             // SAFETY: the out-pointers were checked above; the caller keeps the standard's contract.
@@ -64,11 +65,15 @@ pub unsafe fn do_step<M: Model, C: CallTable>(
     unsafe {
         callback(environment, end, true, false, false, false, &mut early_return_requested, &mut early_return_time)
     };
-    with_instance_resumed::<M, C>(c, call, |instance| {
+    let rest = with_instance_resumed::<M, C>(c, call, |instance| {
         instance.end_intermediate_update(h)?;
         // SAFETY: as above.
-        unsafe { step(instance, (t, h), outputs) }
-    })
+        unsafe { step(instance, (t, h), outputs) }?;
+        instance.end_ramp();
+        Ok(())
+    });
+    // FMI 2.0 and 3.0 order their statuses by severity alike.
+    status.max(rest)
 }
 
 /// The step itself and its out-arguments.

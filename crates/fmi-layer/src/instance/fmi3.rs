@@ -108,6 +108,23 @@ impl<M: Model> Instance<M> {
 
     /// After it: back in Step Mode, with the inputs it set as the end of the next step's ramp —
     /// unless a call it made failed, which left the instance Terminated.
+    /// After a ramped step: the slopes were the step's alone (FMI 3.0 has no call to set or
+    /// clear them), so the inputs are held from the new communication point on, and output
+    /// derivatives there are those of held inputs, as without intermediate update.
+    pub fn end_ramp(&mut self) {
+        self.simulation.model.end_ramp();
+    }
+
+    /// `fmi3SetFMUState`: a state serialized by the FMI 2.0 interface may carry what FMI 3.0 has
+    /// not: FMI 2.0's error state (refused) and input slopes (cleared: FMI 3.0 cannot).
+    pub fn adapt_restored_state_to_fmi3(&mut self) -> CallResult {
+        if self.simulation.phase == Phase::Error {
+            fail!("the FMU state was taken in FMI 2.0's error state, which FMI 3.0 does not have");
+        }
+        self.simulation.model.end_ramp();
+        Ok(())
+    }
+
     pub fn end_intermediate_update(&mut self, step_size: f64) -> CallResult {
         if self.simulation.phase != Phase::IntermediateUpdateMode {
             fail!("a call of the importer's intermediate update failed (see above): the step is not taken");
