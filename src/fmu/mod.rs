@@ -83,14 +83,14 @@ impl Model for HalfVehicleFmu {
             fail!("nValues = {}, but these variables have {needed} values", values.len());
         }
         let indicators = |out: &mut [f64; SWITCHING_FUNCTIONS]| self.event_indicators(time, out);
-        let sources = extra::Sources { time, parameters: self.vehicle.parameters(), event_indicators: &indicators };
+        let sources = extra::Sources::new(time, self.vehicle.parameters(), &indicators);
         let mut at = 0;
         for &vr in references {
             let variable = Fmi3Only::lookup(vr);
             let n = variable.map_or(1, Fmi3Only::len);
             let out = &mut values[at..at + n];
             match variable {
-                Some(variable) => extra::read(variable, &sources, out)?,
+                Some(variable) => sources.read(variable, out)?,
                 None => self.read(std::slice::from_ref(&vr), out)?,
             }
             at += n;

@@ -26,8 +26,6 @@ const ME_SETTABLE: u16 = Instantiated.bit() | InitializationMode.bit() | EventMo
 const EVENT: u16 = EventMode.bit();
 const INITIALIZING: u16 = InitializationMode.bit();
 const SOLVING: u16 = EventMode.bit() | ContinuousTimeMode.bit();
-/// Model Exchange's inquiries of states, derivatives and event indicators (not in Instantiated).
-const ME_EVALUATED: u16 = ME_READABLE;
 
 /// Every exported function of FMI 3.0 that takes an instance, written down once, as
 /// [`crate::fmi2_instance_calls!`] is for FMI 2.0: its name without `fmi3`, its parameters and
@@ -100,10 +98,10 @@ macro_rules! fmi3_instance_calls {
             CompletedIntegratorStep(instance: fmi3Instance, noSetFMUStatePriorToCurrentPoint: fmi3Boolean, enterEventMode: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean) -> fmi3Status => completed_integrator_step, NEVER, ContinuousTimeMode.bit();
             SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status => set_time, NEVER, ContinuousTimeMode.bit();
             SetContinuousStates(instance: fmi3Instance, continuousStates: *const fmi3Float64, nContinuousStates: usize) -> fmi3Status => set_continuous_states, NEVER, ContinuousTimeMode.bit();
-            GetContinuousStateDerivatives(instance: fmi3Instance, derivatives: *mut fmi3Float64, nContinuousStates: usize) -> fmi3Status => get_derivatives, NEVER, ME_EVALUATED;
-            GetEventIndicators(instance: fmi3Instance, eventIndicators: *mut fmi3Float64, nEventIndicators: usize) -> fmi3Status => get_event_indicators, NEVER, ME_EVALUATED;
-            GetContinuousStates(instance: fmi3Instance, continuousStates: *mut fmi3Float64, nContinuousStates: usize) -> fmi3Status => get_continuous_states, NEVER, ME_EVALUATED;
-            GetNominalsOfContinuousStates(instance: fmi3Instance, nominals: *mut fmi3Float64, nContinuousStates: usize) -> fmi3Status => get_nominals_of_continuous_states, NEVER, ME_EVALUATED;
+            GetContinuousStateDerivatives(instance: fmi3Instance, derivatives: *mut fmi3Float64, nContinuousStates: usize) -> fmi3Status => get_derivatives, NEVER, ME_READABLE;
+            GetEventIndicators(instance: fmi3Instance, eventIndicators: *mut fmi3Float64, nEventIndicators: usize) -> fmi3Status => get_event_indicators, NEVER, ME_READABLE;
+            GetContinuousStates(instance: fmi3Instance, continuousStates: *mut fmi3Float64, nContinuousStates: usize) -> fmi3Status => get_continuous_states, NEVER, ME_READABLE;
+            GetNominalsOfContinuousStates(instance: fmi3Instance, nominals: *mut fmi3Float64, nContinuousStates: usize) -> fmi3Status => get_nominals_of_continuous_states, NEVER, ME_READABLE;
             GetNumberOfEventIndicators(instance: fmi3Instance, nEventIndicators: *mut usize) -> fmi3Status => get_number_of_event_indicators, NEVER, Instantiated.bit() | EVENT;
             GetNumberOfContinuousStates(instance: fmi3Instance, nContinuousStates: *mut usize) -> fmi3Status => get_number_of_continuous_states, NEVER, Instantiated.bit() | EVENT;
             EnterStepMode(instance: fmi3Instance) -> fmi3Status => enter_step_mode, EVENT, NEVER;
