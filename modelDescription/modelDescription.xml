@@ -406,6 +406,11 @@
       description="Initial axle roll rate dtheta_a/dt(0)">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="comfort" valueReference="217" causality="parameter" variability="fixed" initial="exact"
+      description="Whether the ISO 2631-1 comfort outputs (aw_z ... vdv_z) are computed (false: they stay 0, and a step costs the vehicle's alone, a step of 1 ms about a quarter and a long step much less)">
+      <Boolean start="true"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -11,7 +11,7 @@ use halfvehicleroll::model::{ComfortQuantity as Q, HalfVehicle, InputVector, Par
 use halfvehicleroll::variables::{Input, Output};
 
 use common::packages::packaged_fmi3_fmu;
-use common::{import_packaged, sinusoidal_road};
+use common::{import_packaged, real_outputs, sinusoidal_road};
 
 const COMFORT: [(Output, Q); 9] = [
     (Output::aw_z, Q::AwZ),
@@ -114,6 +114,35 @@ fn fmi3_co_simulation_gives_the_models_comfort_and_a_reset_clears_it() {
     fmu.exit_initialization_mode().unwrap();
     fmu.get_float64(&vrs, &mut values).unwrap();
     assert_eq!(values, vec![0.0; vrs.len()]);
+}
+
+/// `comfort = false` (a fixed parameter) leaves the comfort outputs at rest and the vehicle's
+/// outputs as they are with it on, bit for bit: the switch takes only the comfort's cost away.
+#[test]
+fn switched_off_the_comfort_outputs_stay_0_and_the_vehicle_is_unchanged() {
+    let import = import_packaged();
+    let comfort_switch = halfvehicleroll::variables::Parameter::comfort.value_reference();
+    let vehicle_vrs: Vec<u32> = real_outputs()
+        .into_iter()
+        .filter(|o| !COMFORT.iter().any(|(c, _)| c == o))
+        .map(Output::value_reference)
+        .collect();
+    let run = |comfort: bool| {
+        let mut fmu = import.instantiate_cs(&format!("comfort-{comfort}"), false, false).expect("instantiates");
+        fmu.setup_experiment(None, 0.0, None).unwrap();
+        fmu.set_boolean(&[comfort_switch], &[i32::from(comfort)]).unwrap();
+        fmu.enter_initialization_mode().unwrap();
+        fmu.exit_initialization_mode().unwrap();
+        drive(&mut fmu, 0, STEPS);
+        let (mut vehicle, mut comfort_values) = (vec![f64::NAN; vehicle_vrs.len()], vec![f64::NAN; 9]);
+        fmu.get_real(&vehicle_vrs, &mut vehicle).unwrap();
+        fmu.get_real(&comfort_vrs(), &mut comfort_values).unwrap();
+        (vehicle.into_iter().map(f64::to_bits).collect::<Vec<_>>(), comfort_values)
+    };
+    let ((on, with_comfort), (off, without)) = (run(true), run(false));
+    assert_eq!(on, off, "the vehicle's outputs do not depend on the switch");
+    assert!(with_comfort[3] > 0.1, "switched on, the road shakes the body: {with_comfort:?}");
+    assert_eq!(without, vec![0.0; 9], "switched off, nothing is weighted or integrated");
 }
 
 /// Model Exchange does not integrate the filters (docs/model.md, "Comfort in Model Exchange"): the

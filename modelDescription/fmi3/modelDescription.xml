@@ -245,6 +245,8 @@
       description="Initial axle heave velocity dz_a/dt(0)" declaredType="Velocity" start="0"/>
     <Float64 name="theta_a_dot_start" valueReference="308" causality="parameter" variability="fixed" initial="exact"
       description="Initial axle roll rate dtheta_a/dt(0)" declaredType="AngularVelocity_deg/s" start="0"/>
+    <Boolean name="comfort" valueReference="217" causality="parameter" variability="fixed" initial="exact"
+      description="Whether the ISO 2631-1 comfort outputs (aw_z ... vdv_z) are computed (false: they stay 0, and a step costs the vehicle's alone, a step of 1 ms about a quarter and a long step much less)" start="true"/>
 
     <!-- The event indicators of Model Exchange, in docs/model.md's order (ModelStructure lists
          them as EventIndicators): each switching function signed to be >= 0 while the current

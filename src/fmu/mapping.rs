@@ -261,6 +261,7 @@ parameter_places! {
     clearance_rebound => (real parameters.clearance_rebound),
     tyre_lift_off => (boolean parameters.tyre_lift_off),
     y_seat => (real parameters.y_seat),
+    comfort => (boolean parameters.comfort),
     zv_start => (real initial[State::Zv as usize]),
     theta_v_start => (real initial[State::ThetaV as usize]),
     za_start => (real initial[State::Za as usize]),

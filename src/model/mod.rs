@@ -188,8 +188,13 @@ impl HalfVehicle {
                 return Err(ParameterError::OutOfRange { matrix, largest, parameters: Box::new(*parameters) });
             }
         }
-        let longest = Comfort::longest_step(1.0 / events::longest_substep(&system));
-        Ok((largest_rate, (MAX_STIFFNESS_TIMES_STEP / largest_rate).min(longest)))
+        let exact = MAX_STIFFNESS_TIMES_STEP / largest_rate;
+        let longest = if parameters.comfort {
+            exact.min(Comfort::longest_step(1.0 / events::longest_substep(&system)))
+        } else {
+            exact
+        };
+        Ok((largest_rate, longest))
     }
 
     pub fn parameters(&self) -> &Parameters {
@@ -324,6 +329,9 @@ impl HalfVehicle {
         slope: Option<&InputVector>,
         dt: f64,
     ) -> Result<(), StepError> {
+        if !self.parameters.comfort {
+            return Ok(());
+        }
         let du = slope.copied().unwrap_or_else(InputVector::zeros);
         let mode = (self.mode.dynamics(), &self.system, 1.0 / self.longest_substep);
         self.comfort.advance(mode, x, u, &du, dt)

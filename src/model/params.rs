@@ -42,6 +42,9 @@ pub struct Parameters {
     /// Lateral offset of the seat whose ISO 2631-1 weighted acceleration is `aw_seat`, y_seat [m]
     /// (positive toward the left wheel, as y).
     pub y_seat: f64,
+    /// Whether the ISO 2631-1 comfort filters and statistics are integrated (off, they stay at
+    /// rest and a step costs the vehicle's alone).
+    pub comfort: bool,
 }
 
 /// The largest |y_seat| [m]: a seat within the vehicle (the Defender is ~1.8 m wide); beyond
@@ -67,6 +70,7 @@ impl Default for Parameters {
             clearance_rebound: 0.1,
             tyre_lift_off: false,
             y_seat: 0.4,
+            comfort: true,
         }
     }
 }

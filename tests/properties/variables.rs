@@ -78,6 +78,7 @@ pub fn model_parameters(values: &[f64; Parameter::COUNT]) -> Parameters {
         clearance_rebound: value("clearance_rebound"),
         tyre_lift_off: value("tyre_lift_off") != 0.0,
         y_seat: value("y_seat"),
+        comfort: value("comfort") != 0.0,
     }
 }
 

@@ -19,8 +19,9 @@ use crate::state_machine::{Interface, Phase};
 
 /// Version 2 added the last step's start, version 3 the interface (and Model Exchange's phases),
 /// version 4 the models' discrete states (HalfVehicleRoll's mode of its tyres and stops), version 5
-/// HalfVehicleRoll's ISO 2631-1 comfort state (filters, integrals, running mean square, peak).
-const FORMAT_VERSION: u16 = 5;
+/// HalfVehicleRoll's ISO 2631-1 comfort state (filters, integrals, running mean square, peak),
+/// version 6 its `comfort` switch among the parameters.
+const FORMAT_VERSION: u16 = 6;
 /// The codes of the interfaces and phases in the bytes: written down here, so that a phase added to
 /// the enum cannot change the meaning of a stored code.
 const INTERFACES: [Interface; 2] = [Interface::CoSimulation, Interface::ModelExchange];
