@@ -78,6 +78,10 @@ pub fn parameter(given: &str, name: &str) -> Result<Parameter, String> {
         Some(p) if name.ends_with("_start") => {
             Err(format!("{given}: {} is an initial state, which a stationary statistic does not depend on", p.name()))
         }
+        Some(Parameter::comfort) => Err(format!(
+            "{given}: comfort switches the FMU's time-domain comfort integration; the random road's statistics, \
+             a_w among them, are computed in closed form without it"
+        )),
         Some(p) => Ok(p),
         None => {
             let names: Vec<&str> = Parameter::ALL.iter().map(|p| p.name()).filter(|n| !n.ends_with("_start")).collect();
@@ -99,11 +103,11 @@ pub fn set(parameters: &mut Parameters, assignment: &str) -> Result<(), String> 
         .map(|(n, v)| (n.trim(), v.trim()))
         .ok_or_else(|| format!("{given}: expected NAME=VALUE, e.g. --set c=4000"))?;
     let parameter = parameter(&given, name)?;
-    let value = if parameter == Parameter::tyre_lift_off {
+    let value = if parameter.is_boolean() {
         match text {
             "true" | "1" => 1.0,
             "false" | "0" => 0.0,
-            _ => return Err(format!("{given}: tyre_lift_off is a Boolean: give true, false, 1 or 0")),
+            _ => return Err(format!("{given}: {name} is a Boolean: give true, false, 1 or 0")),
         }
     } else {
         match text.parse::<f64>() {

@@ -34,6 +34,7 @@ fn bad_input_is_refused_with_its_reason() {
         ("--iso-class C --V 20 --set c", "expected NAME=VALUE"),
         ("--iso-class C --V 20 --set c=soft", "\"soft\" is not a finite number"),
         ("--iso-class C --V 20 --set zv_start=0.1", "zv_start is an initial state"),
+        ("--iso-class C --V 20 --set comfort=false", "computed in closed form without it"),
         ("--iso-class C --V 20 --set m_v=0", "parameter m_v = 0 is invalid"),
         ("--iso-class C --V 20 --set k=1e30", "is off by orders of magnitude"),
         (

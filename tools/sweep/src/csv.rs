@@ -15,11 +15,14 @@ pub fn render(parameters: &[&str], points: &[Vec<f64>], runs: &[Characteristics]
     text.push_str(",comfort_band,pareto\n");
     for (index, ((point, run), &front)) in points.iter().zip(runs).zip(on_front).enumerate() {
         row(&mut text, index, point, run);
-        let band = ComfortBands::describe(run.aw_z());
+        let band = if run.aw_z().is_nan() { NOT_COMPUTED.into() } else { ComfortBands::describe(run.aw_z()) };
         writeln!(text, ",{band},{}", u8::from(front)).expect("writing to a String cannot fail");
     }
     text.into_bytes()
 }
+
+/// The comfort band of a run without ISO 2631-1's outputs.
+const NOT_COMPUTED: &str = "not computed (comfort = false)";
 
 /// The header up to the characteristics, without `comfort_band` and `pareto`: the shards' too
 /// (crate::shard), whose rows are numbers alone.
@@ -32,11 +35,16 @@ pub fn header(parameters: &[&str]) -> String {
     text
 }
 
-/// Run `index`'s line up to the characteristics, without `comfort_band`, `pareto` or the line's end.
+/// Run `index`'s line up to the characteristics, without `comfort_band`, `pareto` or the line's end;
+/// a characteristic not computed (NaN) is an empty field.
 pub fn row(text: &mut String, index: usize, point: &[f64], run: &Characteristics) {
     write!(text, "{index}").expect("writing to a String cannot fail");
     for value in point.iter().chain(&run.0) {
-        write!(text, ",{value:e}").expect("writing to a String cannot fail");
+        if value.is_nan() {
+            text.push(',');
+        } else {
+            write!(text, ",{value:e}").expect("writing to a String cannot fail");
+        }
     }
 }
 

@@ -63,11 +63,21 @@ impl Expression {
     }
 
     fn uses_a_characteristic(&self) -> bool {
+        let mut any = false;
+        self.each_name(&mut |_| any = true);
+        any
+    }
+
+    /// Calls `f` with each characteristic's name the expression uses.
+    fn each_name<'a>(&'a self, f: &mut impl FnMut(&'a str)) {
         match self {
-            Self::Number(_) => false,
-            Self::Name(_) => true,
-            Self::Negative(e) => e.uses_a_characteristic(),
-            Self::Binary(_, a, b) => a.uses_a_characteristic() || b.uses_a_characteristic(),
+            Self::Number(_) => {}
+            Self::Name(name) => f(name),
+            Self::Negative(e) => e.each_name(f),
+            Self::Binary(_, a, b) => {
+                a.each_name(f);
+                b.each_name(f);
+            }
         }
     }
 }
@@ -300,6 +310,22 @@ pub struct Problem {
 pub const INFEASIBLE: f64 = 1e100;
 
 impl Problem {
+    /// The characteristics' names the objective and the constraints use, each once.
+    pub fn names(&self) -> Vec<&str> {
+        let mut names = Vec::new();
+        let mut add = |name| {
+            if !names.contains(&name) {
+                names.push(name);
+            }
+        };
+        self.objective.expression.each_name(&mut add);
+        for constraint in &self.constraints {
+            constraint.below.each_name(&mut add);
+            constraint.above.each_name(&mut add);
+        }
+        names
+    }
+
     /// The sum of the constraints' violations (0: feasible).
     pub fn violation<C: Named>(&self, c: &C) -> f64 {
         self.constraints.iter().map(|constraint| constraint.violation(c)).sum()

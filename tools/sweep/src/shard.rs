@@ -165,7 +165,11 @@ fn read_rows(text: &str, grid: &Grid, runs: &mut [Option<Characteristics>]) -> R
             })?;
         let numbers = values[1..]
             .iter()
-            .map(|v| v.parse::<f64>().map_err(|_| format!("{at}: \"{v}\" is not a number")))
+            // An empty field is a characteristic the run did not compute (crate::csv::row).
+            .map(|v| {
+                if v.is_empty() { Ok(f64::NAN) } else { v.parse::<f64>() }
+                    .map_err(|_| format!("{at}: \"{v}\" is not a number"))
+            })
             .collect::<Result<Vec<f64>, String>>()?;
         let (point, characteristics) = numbers.split_at(parameters.len());
         let expected = grid.point(run);

@@ -22,7 +22,7 @@ pub enum Reduce {
     /// The RMS over the points.
     Rms,
     /// The value at the run's end: an output that is itself a total since the start (ISO 2631-1's,
-    /// which the FMU integrates exactly inside its steps).
+    /// which the FMU integrates exactly inside its steps, and only with its `comfort` switch on).
     Last,
 }
 
@@ -101,7 +101,18 @@ pub const CHARACTERISTICS: [Characteristic; COUNT] = [
     Characteristic { name: "vdv", column: "vdv_z", output: "vdv_z", reduce: Reduce::Last, meaning: "VDV of aw_z" },
 ];
 
-/// A run's characteristics, in the order of [`CHARACTERISTICS`].
+/// The FMU's switch of its ISO 2631-1 comfort outputs (a fixed Boolean parameter).
+const COMFORT_SWITCH: &str = "comfort";
+
+impl Characteristic {
+    /// Whether it is one of ISO 2631-1's totals, which the FMU computes only with `comfort` on.
+    pub fn needs_comfort(&self) -> bool {
+        self.reduce == Reduce::Last
+    }
+}
+
+/// A run's characteristics, in the order of [`CHARACTERISTICS`]; NaN for those the run did not
+/// compute (ISO 2631-1's with `comfort = false`), which sweep.csv leaves empty.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Characteristics(pub [f64; COUNT]);
 
@@ -195,6 +206,9 @@ pub struct Study<'fmu> {
     pub fixed: Vec<(&'fmu Variable, f64)>,
     /// The parameters varied, in the order of a point's values.
     pub varied: Vec<&'fmu Variable>,
+    /// Whether the runs compute ISO 2631-1 comfort: the FMU's `comfort` as set with `--set`, else
+    /// its start value (true).
+    pub comfort: bool,
 }
 
 impl<'fmu> Study<'fmu> {
@@ -244,6 +258,8 @@ impl<'fmu> Study<'fmu> {
             });
         }
         let outputs = outputs.try_into().expect("one variable per output");
+        let switch = fixed.iter().find(|(v, _)| v.name == COMFORT_SWITCH).map(|&(_, value)| value);
+        let comfort = switch.or_else(|| fmu.variable(COMFORT_SWITCH).and_then(|v| v.start)).is_none_or(|on| on != 0.0);
         Ok(Self {
             fmu,
             table: RoadTable::sample(&road, step),
@@ -254,7 +270,26 @@ impl<'fmu> Study<'fmu> {
             outputs,
             fixed,
             varied,
+            comfort,
         })
+    }
+
+    /// Refuses, for `what` (an option), characteristics among `names` that the runs do not
+    /// compute: ISO 2631-1's with `--set comfort=false`.
+    pub fn require_comfort<'a>(&self, what: &str, names: impl IntoIterator<Item = &'a str>) -> Result<(), String> {
+        if self.comfort {
+            return Ok(());
+        }
+        for name in names {
+            if let Some(c) = CHARACTERISTICS.iter().find(|c| (c.name == name || c.column == name) && c.needs_comfort())
+            {
+                return Err(format!(
+                    "{what} uses {name} ({}), which the FMU computes only with comfort = true: drop --set comfort=false",
+                    c.meaning
+                ));
+            }
+        }
+        Ok(())
     }
 
     /// The study's design: the model description's start value of each varied parameter.
@@ -328,7 +363,15 @@ impl<'fmu> Study<'fmu> {
         drive::drive(instance, &self.table, &self.inputs, self.input_mode, &self.outputs, &mut outputs, |_, _, y| {
             reduction.add(y)
         })?;
-        Ok(reduction.finish())
+        let mut characteristics = reduction.finish();
+        if !self.comfort {
+            for (value, c) in characteristics.0.iter_mut().zip(&CHARACTERISTICS) {
+                if c.needs_comfort() {
+                    *value = f64::NAN;
+                }
+            }
+        }
+        Ok(characteristics)
     }
 
     /// Runs `count` points, `point_at(n)` the n-th, on up to `threads` workers, each with its own

@@ -62,7 +62,7 @@ fn improves_on_the_default_keeps_the_constraint_and_does_not_depend_on_the_threa
 
 #[test]
 fn bad_problems_are_refused_before_any_run() {
-    let cases: [(&[&str], &str); 8] = [
+    let cases: [(&[&str], &str); 9] = [
         (&["--vary", "k=4e4:8e4"], "give --objective EXPRESSION"),
         (&["--vary", "k=4e4:8e4", "--objective", "f1+"], "--objective \"f1+\": it ends where"),
         (&["--vary", "k=4e4:8e4", "--objective", "f1", "--constraint", "f9<1"], "unknown characteristic \"f9\""),
@@ -70,6 +70,10 @@ fn bad_problems_are_refused_before_any_run() {
         (&["--vary", "k=4e4:8e4:9", "--objective", "f1"], "expected NAME=LOW:HIGH"),
         (&["--vary", "k=-1:8e4", "--objective", "f1"], "the FMU refuses k = -1"),
         (&["--objective", "f1"], "nothing to optimise"),
+        (
+            &["--vary", "k=4e4:8e4", "--objective", "f1", "--constraint", "vdv<=1", "--set", "comfort=false"],
+            "the objective or a constraint uses vdv (VDV of aw_z), which the FMU computes only with comfort = true",
+        ),
         (
             &["--vary", "k=4e4:8e4", "--objective", "f1", "--particles", "1"],
             "--particles 1: expected a whole number >= 2",

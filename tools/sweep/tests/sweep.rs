@@ -97,6 +97,29 @@ fn a_boolean_parameter_set_with_set_reaches_the_fmu() {
 }
 
 #[test]
+fn with_comfort_switched_off_the_iso_columns_are_empty_and_the_others_unchanged() {
+    let sweep = |extra: &[&str]| {
+        let out = tempfile::tempdir().unwrap();
+        run_ok(SWEEP, &[&TINY[..], extra, &["--out", out.path().to_str().unwrap()]].concat());
+        Csv::read(&out.path().join("sweep.csv"))
+    };
+    let (on, off) = (sweep(&[]), sweep(&["--set", "comfort=false"]));
+    assert_eq!(on.columns, off.columns, "the same columns, so that scripts read both");
+    for column in ["max_f1", "max_f2l", "max_f2r", "max_f3", "max_f4", "rms_zv_ddot", "pareto"] {
+        assert_eq!(on.column(column), off.column(column), "{column} does not depend on the switch");
+    }
+    assert!(on.column("aw_z_rms").iter().all(|&aw| aw > 0.0));
+    for column in ["aw_z_rms", "aw_z_mtvv", "vdv_z"] {
+        assert_eq!(off.text(column), vec![""; 6], "{column}: not computed, so empty (not 0)");
+    }
+    assert_eq!(off.text("comfort_band"), vec!["not computed (comfort = false)"; 6]);
+    let output = run(SWEEP, &[&TINY[..], &["--set", "comfort=false", "--comfort", "aw"]].concat());
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(!output.status.success() && stderr.contains("--comfort aw uses aw"), "{stderr}");
+    assert!(stderr.contains("drop --set comfort=false"), "{stderr}");
+}
+
+#[test]
 fn bad_grids_are_refused_before_any_run_and_nothing_is_written() {
     let cases: [(&[&str], &str); 18] = [
         (&["--vary", "k=-1:5:3"], "--vary k=-1:5:3: the FMU refuses k = -1"),

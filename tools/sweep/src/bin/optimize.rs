@@ -97,6 +97,7 @@ fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
     let fmu = Fmu::load(&options.fmu)?;
     let names: Vec<(&str, &str)> = bounds.iter().map(|b| (b.name.as_str(), b.text.as_str())).collect();
     let study = Study::new(&fmu, options.road, &options.assignments, &names, options.step)?;
+    study.require_comfort("the objective or a constraint", problem.names())?;
     let ends: Vec<[f64; 2]> = bounds.iter().map(|b| [b.low, b.high]).collect();
     let axes: Vec<(&str, &[f64])> = bounds.iter().zip(&ends).map(|(b, e)| (b.text.as_str(), &e[..])).collect();
     // The box's corners, every combination of the bounds.
@@ -177,6 +178,10 @@ fn report(
         text += &report::parameter_row(&variable.name, &variable.unit, new, old);
     }
     for (i, characteristic) in CHARACTERISTICS.iter().enumerate() {
+        if at_optimum.0[i].is_nan() {
+            // Not computed: ISO 2631-1's with comfort = false.
+            continue;
+        }
         // A bare | would end a Markdown table's cell.
         let meaning = characteristic.meaning.replace('|', "\\|");
         let name = format!("{} = {meaning} [{}]", characteristic.name, study.unit(characteristic));

@@ -79,6 +79,9 @@ fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
     let fmu = Fmu::load(&options.fmu)?;
     let names: Vec<(&str, &str)> = grid.axes.iter().map(|a| (a.name.as_str(), a.text.as_str())).collect();
     let study = Study::new(&fmu, options.road, &options.assignments, &names, options.step)?;
+    if comfort == Comfort::Aw {
+        study.require_comfort("--comfort aw", ["aw"])?;
+    }
     let axes: Vec<(&str, &[f64])> = grid.axes.iter().map(|a| (a.text.as_str(), &a.values[..])).collect();
     let points: Vec<Vec<f64>> = to_run.clone().map(|i| grid.point(i)).collect();
     study.validate(&axes, points.iter().cloned())?;
