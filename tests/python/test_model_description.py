@@ -25,7 +25,7 @@ EXPECTED_TUNABLE = {**dict(zip(ref.DEFAULT_PARAMS, range(201, 211))),
 EXPECTED_DEFAULTS = {**ref.DEFAULT_PARAMS, **{n: start for n, (_, start) in EXTRA_TUNABLE.items()}}
 EXPECTED_START = dict(zip(ref.START_NAMES, range(301, 309)))
 # The one Boolean parameter: fixed, the study's linear tyre by default.
-EXPECTED_FIXED = {**EXPECTED_START, "tyre_lift_off": 215}
+EXPECTED_FIXED = {**EXPECTED_START, "tyre_lift_off": 215, "comfort": 217}
 
 
 def by_causality(md, causality):
@@ -79,6 +79,9 @@ def test_parameters_and_their_defaults(model_description):
     # tyre_lift_off is a Boolean whose start is the literal xs:boolean "false", not a number.
     lift_off = fixed["tyre_lift_off"]
     assert lift_off.type == "Boolean" and lift_off.start == "false", (lift_off.type, lift_off.start)
+    # comfort switches the ISO 2631-1 outputs, on unless set otherwise.
+    comfort = fixed["comfort"]
+    assert comfort.type == "Boolean" and comfort.start == "true", (comfort.type, comfort.start)
 
 
 def test_default_experiment(model_description):
