@@ -56,7 +56,8 @@ fn resolve<F: Copy>(function: &Result<F, libloading::Error>) -> F {
 }
 
 impl Fmu {
-    fn new() -> Self {
+    /// With the ISO 2631-1 comfort outputs computed (`comfort`, the default) or not.
+    fn new(comfort: bool) -> Self {
         // SAFETY: the library is this project's FMU; its functions have the standard's signatures.
         let binding = unsafe { Fmi2Binding::new(library_path()) }.expect("the FMU library loads");
         let (name, guid) = (CString::new("bench").unwrap(), CString::new(GUID).unwrap());
@@ -65,6 +66,8 @@ impl Fmu {
             let c =
                 binding.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 0);
             assert!(!c.is_null());
+            let switch = (Parameter::comfort.value_reference(), fmi2Boolean::from(comfort));
+            assert_eq!(binding.fmi2SetBoolean(c, &switch.0, 1, &switch.1), fmi2Status_fmi2OK);
             assert_eq!(binding.fmi2EnterInitializationMode(c), fmi2Status_fmi2OK);
             assert_eq!(binding.fmi2ExitInitializationMode(c), fmi2Status_fmi2OK);
             c
@@ -125,10 +128,20 @@ fn road_inputs(t: f64) -> InputVector {
     InputVector::from_column_slice(&[road[0], road[1], road[2], road[3], 0.0, 0.0])
 }
 
+/// The benchmark groups' names with the comfort outputs and with `comfort = false`.
+const WITH_AND_WITHOUT_COMFORT: [(bool, &str); 2] = [(true, ""), (false, "_no_comfort")];
+
 fn communication_steps(c: &mut Criterion) {
-    let mut group = c.benchmark_group("communication_step");
+    for (comfort, suffix) in WITH_AND_WITHOUT_COMFORT {
+        let mut group = c.benchmark_group(format!("communication_step{suffix}"));
+        communication_steps_of(&mut group, comfort);
+        group.finish();
+    }
+}
+
+fn communication_steps_of(group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>, comfort: bool) {
     for h in STEP_SIZES {
-        let mut fmu = Fmu::new();
+        let mut fmu = Fmu::new(comfort);
         let mut outputs = [0.0; 12];
         let roads: Vec<[f64; 2]> = (0..1000).map(|i| road_heights(i as f64 * 1e-3)).collect();
         let mut i = 0;
@@ -140,7 +153,6 @@ fn communication_steps(c: &mut Criterion) {
             })
         });
     }
-    group.finish();
 }
 
 /// The bare update as one call, the way it was timed before the step matrices moved to
@@ -163,6 +175,12 @@ fn update(
     exact.step_held(x, u)
 }
 
+/// The vehicle's x ← Φx + Γu alone: the bare update of a step with `comfort = false`.
+#[inline(never)]
+fn vehicle_update(exact: &Discretization, x: &StateVector, u: &InputVector) -> StateVector {
+    exact.step_held(x, u)
+}
+
 fn bare_update(c: &mut Criterion) {
     let system = StateSpace::new(&Parameters::default());
     let exact = system.discretize(1e-3).unwrap();
@@ -176,35 +194,47 @@ fn bare_update(c: &mut Criterion) {
             black_box(&x);
         })
     });
+    c.bench_function("bare_update_vehicle", |b| {
+        b.iter(|| {
+            i = next_index(i, inputs.len());
+            x = vehicle_update(&exact, &x, black_box(&inputs[i]));
+            black_box(&x);
+        })
+    });
 }
 
 /// A tunable parameter changed before every step: each step rebuilds the state space and its
 /// exponential.
 fn parameter_change(c: &mut Criterion) {
-    let mut fmu = Fmu::new();
-    let mut outputs = [0.0; 12];
-    let mut flip = false;
-    c.bench_function("parameter_change_and_step", |b| {
-        b.iter(|| {
-            flip = !flip;
-            fmu.set_parameter(Parameter::k, if flip { 55_000.0 } else { 56_000.0 });
-            fmu.communication_step([0.01, 0.02], 1e-3, &mut outputs);
-        })
-    });
+    for (comfort, suffix) in WITH_AND_WITHOUT_COMFORT {
+        let mut fmu = Fmu::new(comfort);
+        let mut outputs = [0.0; 12];
+        let mut flip = false;
+        c.bench_function(&format!("parameter_change_and_step{suffix}"), |b| {
+            b.iter(|| {
+                flip = !flip;
+                fmu.set_parameter(Parameter::k, if flip { 55_000.0 } else { 56_000.0 });
+                fmu.communication_step([0.01, 0.02], 1e-3, &mut outputs);
+            })
+        });
+    }
 }
 
-/// More distinct step sizes than the cache holds, in turn: every step is a first step at its size.
+/// More distinct step sizes than the caches hold (eight each, the vehicle's and the comfort
+/// panels'), in turn: every step is a first step at its size.
 fn new_step_size(c: &mut Criterion) {
-    let mut fmu = Fmu::new();
-    let mut outputs = [0.0; 12];
-    let sizes = [1.0e-3, 1.1e-3, 1.2e-3, 1.3e-3, 1.4e-3, 1.5e-3];
-    let mut i = 0;
-    c.bench_function("first_step_at_new_size", |b| {
-        b.iter(|| {
-            i = next_index(i, sizes.len());
-            fmu.communication_step([0.01, 0.02], sizes[i], &mut outputs);
-        })
-    });
+    let sizes: [f64; 10] = std::array::from_fn(|i| 1e-3 + i as f64 * 1e-4);
+    for (comfort, suffix) in WITH_AND_WITHOUT_COMFORT {
+        let mut fmu = Fmu::new(comfort);
+        let mut outputs = [0.0; 12];
+        let mut i = 0;
+        c.bench_function(&format!("first_step_at_new_size{suffix}"), |b| {
+            b.iter(|| {
+                i = next_index(i, sizes.len());
+                fmu.communication_step([0.01, 0.02], sizes[i], &mut outputs);
+            })
+        });
+    }
 }
 
 /// A 1 ms step of the model in which the left wheel leaves the road (tyre_lift_off): the event is
@@ -281,16 +311,18 @@ fn simulated_second(c: &mut Criterion) {
     let system = StateSpace::new(&Parameters::default());
     for h in STEP_SIZES {
         let steps = (1.0 / h).round() as usize;
-        let mut fmu = Fmu::new();
-        let mut outputs = [0.0; 12];
-        group.bench_with_input(BenchmarkId::new("exact_fmu", h), &h, |b, &h| {
-            b.iter(|| {
-                for n in 0..steps {
-                    fmu.communication_step(road_heights(n as f64 * h), h, &mut outputs);
-                }
-                black_box(&outputs);
-            })
-        });
+        for (comfort, suffix) in WITH_AND_WITHOUT_COMFORT {
+            let mut fmu = Fmu::new(comfort);
+            let mut outputs = [0.0; 12];
+            group.bench_with_input(BenchmarkId::new(format!("exact_fmu{suffix}"), h), &h, |b, &h| {
+                b.iter(|| {
+                    for n in 0..steps {
+                        fmu.communication_step(road_heights(n as f64 * h), h, &mut outputs);
+                    }
+                    black_box(&outputs);
+                })
+            });
+        }
         for baseline in [Baseline::Euler, Baseline::Rk4] {
             group.bench_with_input(BenchmarkId::new(baseline.name(), h), &h, |b, &h| {
                 b.iter(|| {
@@ -338,7 +370,7 @@ fn accuracy() -> serde_json::Value {
                 .map(|(k, e)| e / peaks[k % 4])
                 .fold(0.0, f64::max)
         };
-        let mut fmu = Fmu::new();
+        let mut fmu = Fmu::new(true);
         let mut outputs = [0.0; 12];
         let exact: Vec<StateVector> = (0..steps)
             .map(|n| {

@@ -73,28 +73,43 @@ fn render(criterion: &Path, native: &Value, python: &Value, sweep: &bench_sweep:
         writeln!(out, "# Benchmarks\n\nCPU: {cpu}, {cores} cores. Absolute times come from a shared, noisy machine;");
     let _ = writeln!(out, "the ratios, measured side by side in one run, are what holds.\n");
 
-    let bare = median_ns(criterion, "bare_update")?;
-    let steps: Vec<f64> =
-        STEP_SIZES.iter().map(|h| median_ns(criterion, &format!("communication_step/{h}"))).collect::<Result<_>>()?;
+    // With the ISO 2631-1 comfort outputs (the default) and with `comfort = false`.
+    let bare = [median_ns(criterion, "bare_update")?, median_ns(criterion, "bare_update_vehicle")?];
+    let steps_of = |group: &str| -> Result<Vec<f64>> {
+        STEP_SIZES.iter().map(|h| median_ns(criterion, &format!("{group}/{h}"))).collect()
+    };
+    let steps = [steps_of("communication_step")?, steps_of("communication_step_no_comfort")?];
     let _ = writeln!(out, "## One communication step through the C API\n");
     let _ = writeln!(out, "Set the two road heights, `fmi2DoStep`, read the 12 state outputs; against the bare");
-    let _ = writeln!(out, "exact update x ← Φx + Γu with the same matrices.\n");
-    let _ = writeln!(out, "| communication step | time | ratio to the bare update |\n|---|---|---|");
-    let _ = writeln!(out, "| bare update | {bare:.1} ns | 1 |");
-    for (h, t) in STEP_SIZES.iter().zip(&steps) {
-        let _ = writeln!(out, "| {h} s | {t:.1} ns | {:.2} |", t / bare);
-    }
-    let worst = steps.iter().copied().fold(0.0, f64::max);
-    let best = steps.iter().copied().fold(f64::INFINITY, f64::min);
-    let parameter = median_ns(criterion, "parameter_change_and_step")?;
-    let new_size = median_ns(criterion, "first_step_at_new_size")?;
+    let _ = writeln!(out, "exact update with the same matrices: with the comfort outputs (the default) the vehicle's");
+    let _ = writeln!(out, "x ← Φx + Γu and one comfort panel, with `comfort = false` the vehicle's alone.\n");
     let _ = writeln!(
         out,
-        "\nA tunable parameter changed before a step (rebuilding the discretisation): {:.1} µs;",
-        parameter / 1e3
+        "| communication step | with comfort | ratio | `comfort = false` | ratio |\n|---|---|---|---|---|"
+    );
+    let _ = writeln!(out, "| bare update | {:.1} ns | 1 | {:.1} ns | 1 |", bare[0], bare[1]);
+    for (i, h) in STEP_SIZES.iter().enumerate() {
+        let (on, off) = (steps[0][i], steps[1][i]);
+        let _ = writeln!(out, "| {h} s | {on:.1} ns | {:.2} | {off:.1} ns | {:.2} |", on / bare[0], off / bare[1]);
+    }
+    let worst = steps.each_ref().map(|s| s.iter().copied().fold(0.0, f64::max));
+    let best = steps.each_ref().map(|s| s.iter().copied().fold(f64::INFINITY, f64::min));
+    let both = |name: &str| -> Result<[f64; 2]> {
+        Ok([median_ns(criterion, name)? / 1e3, median_ns(criterion, &format!("{name}_no_comfort"))? / 1e3])
+    };
+    let (parameter, new_size) = (both("parameter_change_and_step")?, both("first_step_at_new_size")?);
+    let _ = writeln!(
+        out,
+        "\nA tunable parameter changed before a step (rebuilding the discretisation): {:.1} µs ({:.1} µs with \
+         `comfort = false`);",
+        parameter[0], parameter[1]
     );
     let event = median_ns(criterion, "step_with_one_event")?;
-    let _ = writeln!(out, "a first step at a new step size: {:.1} µs;", new_size / 1e3);
+    let _ = writeln!(
+        out,
+        "a first step at a new step size: {:.1} µs ({:.1} µs with `comfort = false`);",
+        new_size[0], new_size[1]
+    );
     let _ = writeln!(
         out,
         "a 1 ms step of the model in which a wheel leaves the road (tyre_lift_off: the switch located on the exact solution, the step split there): {:.1} µs.\n",
@@ -106,17 +121,19 @@ fn render(criterion: &Path, native: &Value, python: &Value, sweep: &bench_sweep:
     let _ = writeln!(out, "(inputs held over each communication step, as an FMU framework does), with the maximum");
     let _ = writeln!(out, "error of the four positions relative to their peaks over 5 s, against RK4 at 10 µs on the");
     let _ = writeln!(out, "same held inputs.\n");
-    let _ = writeln!(out, "| communication step | exact FMU | error | Euler 1 ms | error | RK4 1 ms | error |\n|---|---|---|---|---|---|---|");
+    let _ = writeln!(out, "| communication step | exact FMU | `comfort = false` | error | Euler 1 ms | error | RK4 1 ms | error |\n|---|---|---|---|---|---|---|---|");
     let accuracy = native["accuracy"].as_array().ok_or("native.json has no accuracy")?;
     let mut at_10ms = None;
     for (h, row) in STEP_SIZES.iter().zip(accuracy) {
         let time = |method: &str| median_ns(criterion, &format!("simulated_second/{method}/{h}"));
         let error = |method: &str| row["max_relative_error"][method].as_f64().unwrap_or(f64::NAN);
         let (exact, euler, rk4) = (time("exact_fmu")?, time("euler_1ms")?, time("rk4_1ms")?);
+        let vehicle_only = time("exact_fmu_no_comfort")?;
         let _ = writeln!(
             out,
-            "| {h} s | {:.1} µs | {:.1e} | {:.1} µs | {:.1e} | {:.1} µs | {:.1e} |",
+            "| {h} s | {:.1} µs | {:.1} µs | {:.1e} | {:.1} µs | {:.1e} | {:.1} µs | {:.1e} |",
             exact / 1e3,
+            vehicle_only / 1e3,
             error("exact_fmu"),
             euler / 1e3,
             error("euler_1ms"),
@@ -124,10 +141,11 @@ fn render(criterion: &Path, native: &Value, python: &Value, sweep: &bench_sweep:
             error("rk4_1ms")
         );
         if *h == "0.01" {
-            at_10ms = Some((rk4 / exact, error("rk4_1ms") / error("exact_fmu")));
+            at_10ms = Some(([rk4 / exact, rk4 / vehicle_only], error("rk4_1ms") / error("exact_fmu")));
         }
     }
     let (speedup, accuracy_gain) = at_10ms.ok_or("no 10 ms row")?;
+    let _ = writeln!(out, "\n(The comfort outputs are not computed by Euler, RK4 or the FMU with `comfort = false`.)");
 
     let _ = writeln!(out, "\n## Python: 10 s of the sinusoidal road at 1 ms\n");
     let _ = writeln!(out, "Error: the largest of the four positions' maximum errors relative to their peaks, against");
@@ -155,20 +173,26 @@ fn render(criterion: &Path, native: &Value, python: &Value, sweep: &bench_sweep:
 
     let _ = writeln!(out, "## Targets\n");
     let _ = writeln!(out, "| target | measured | |\n|---|---|---|");
-    let _ = writeln!(
-        out,
-        "| step with inputs and outputs ≤ 3× the bare update | {:.2}× (worst step size) | {} |",
-        worst / bare,
-        verdict(worst / bare <= 3.0)
-    );
-    let _ = writeln!(
-        out,
-        "| within 20% of itself from 1e-4 to 1e-1 s | {:.0}% spread | {} |",
-        (worst / best - 1.0) * 100.0,
-        verdict(worst / best <= 1.2)
-    );
-    let _ =
-        writeln!(out, "| 1 s at 10 ms ≥ 10× cheaper than RK4 at 1 ms | {speedup:.1}× | {} |", verdict(speedup >= 10.0));
+    for (i, label) in ["with comfort", "`comfort = false`"].into_iter().enumerate() {
+        let _ = writeln!(
+            out,
+            "| step with inputs and outputs ≤ 3× the bare update, {label} | {:.2}× (worst step size) | {} |",
+            worst[i] / bare[i],
+            verdict(worst[i] / bare[i] <= 3.0)
+        );
+        let _ = writeln!(
+            out,
+            "| within 20% of itself from 1e-4 to 1e-1 s, {label} | {:.0}% spread | {} |",
+            (worst[i] / best[i] - 1.0) * 100.0,
+            verdict(worst[i] / best[i] <= 1.2)
+        );
+        let _ = writeln!(
+            out,
+            "| 1 s at 10 ms ≥ 10× cheaper than RK4 at 1 ms, {label} | {:.1}× | {} |",
+            speedup[i],
+            verdict(speedup[i] >= 10.0)
+        );
+    }
     let _ = writeln!(
         out,
         "| error ≥ 1000× smaller than RK4's | {accuracy_gain:.1e}× | {} |",

@@ -49,6 +49,8 @@ pub struct Rates {
     pub native: Repeats,
     pub native_one_thread: Repeats,
     pub dask: Repeats,
+    /// The native sweep on every core with `--set comfort=false` (no ISO 2631-1 columns).
+    pub native_no_comfort: Repeats,
     pub dask_workers: u64,
     pub dask_shards: u64,
     /// The last Dask repeat's: the cluster's start, and the check and the merge on the client.
@@ -88,20 +90,24 @@ pub fn measure(fmu: &Path, python: &Path) -> Result<Rates> {
     let example = root.join("examples/sweep_dask.py");
     let words = |words: &[&OsStr]| words.iter().map(|w| w.to_os_string()).collect::<Vec<OsString>>();
     let dask = [example.as_os_str(), "--sweep".as_ref(), sweep.as_os_str(), "--workers".as_ref(), cores.as_ref()];
-    let sweeps: [(&Path, Vec<OsString>, &str, &str); 3] = [
+    let no_comfort = ["--threads".as_ref(), cores.as_ref(), "--set".as_ref(), "comfort=false".as_ref()];
+    let sweeps: [(&Path, Vec<OsString>, &str, &str); 4] = [
         (&sweep, words(&["--threads".as_ref(), cores.as_ref()]), "sweep_native", "the native sweep"),
         (&sweep, words(&["--threads".as_ref(), "1".as_ref()]), "sweep_native_1", "the native sweep on one thread"),
         (python, words(&dask), "sweep_dask", "the Dask sweep"),
+        (&sweep, words(&no_comfort), "sweep_native_no_comfort", "the native sweep without comfort"),
     ];
-    let mut rates = [Vec::new(), Vec::new(), Vec::new()];
+    let mut rates = [Vec::new(), Vec::new(), Vec::new(), Vec::new()];
     // The last repeat's stats of the Dask sweep, and each sweep's sweep.csv.
-    let (mut last, mut csv) = (Value::Null, <[PathBuf; 3]>::default());
+    let (mut last, mut csv) = (Value::Null, <[PathBuf; 4]>::default());
     for _ in 0..REPEATS {
         for (((program, args, name, what), rates), csv) in sweeps.iter().zip(&mut rates).zip(&mut csv) {
             let json;
             (json, *csv) = timed(program, args, fmu, name, what)?;
             rates.push(number(&json, "runs_per_second", Path::new(name))?);
-            last = json;
+            if *name == "sweep_dask" {
+                last = json;
+            }
         }
     }
     if std::fs::read(&csv[2]).ok() != std::fs::read(&csv[0]).ok() {
@@ -116,11 +122,12 @@ pub fn measure(fmu: &Path, python: &Path) -> Result<Rates> {
         execute(command.arg("--stats").arg(&stats), "the random-road sweep")?;
         random_road.push(number(&read_json(&stats)?, "runs_per_second", &stats)?);
     }
-    let [native, native_one_thread, dask] = rates;
-    let [native, native_one_thread, dask, random_road] = [native, native_one_thread, dask, random_road].map(|mut r| {
-        r.sort_by(f64::total_cmp);
-        Repeats(r)
-    });
+    let [native, native_one_thread, dask, native_no_comfort] = rates;
+    let [native, native_one_thread, dask, native_no_comfort, random_road] =
+        [native, native_one_thread, dask, native_no_comfort, random_road].map(|mut r| {
+            r.sort_by(f64::total_cmp);
+            Repeats(r)
+        });
     let stats = Path::new("sweep_dask.json");
     Ok(Rates {
         runs: number(&last, "runs", stats)? as u64,
@@ -128,6 +135,7 @@ pub fn measure(fmu: &Path, python: &Path) -> Result<Rates> {
         native,
         native_one_thread,
         dask,
+        native_no_comfort,
         dask_workers: number(&last, "workers", stats)? as u64,
         dask_shards: number(&last, "shards", stats)? as u64,
         dask_cluster_seconds: number(&last, "cluster_seconds", stats)?,
@@ -156,6 +164,13 @@ pub fn section(rates: &Rates) -> String {
         rates.cores,
         rates.native.median(),
         rates.native.list()
+    );
+    let _ = writeln!(
+        out,
+        "| native, `--set comfort=false` (no ISO 2631-1 columns) | {} threads | {:.0} | {} |",
+        rates.cores,
+        rates.native_no_comfort.median(),
+        rates.native_no_comfort.list()
     );
     let _ = writeln!(
         out,
@@ -196,13 +211,15 @@ pub fn section(rates: &Rates) -> String {
 
 /// The rows of the targets table.
 pub fn target_rows(rates: &Rates, verdict: fn(bool) -> &'static str) -> String {
-    let median = rates.native.median();
+    let (median, without) = (rates.native.median(), rates.native_no_comfort.median());
     let efficiency = rates.dask_efficiency();
     format!(
-        "| native sweep ≥ {TARGET:.0} five-second runs (1 ms steps) per second | {median:.0} runs/s on {} threads | {} |\n\
+        "| native sweep ≥ {TARGET:.0} five-second runs (1 ms steps) per second, with comfort | {median:.0} runs/s on {} threads | {} |\n\
+         | the same, `--set comfort=false` | {without:.0} runs/s | {} |\n\
          | Dask sweep on N workers ≥ {DASK_EFFICIENCY}·N × one thread's native rate | {:.0} runs/s = {efficiency:.2}·N × {:.0} (N = {}) | {} |\n",
         rates.cores,
         verdict(median >= TARGET),
+        verdict(without >= TARGET),
         rates.dask.median(),
         rates.native_one_thread.median(),
         rates.dask_workers,
