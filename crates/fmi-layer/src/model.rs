@@ -179,6 +179,17 @@ pub trait Model: Clone + Sized + 'static {
         fail!("this FMU has no event indicators")
     }
 
+    /// `fmi2SetTime` (Model Exchange): the solver's time, for a model whose values depend on the
+    /// time since the experiment's `start_time` (the layer has checked it: finite, not before it).
+    fn set_time(&mut self, _time: f64, _start_time: f64) {}
+
+    /// `fmi2CompletedIntegratorStep` at `time` (Model Exchange): the solver accepted its step to the
+    /// current states, where a model may take what it keeps over accepted points (a maximum, say).
+    /// It never asks for an event.
+    fn completed_integrator_step(&mut self, _time: f64) -> CallResult {
+        Ok(())
+    }
+
     /// `fmi2NewDiscreteStates` at `time` (Model Exchange's event iteration): the model brings its
     /// discrete state up to date with the continuous states and inputs. One pass settles it: the
     /// layer reports no further iteration, no state jumps and no time events.

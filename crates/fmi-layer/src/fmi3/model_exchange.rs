@@ -43,7 +43,8 @@ pub unsafe fn update_discrete_states<M: Model, C: CallTable>(
     })
 }
 
-/// Nothing to do after an accepted integrator step, and never an event to enter.
+/// The model's part of an accepted integrator step ([`Model::completed_integrator_step`]); never an
+/// event to enter.
 pub unsafe fn completed_integrator_step<M: Model, C: CallTable>(
     call: C,
     c: Component,
@@ -54,6 +55,10 @@ pub unsafe fn completed_integrator_step<M: Model, C: CallTable>(
     with_instance::<M, C>(c, call, |instance| {
         instance
             .trace(call.name(), move || format!("noSetFMUStatePriorToCurrentPoint={noSetFMUStatePriorToCurrentPoint}"));
+        // The master's out-arguments are checked before the model moves.
+        check_array(enterEventMode.cast_const(), 1, "enterEventMode")?;
+        check_array(terminateSimulation.cast_const(), 1, "terminateSimulation")?;
+        instance.completed_integrator_step()?;
         // SAFETY: the standard's contract: both point to the master's booleans.
         unsafe {
             write_out(enterEventMode, false, "enterEventMode")?;

@@ -29,7 +29,13 @@ impl<M: Model> Instance<M> {
             fail!("time = {time} must be finite and not before the startTime {start}");
         }
         self.simulation.time = time;
+        self.simulation.model.set_time(time, start);
         Ok(())
+    }
+
+    /// `fmi2CompletedIntegratorStep`: the model's part of an accepted step.
+    pub fn completed_integrator_step(&mut self) -> CallResult {
+        self.simulation.model.completed_integrator_step(self.simulation.time)
     }
 
     pub fn set_continuous_states(&mut self, states: &[f64]) -> CallResult {
