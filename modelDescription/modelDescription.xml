@@ -13,12 +13,14 @@
   generationTool="written by hand; GUID filled in at build time by the HalfVehicleRoll workspace's model-description crate"
   variableNamingConvention="flat"
   numberOfEventIndicators="8">
-  <!-- Model Exchange: the same library gives a solver the eight states' derivatives (A x + B u + e
-       in the current mode) and their exact Jacobians; its eight event indicators are the switching
+  <!-- Model Exchange: the same library gives a solver the eight vehicle states' derivatives (A x +
+       B u + e in the current mode), then the 27 comfort states' (the ISO 2631-1 filters and the
+       integrals behind the comfort outputs), and their exact Jacobians; MTVV is the largest running
+       r.m.s. at the solver's completed steps and events; its eight event indicators are the switching
        functions of the tyres and bump stops (docs/model.md, "Where the mode changes"). -->
   <ModelExchange
     modelIdentifier="HalfVehicleRoll"
-    completedIntegratorStepNotNeeded="true"
+    completedIntegratorStepNotNeeded="false"
     canGetAndSetFMUstate="true"
     canSerializeFMUstate="true"
     providesDirectionalDerivative="true"
@@ -45,6 +47,15 @@
     <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
     <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="m/s3"><BaseUnit m="1" s="-3"/></Unit>
+    <Unit name="rad/s3"><BaseUnit rad="1" s="-3"/></Unit>
+    <Unit name="m2/s3"><BaseUnit m="2" s="-3"/></Unit>
+    <Unit name="m2/s4"><BaseUnit m="2" s="-4"/></Unit>
+    <Unit name="m2/s5"><BaseUnit m="2" s="-5"/></Unit>
+    <Unit name="rad2/s3"><BaseUnit rad="2" s="-3"/></Unit>
+    <Unit name="rad2/s4"><BaseUnit rad="2" s="-4"/></Unit>
+    <Unit name="m4/s7"><BaseUnit m="4" s="-7"/></Unit>
+    <Unit name="m4/s8"><BaseUnit m="4" s="-8"/></Unit>
     <!-- The vibration dose value's unit (ISO 2631-1 Eq. 5): its exponent 7/4 of s is no integer,
          which BaseUnit requires, so the unit has none. -->
     <Unit name="m/s1.75"/>
@@ -243,47 +254,47 @@
     </ScalarVariable>
     <!-- 37 -->
     <ScalarVariable name="aw_z" valueReference="131" causality="output" variability="continuous"
-      description="ISO 2631-1 Wk-weighted vertical acceleration of the body at its centre, a_w,z = Wk(d2z_v/dt2); Co-Simulation only (0 in Model Exchange)">
+      description="ISO 2631-1 Wk-weighted vertical acceleration of the body at its centre, a_w,z = Wk(d2z_v/dt2)">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 38 -->
     <ScalarVariable name="aw_seat" valueReference="132" causality="output" variability="continuous"
-      description="ISO 2631-1 Wk-weighted vertical acceleration at the seat, Wk(d2z_v/dt2 + y_seat d2theta_v/dt2); Co-Simulation only (0 in Model Exchange)">
+      description="ISO 2631-1 Wk-weighted vertical acceleration at the seat, Wk(d2z_v/dt2 + y_seat d2theta_v/dt2)">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 39 -->
     <ScalarVariable name="aw_roll" valueReference="133" causality="output" variability="continuous"
-      description="ISO 2631-1 We-weighted roll acceleration of the body, We(d2theta_v/dt2); Co-Simulation only (0 in Model Exchange)">
+      description="ISO 2631-1 We-weighted roll acceleration of the body, We(d2theta_v/dt2)">
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <!-- 40 -->
     <ScalarVariable name="aw_z_rms" valueReference="134" causality="output" variability="continuous"
-      description="Overall r.m.s. of aw_z since the start time, sqrt(integral of aw_z^2 dt / (t - t_start)) (ISO 2631-1 Eq. 1; 0 at the start); Co-Simulation only (0 in Model Exchange)">
+      description="Overall r.m.s. of aw_z since the start time, sqrt(integral of aw_z^2 dt / (t - t_start)) (ISO 2631-1 Eq. 1; 0 at the start)">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 41 -->
     <ScalarVariable name="aw_seat_rms" valueReference="135" causality="output" variability="continuous"
-      description="Overall r.m.s. of aw_seat since the start time (0 at the start); Co-Simulation only (0 in Model Exchange)">
+      description="Overall r.m.s. of aw_seat since the start time (0 at the start)">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 42 -->
     <ScalarVariable name="aw_roll_rms" valueReference="136" causality="output" variability="continuous"
-      description="Overall r.m.s. of aw_roll since the start time (0 at the start); Co-Simulation only (0 in Model Exchange)">
+      description="Overall r.m.s. of aw_roll since the start time (0 at the start)">
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <!-- 43 -->
     <ScalarVariable name="aw_z_running_rms" valueReference="137" causality="output" variability="continuous"
-      description="Running r.m.s. of aw_z by ISO 2631-1 Eq. 3, exponential averaging with tau = 1 s; Co-Simulation only (0 in Model Exchange)">
+      description="Running r.m.s. of aw_z by ISO 2631-1 Eq. 3, exponential averaging with tau = 1 s">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 44 -->
     <ScalarVariable name="aw_z_mtvv" valueReference="138" causality="output" variability="continuous"
-      description="Maximum transient vibration value of aw_z: the largest aw_z_running_rms since the start time (ISO 2631-1 Eq. 4); Co-Simulation only (0 in Model Exchange)">
+      description="Maximum transient vibration value of aw_z: the largest aw_z_running_rms since the start time (ISO 2631-1 Eq. 4; located inside steps in Co-Simulation, in Model Exchange the largest at the points the solver accepts and at events)">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 45 -->
     <ScalarVariable name="vdv_z" valueReference="139" causality="output" variability="continuous"
-      description="Vibration dose value of aw_z since the start time, (integral of aw_z^4 dt)^(1/4) (ISO 2631-1 Eq. 5); Co-Simulation only (0 in Model Exchange)">
+      description="Vibration dose value of aw_z since the start time, (integral of aw_z^4 dt)^(1/4) (ISO 2631-1 Eq. 5)">
       <Real unit="m/s1.75"/>
     </ScalarVariable>
     <!-- 46 -->
@@ -406,6 +417,278 @@
       description="Initial axle roll rate dtheta_a/dt(0)">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
+    <!-- Model Exchange's comfort states after the vehicle's eight (docs/model.md, "Comfort in Model
+         Exchange"): the weighting filters' states and the integrals behind the comfort outputs. -->
+    <!-- 70 -->
+    <ScalarVariable name="w_z[1]" valueReference="601" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 1 of 8 for aw_z, driven by d2z_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="w_z[2]" valueReference="602" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 2 of 8 for aw_z, driven by d2z_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="w_z[3]" valueReference="603" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 3 of 8 for aw_z, driven by d2z_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 73 -->
+    <ScalarVariable name="w_z[4]" valueReference="604" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 4 of 8 for aw_z, driven by d2z_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 74 -->
+    <ScalarVariable name="w_z[5]" valueReference="605" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 5 of 8 for aw_z, driven by d2z_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 75 -->
+    <ScalarVariable name="w_z[6]" valueReference="606" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 6 of 8 for aw_z, driven by d2z_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 76 -->
+    <ScalarVariable name="w_z[7]" valueReference="607" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 7 of 8 for aw_z, driven by d2z_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 77 -->
+    <ScalarVariable name="w_z[8]" valueReference="608" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 8 of 8 for aw_z, driven by d2z_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 78 -->
+    <ScalarVariable name="w_seat[1]" valueReference="609" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 1 of 8 for aw_seat, driven by d2z_v/dt2 + y_seat d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 79 -->
+    <ScalarVariable name="w_seat[2]" valueReference="610" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 2 of 8 for aw_seat, driven by d2z_v/dt2 + y_seat d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 80 -->
+    <ScalarVariable name="w_seat[3]" valueReference="611" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 3 of 8 for aw_seat, driven by d2z_v/dt2 + y_seat d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 81 -->
+    <ScalarVariable name="w_seat[4]" valueReference="612" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 4 of 8 for aw_seat, driven by d2z_v/dt2 + y_seat d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 82 -->
+    <ScalarVariable name="w_seat[5]" valueReference="613" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 5 of 8 for aw_seat, driven by d2z_v/dt2 + y_seat d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 83 -->
+    <ScalarVariable name="w_seat[6]" valueReference="614" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 6 of 8 for aw_seat, driven by d2z_v/dt2 + y_seat d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 84 -->
+    <ScalarVariable name="w_seat[7]" valueReference="615" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 7 of 8 for aw_seat, driven by d2z_v/dt2 + y_seat d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 85 -->
+    <ScalarVariable name="w_seat[8]" valueReference="616" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 8 of 8 for aw_seat, driven by d2z_v/dt2 + y_seat d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 86 -->
+    <ScalarVariable name="w_roll[1]" valueReference="617" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 We filter state 1 of 6 for aw_roll, driven by d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 87 -->
+    <ScalarVariable name="w_roll[2]" valueReference="618" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 We filter state 2 of 6 for aw_roll, driven by d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 88 -->
+    <ScalarVariable name="w_roll[3]" valueReference="619" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 We filter state 3 of 6 for aw_roll, driven by d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 89 -->
+    <ScalarVariable name="w_roll[4]" valueReference="620" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 We filter state 4 of 6 for aw_roll, driven by d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 90 -->
+    <ScalarVariable name="w_roll[5]" valueReference="621" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 We filter state 5 of 6 for aw_roll, driven by d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 91 -->
+    <ScalarVariable name="w_roll[6]" valueReference="622" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 We filter state 6 of 6 for aw_roll, driven by d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <!-- 92 -->
+    <ScalarVariable name="int_aw_z2" valueReference="623" causality="local" variability="continuous" initial="exact"
+      description="Integral of aw_z^2 dt since the start time (aw_z_rms = sqrt(int_aw_z2 / (t - t_start)))">
+      <Real unit="m2/s3" start="0"/>
+    </ScalarVariable>
+    <!-- 93 -->
+    <ScalarVariable name="int_aw_seat2" valueReference="624" causality="local" variability="continuous" initial="exact"
+      description="Integral of aw_seat^2 dt since the start time">
+      <Real unit="m2/s3" start="0"/>
+    </ScalarVariable>
+    <!-- 94 -->
+    <ScalarVariable name="int_aw_roll2" valueReference="625" causality="local" variability="continuous" initial="exact"
+      description="Integral of aw_roll^2 dt since the start time">
+      <Real unit="rad2/s3" start="0"/>
+    </ScalarVariable>
+    <!-- 95 -->
+    <ScalarVariable name="int_aw_z4" valueReference="626" causality="local" variability="continuous" initial="exact"
+      description="Integral of aw_z^4 dt since the start time (vdv_z = int_aw_z4^(1/4))">
+      <Real unit="m4/s7" nominal="10" start="0"/>
+    </ScalarVariable>
+    <!-- 96 -->
+    <ScalarVariable name="aw_z_ms_running" valueReference="627" causality="local" variability="continuous" initial="exact"
+      description="Running mean square m of aw_z by ISO 2631-1 Eq. 3, dm/dt = (aw_z^2 - m)/tau with tau = 1 s (aw_z_running_rms = sqrt(m))">
+      <Real unit="m2/s4" start="0"/>
+    </ScalarVariable>
+    <!-- 97 -->
+    <ScalarVariable name="der(w_z[1])" valueReference="651" causality="local" variability="continuous"
+      description="Time derivative of w_z[1]: row 1 of the Wk realization, a w + b (d2z_v/dt2)">
+      <Real derivative="70" unit="m/s3"/>
+    </ScalarVariable>
+    <!-- 98 -->
+    <ScalarVariable name="der(w_z[2])" valueReference="652" causality="local" variability="continuous"
+      description="Time derivative of w_z[2]: row 2 of the Wk realization, a w + b (d2z_v/dt2)">
+      <Real derivative="71" unit="m/s3"/>
+    </ScalarVariable>
+    <!-- 99 -->
+    <ScalarVariable name="der(w_z[3])" valueReference="653" causality="local" variability="continuous"
+      description="Time derivative of w_z[3]: row 3 of the Wk realization, a w + b (d2z_v/dt2)">
+      <Real derivative="72" unit="m/s3"/>
+    </ScalarVariable>
+    <!-- 100 -->
+    <ScalarVariable name="der(w_z[4])" valueReference="654" causality="local" variability="continuous"
+      description="Time derivative of w_z[4]: row 4 of the Wk realization, a w + b (d2z_v/dt2)">
+      <Real derivative="73" unit="m/s3"/>
+    </ScalarVariable>
+    <!-- 101 -->
+    <ScalarVariable name="der(w_z[5])" valueReference="655" causality="local" variability="continuous"
+      description="Time derivative of w_z[5]: row 5 of the Wk realization, a w + b (d2z_v/dt2)">
+      <Real derivative="74" unit="m/s3"/>
+    </ScalarVariable>
+    <!-- 102 -->
+    <ScalarVariable name="der(w_z[6])" valueReference="656" causality="local" variability="continuous"
+      description="Time derivative of w_z[6]: row 6 of the Wk realization, a w + b (d2z_v/dt2)">
+      <Real derivative="75" unit="m/s3"/>
+    </ScalarVariable>
+    <!-- 103 -->
+    <ScalarVariable name="der(w_z[7])" valueReference="657" causality="local" variability="continuous"
+      description="Time derivative of w_z[7]: row 7 of the Wk realization, a w + b (d2z_v/dt2)">
+      <Real derivative="76" unit="m/s3"/>
+    </ScalarVariable>
+    <!-- 104 -->
+    <ScalarVariable name="der(w_z[8])" valueReference="658" causality="local" variability="continuous"
+      description="Time derivative of w_z[8]: row 8 of the Wk realization, a w + b (d2z_v/dt2)">
+      <Real derivative="77" unit="m/s3"/>
+    </ScalarVariable>
+    <!-- 105 -->
+    <ScalarVariable name="der(w_seat[1])" valueReference="659" causality="local" variability="continuous"
+      description="Time derivative of w_seat[1]: row 1 of the Wk realization, a w + b (d2z_v/dt2 + y_seat d2theta_v/dt2)">
+      <Real derivative="78" unit="m/s3"/>
+    </ScalarVariable>
+    <!-- 106 -->
+    <ScalarVariable name="der(w_seat[2])" valueReference="660" causality="local" variability="continuous"
+      description="Time derivative of w_seat[2]: row 2 of the Wk realization, a w + b (d2z_v/dt2 + y_seat d2theta_v/dt2)">
+      <Real derivative="79" unit="m/s3"/>
+    </ScalarVariable>
+    <!-- 107 -->
+    <ScalarVariable name="der(w_seat[3])" valueReference="661" causality="local" variability="continuous"
+      description="Time derivative of w_seat[3]: row 3 of the Wk realization, a w + b (d2z_v/dt2 + y_seat d2theta_v/dt2)">
+      <Real derivative="80" unit="m/s3"/>
+    </ScalarVariable>
+    <!-- 108 -->
+    <ScalarVariable name="der(w_seat[4])" valueReference="662" causality="local" variability="continuous"
+      description="Time derivative of w_seat[4]: row 4 of the Wk realization, a w + b (d2z_v/dt2 + y_seat d2theta_v/dt2)">
+      <Real derivative="81" unit="m/s3"/>
+    </ScalarVariable>
+    <!-- 109 -->
+    <ScalarVariable name="der(w_seat[5])" valueReference="663" causality="local" variability="continuous"
+      description="Time derivative of w_seat[5]: row 5 of the Wk realization, a w + b (d2z_v/dt2 + y_seat d2theta_v/dt2)">
+      <Real derivative="82" unit="m/s3"/>
+    </ScalarVariable>
+    <!-- 110 -->
+    <ScalarVariable name="der(w_seat[6])" valueReference="664" causality="local" variability="continuous"
+      description="Time derivative of w_seat[6]: row 6 of the Wk realization, a w + b (d2z_v/dt2 + y_seat d2theta_v/dt2)">
+      <Real derivative="83" unit="m/s3"/>
+    </ScalarVariable>
+    <!-- 111 -->
+    <ScalarVariable name="der(w_seat[7])" valueReference="665" causality="local" variability="continuous"
+      description="Time derivative of w_seat[7]: row 7 of the Wk realization, a w + b (d2z_v/dt2 + y_seat d2theta_v/dt2)">
+      <Real derivative="84" unit="m/s3"/>
+    </ScalarVariable>
+    <!-- 112 -->
+    <ScalarVariable name="der(w_seat[8])" valueReference="666" causality="local" variability="continuous"
+      description="Time derivative of w_seat[8]: row 8 of the Wk realization, a w + b (d2z_v/dt2 + y_seat d2theta_v/dt2)">
+      <Real derivative="85" unit="m/s3"/>
+    </ScalarVariable>
+    <!-- 113 -->
+    <ScalarVariable name="der(w_roll[1])" valueReference="667" causality="local" variability="continuous"
+      description="Time derivative of w_roll[1]: row 1 of the We realization, a w + b (d2theta_v/dt2)">
+      <Real derivative="86" unit="rad/s3"/>
+    </ScalarVariable>
+    <!-- 114 -->
+    <ScalarVariable name="der(w_roll[2])" valueReference="668" causality="local" variability="continuous"
+      description="Time derivative of w_roll[2]: row 2 of the We realization, a w + b (d2theta_v/dt2)">
+      <Real derivative="87" unit="rad/s3"/>
+    </ScalarVariable>
+    <!-- 115 -->
+    <ScalarVariable name="der(w_roll[3])" valueReference="669" causality="local" variability="continuous"
+      description="Time derivative of w_roll[3]: row 3 of the We realization, a w + b (d2theta_v/dt2)">
+      <Real derivative="88" unit="rad/s3"/>
+    </ScalarVariable>
+    <!-- 116 -->
+    <ScalarVariable name="der(w_roll[4])" valueReference="670" causality="local" variability="continuous"
+      description="Time derivative of w_roll[4]: row 4 of the We realization, a w + b (d2theta_v/dt2)">
+      <Real derivative="89" unit="rad/s3"/>
+    </ScalarVariable>
+    <!-- 117 -->
+    <ScalarVariable name="der(w_roll[5])" valueReference="671" causality="local" variability="continuous"
+      description="Time derivative of w_roll[5]: row 5 of the We realization, a w + b (d2theta_v/dt2)">
+      <Real derivative="90" unit="rad/s3"/>
+    </ScalarVariable>
+    <!-- 118 -->
+    <ScalarVariable name="der(w_roll[6])" valueReference="672" causality="local" variability="continuous"
+      description="Time derivative of w_roll[6]: row 6 of the We realization, a w + b (d2theta_v/dt2)">
+      <Real derivative="91" unit="rad/s3"/>
+    </ScalarVariable>
+    <!-- 119 -->
+    <ScalarVariable name="der(int_aw_z2)" valueReference="673" causality="local" variability="continuous"
+      description="Time derivative of int_aw_z2, aw_z^2">
+      <Real derivative="92" unit="m2/s4"/>
+    </ScalarVariable>
+    <!-- 120 -->
+    <ScalarVariable name="der(int_aw_seat2)" valueReference="674" causality="local" variability="continuous"
+      description="Time derivative of int_aw_seat2, aw_seat^2">
+      <Real derivative="93" unit="m2/s4"/>
+    </ScalarVariable>
+    <!-- 121 -->
+    <ScalarVariable name="der(int_aw_roll2)" valueReference="675" causality="local" variability="continuous"
+      description="Time derivative of int_aw_roll2, aw_roll^2">
+      <Real derivative="94" unit="rad2/s4"/>
+    </ScalarVariable>
+    <!-- 122 -->
+    <ScalarVariable name="der(int_aw_z4)" valueReference="676" causality="local" variability="continuous"
+      description="Time derivative of int_aw_z4, aw_z^4">
+      <Real derivative="95" unit="m4/s8"/>
+    </ScalarVariable>
+    <!-- 123 -->
+    <ScalarVariable name="der(aw_z_ms_running)" valueReference="677" causality="local" variability="continuous"
+      description="Time derivative of aw_z_ms_running, (aw_z^2 - m)/tau">
+      <Real derivative="96" unit="m2/s5"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -439,15 +722,15 @@
       <Unknown index="34" dependencies="7 10 13 16"/> <!-- Fstop_r -->
       <Unknown index="35" dependencies="1 3 13 14 16 17"/> <!-- contact_l -->
       <Unknown index="36" dependencies="2 4 13 14 16 17"/> <!-- contact_r -->
-      <Unknown index="37" dependencies=""/> <!-- aw_z -->
-      <Unknown index="38" dependencies=""/> <!-- aw_seat -->
-      <Unknown index="39" dependencies=""/> <!-- aw_roll -->
-      <Unknown index="40" dependencies=""/> <!-- aw_z_rms -->
-      <Unknown index="41" dependencies=""/> <!-- aw_seat_rms -->
-      <Unknown index="42" dependencies=""/> <!-- aw_roll_rms -->
-      <Unknown index="43" dependencies=""/> <!-- aw_z_running_rms -->
+      <Unknown index="37" dependencies="74 75 76 77"/> <!-- aw_z -->
+      <Unknown index="38" dependencies="82 83 84 85"/> <!-- aw_seat -->
+      <Unknown index="39" dependencies="90 91"/> <!-- aw_roll -->
+      <Unknown index="40" dependencies="92"/> <!-- aw_z_rms -->
+      <Unknown index="41" dependencies="93"/> <!-- aw_seat_rms -->
+      <Unknown index="42" dependencies="94"/> <!-- aw_roll_rms -->
+      <Unknown index="43" dependencies="96"/> <!-- aw_z_running_rms -->
       <Unknown index="44" dependencies=""/> <!-- aw_z_mtvv -->
-      <Unknown index="45" dependencies=""/> <!-- vdv_z -->
+      <Unknown index="45" dependencies="95"/> <!-- vdv_z -->
     </Outputs>
     <Derivatives>
       <Unknown index="8" dependencies="8"/> <!-- zv_dot -->
@@ -458,6 +741,33 @@
       <Unknown index="12" dependencies="5 6 7 10 11 13 16 17"/> <!-- theta_v_ddot -->
       <Unknown index="15" dependencies="1 2 3 4 5 6 7 8 10 13 14 16 17"/> <!-- za_ddot -->
       <Unknown index="18" dependencies="1 2 3 4 5 6 7 10 11 13 14 16 17"/> <!-- theta_a_ddot -->
+      <Unknown index="97" dependencies="71"/> <!-- der(w_z[1]) -->
+      <Unknown index="98" dependencies="5 6 7 8 10 13 14 16 70 71"/> <!-- der(w_z[2]) -->
+      <Unknown index="99" dependencies="73"/> <!-- der(w_z[3]) -->
+      <Unknown index="100" dependencies="5 6 7 8 10 13 14 16 70 71 72 73"/> <!-- der(w_z[4]) -->
+      <Unknown index="101" dependencies="75"/> <!-- der(w_z[5]) -->
+      <Unknown index="102" dependencies="72 74 75"/> <!-- der(w_z[6]) -->
+      <Unknown index="103" dependencies="77"/> <!-- der(w_z[7]) -->
+      <Unknown index="104" dependencies="74 75 76 77"/> <!-- der(w_z[8]) -->
+      <Unknown index="105" dependencies="79"/> <!-- der(w_seat[1]) -->
+      <Unknown index="106" dependencies="5 6 7 8 10 11 13 14 16 17 78 79"/> <!-- der(w_seat[2]) -->
+      <Unknown index="107" dependencies="81"/> <!-- der(w_seat[3]) -->
+      <Unknown index="108" dependencies="5 6 7 8 10 11 13 14 16 17 78 79 80 81"/> <!-- der(w_seat[4]) -->
+      <Unknown index="109" dependencies="83"/> <!-- der(w_seat[5]) -->
+      <Unknown index="110" dependencies="80 82 83"/> <!-- der(w_seat[6]) -->
+      <Unknown index="111" dependencies="85"/> <!-- der(w_seat[7]) -->
+      <Unknown index="112" dependencies="82 83 84 85"/> <!-- der(w_seat[8]) -->
+      <Unknown index="113" dependencies="87"/> <!-- der(w_roll[1]) -->
+      <Unknown index="114" dependencies="5 6 7 10 11 13 16 17 86 87"/> <!-- der(w_roll[2]) -->
+      <Unknown index="115" dependencies="89"/> <!-- der(w_roll[3]) -->
+      <Unknown index="116" dependencies="5 6 7 10 11 13 16 17 86 87 88 89"/> <!-- der(w_roll[4]) -->
+      <Unknown index="117" dependencies="91"/> <!-- der(w_roll[5]) -->
+      <Unknown index="118" dependencies="88 90 91"/> <!-- der(w_roll[6]) -->
+      <Unknown index="119" dependencies="74 75 76 77"/> <!-- der(int_aw_z2) -->
+      <Unknown index="120" dependencies="82 83 84 85"/> <!-- der(int_aw_seat2) -->
+      <Unknown index="121" dependencies="90 91"/> <!-- der(int_aw_roll2) -->
+      <Unknown index="122" dependencies="74 75 76 77"/> <!-- der(int_aw_z4) -->
+      <Unknown index="123" dependencies="74 75 76 77 96"/> <!-- der(aw_z_ms_running) -->
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="7"/> <!-- zv -->
@@ -499,6 +809,33 @@
       <Unknown index="43"/> <!-- aw_z_running_rms -->
       <Unknown index="44"/> <!-- aw_z_mtvv -->
       <Unknown index="45"/> <!-- vdv_z -->
+      <Unknown index="97"/> <!-- der(w_z[1]) -->
+      <Unknown index="98"/> <!-- der(w_z[2]) -->
+      <Unknown index="99"/> <!-- der(w_z[3]) -->
+      <Unknown index="100"/> <!-- der(w_z[4]) -->
+      <Unknown index="101"/> <!-- der(w_z[5]) -->
+      <Unknown index="102"/> <!-- der(w_z[6]) -->
+      <Unknown index="103"/> <!-- der(w_z[7]) -->
+      <Unknown index="104"/> <!-- der(w_z[8]) -->
+      <Unknown index="105"/> <!-- der(w_seat[1]) -->
+      <Unknown index="106"/> <!-- der(w_seat[2]) -->
+      <Unknown index="107"/> <!-- der(w_seat[3]) -->
+      <Unknown index="108"/> <!-- der(w_seat[4]) -->
+      <Unknown index="109"/> <!-- der(w_seat[5]) -->
+      <Unknown index="110"/> <!-- der(w_seat[6]) -->
+      <Unknown index="111"/> <!-- der(w_seat[7]) -->
+      <Unknown index="112"/> <!-- der(w_seat[8]) -->
+      <Unknown index="113"/> <!-- der(w_roll[1]) -->
+      <Unknown index="114"/> <!-- der(w_roll[2]) -->
+      <Unknown index="115"/> <!-- der(w_roll[3]) -->
+      <Unknown index="116"/> <!-- der(w_roll[4]) -->
+      <Unknown index="117"/> <!-- der(w_roll[5]) -->
+      <Unknown index="118"/> <!-- der(w_roll[6]) -->
+      <Unknown index="119"/> <!-- der(int_aw_z2) -->
+      <Unknown index="120"/> <!-- der(int_aw_seat2) -->
+      <Unknown index="121"/> <!-- der(int_aw_roll2) -->
+      <Unknown index="122"/> <!-- der(int_aw_z4) -->
+      <Unknown index="123"/> <!-- der(aw_z_ms_running) -->
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

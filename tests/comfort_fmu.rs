@@ -8,7 +8,7 @@ use fmi::fmi2::instance::{Common as _, ModelExchange as _};
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet};
 use halfvehicleroll::model::{ComfortQuantity as Q, HalfVehicle, InputVector, Parameters};
-use halfvehicleroll::variables::{Input, Output};
+use halfvehicleroll::variables::{Input, Output, CONTINUOUS_STATES};
 
 use common::packages::packaged_fmi3_fmu;
 use common::{import_packaged, sinusoidal_road};
@@ -116,21 +116,57 @@ fn fmi3_co_simulation_gives_the_models_comfort_and_a_reset_clears_it() {
     assert_eq!(values, vec![0.0; vrs.len()]);
 }
 
-/// Model Exchange does not integrate the filters (docs/model.md, "Comfort in Model Exchange"): the
-/// comfort outputs keep their start values, 0, while the vehicle moves.
+/// Model Exchange's comfort states are the integrals behind the outputs (docs/model.md, "Comfort in
+/// Model Exchange"): with T the time since the start, aw_z_rms = sqrt(∫aw_z²/T) (ISO 2631-1 Eq. 1),
+/// the running r.m.s. sqrt(m) (Eq. 3), VDV (∫aw_z⁴)^¼ (Eq. 5), and MTVV the largest running r.m.s.
+/// (Eq. 4) at the points the solver completed, not where it only evaluated.
 #[test]
-fn model_exchange_leaves_the_comfort_outputs_at_their_start_values() {
+fn model_exchange_gives_the_comfort_outputs_of_its_states() {
     let import = import_packaged();
     let mut fmu = import.instantiate_me("comfort-me", false, true).expect("instantiates");
-    fmu.setup_experiment(None, 0.0, None).unwrap();
+    fmu.setup_experiment(None, 0.25, None).unwrap();
     fmu.enter_initialization_mode().unwrap();
     fmu.exit_initialization_mode().unwrap();
     let mut flags = fmi::EventFlags::default();
     fmu.new_discrete_states(&mut flags).unwrap();
     fmu.enter_continuous_time_mode().unwrap();
-    fmu.set_time(0.5).unwrap();
-    fmu.set_continuous_states(&[0.01, 0.02, 0.0, 0.0, 0.3, -0.2, 0.1, 0.0]).unwrap();
+    let names: Vec<&str> = CONTINUOUS_STATES.iter().map(|v| v.name()).collect();
+    let at = |name: &str| names.iter().position(|n| *n == name).unwrap_or_else(|| panic!("{name} in {names:?}"));
+    let mut x = vec![0.0; names.len()];
+    x[..8].copy_from_slice(&[0.01, 0.02, 0.0, 0.0, 0.3, -0.2, 0.1, 0.0]);
+    let (squares, fourth) = ([1.5, 2.0, 0.5], 3.0);
+    for (name, value) in ["int_aw_z2", "int_aw_seat2", "int_aw_roll2"].into_iter().zip(squares) {
+        x[at(name)] = value;
+    }
+    x[at("int_aw_z4")] = fourth;
+    let mut set = |fmu: &mut fmi::fmi2::instance::InstanceME, time: f64, m: f64| {
+        x[at("aw_z_ms_running")] = m;
+        fmu.set_time(time).unwrap();
+        fmu.set_continuous_states(&x).unwrap();
+    };
     let (vrs, mut values) = (comfort_vrs(), vec![f64::NAN; 9]);
+    let completed = |fmu: &mut fmi::fmi2::instance::InstanceME| {
+        let (mut event, mut terminate) = (true, true);
+        fmu.completed_integrator_step(true, &mut event, &mut terminate).unwrap();
+        assert!(!event && !terminate);
+    };
+    // Accepted at m = 0.81, then at 0.36; then evaluated (not accepted) at 1.44.
+    for m in [0.81, 0.36] {
+        set(&mut fmu, 2.25, m);
+        completed(&mut fmu);
+    }
+    set(&mut fmu, 2.25, 1.44);
     fmu.get_real(&vrs, &mut values).unwrap();
-    assert_eq!(values, vec![0.0; 9]);
+    let t = 2.25 - 0.25;
+    let rms = squares.map(|s: f64| (s / t).sqrt());
+    let expected = [rms[0], rms[1], rms[2], 1.2, 0.9, fourth.powf(0.25)];
+    let got = [values[3], values[4], values[5], values[6], values[7], values[8]];
+    for (got, want) in got.iter().zip(expected) {
+        assert!((got - want).abs() <= 1e-15 * want, "{got} vs {want}: {values:?}");
+    }
+    // The filters at rest weigh nothing.
+    assert_eq!(values[..3], [0.0; 3]);
+    completed(&mut fmu);
+    fmu.get_real(&vrs, &mut values).unwrap();
+    assert_eq!(values[7], 1.2, "MTVV after the step at m = 1.44 was accepted");
 }

@@ -16,6 +16,22 @@ use halfvehicleroll::variables::{Input, Output, Parameter, GUID};
 use common::physics::{self, Physics, DERIVATIVES, INPUTS, STATES};
 use common::{errors_of, import_packaged, messages_of, record_log_messages, sinusoidal_road};
 
+/// Model Exchange's number of continuous states: the vehicle's eight, then the comfort states.
+const NX: usize = halfvehicleroll::variables::CONTINUOUS_STATES.len();
+
+/// ISO 2631-1's outputs, which Model Exchange integrates through its comfort states.
+const COMFORT_OUTPUTS: [Output; 9] = [
+    Output::aw_z,
+    Output::aw_seat,
+    Output::aw_roll,
+    Output::aw_z_rms,
+    Output::aw_seat_rms,
+    Output::aw_roll_rms,
+    Output::aw_z_running_rms,
+    Output::aw_z_mtvv,
+    Output::vdv_z,
+];
+
 #[test]
 fn model_description_is_the_one_the_library_was_built_from() {
     let import = import_packaged();
@@ -96,10 +112,11 @@ fn model_exchange_gives_a_rust_solver_the_equations_derivatives() {
     let import = import_packaged();
     let md = import.model_description();
     assert_eq!(md.model_exchange.as_ref().map(|me| me.model_identifier.as_str()), Some("HalfVehicleRoll"));
-    assert_eq!((md.num_states(), md.num_event_indicators()), (8, 8));
+    assert_eq!((md.num_states(), md.num_event_indicators()), (NX, 8));
     let vr = value_references(&import);
     // The state vector is in ModelStructure/Derivatives' order: the states whose derivatives it
-    // lists, which must be docs/model.md's x for the oracle's A x + B u to apply as it is.
+    // lists, which must be docs/model.md's x (then the comfort states) for the oracle's A x + B u to
+    // apply as it is.
     let variables = &md.model_variables.variables;
     let me_states: Vec<&str> = (md.model_structure.derivatives.unknowns.iter())
         .map(|unknown| match &variables[unknown.index as usize - 1].elem {
@@ -107,7 +124,7 @@ fn model_exchange_gives_a_rust_solver_the_equations_derivatives() {
             other => panic!("a derivative that is not Real: {other:?}"),
         })
         .collect();
-    assert_eq!(me_states, STATES);
+    assert_eq!(me_states[..8], STATES);
     let physics = Physics { c_t: 300.0, ..Physics::study() };
     let road_vrs: Vec<u32> = INPUTS[..4].iter().map(|name| vr(name)).collect();
 
@@ -120,7 +137,7 @@ fn model_exchange_gives_a_rust_solver_the_equations_derivatives() {
     fmu.new_discrete_states(&mut flags).unwrap();
     assert_eq!(flags, EventFlags::default(), "no events: the iteration ends at once");
     fmu.enter_continuous_time_mode().unwrap();
-    let mut nominals = [0.0; 8];
+    let mut nominals = [0.0; NX];
     fmu.get_nominals_of_continuous_states(&mut nominals).unwrap();
     assert!(nominals.iter().all(|n| n.is_finite() && *n > 0.0), "{nominals:?}");
 
@@ -144,15 +161,17 @@ fn model_exchange_gives_a_rust_solver_the_equations_derivatives() {
     }
 
     // Classic Runge-Kutta over 1 s of the sinusoidal road, held over each step as Co-Simulation
-    // holds it; every evaluation is checked against the equations.
+    // holds it, the vehicle's eight states and the comfort states after them; every evaluation of
+    // the vehicle's is checked against the equations.
     let (h, steps) = (1e-3, 1000);
-    let mut x = [0.0; 8];
-    let derivative = |fmu: &mut fmi::fmi2::instance::InstanceME, t: f64, x: &[f64; 8], u: &[f64; 6]| {
+    let mut x = [0.0; NX];
+    let derivative = |fmu: &mut fmi::fmi2::instance::InstanceME, t: f64, x: &[f64; NX], u: &[f64; 6]| {
         fmu.set_time(t).unwrap();
         fmu.set_continuous_states(x).unwrap();
-        let mut dx = [f64::NAN; 8];
+        let mut dx = [f64::NAN; NX];
         fmu.get_derivatives(&mut dx).unwrap();
-        for (i, (value, size)) in physics::derivatives(&physics, x, u).iter().enumerate() {
+        let vehicle: &[f64; 8] = x[..8].try_into().unwrap();
+        for (i, (value, size)) in physics::derivatives(&physics, vehicle, u).iter().enumerate() {
             assert!(
                 (dx[i] - value).abs() <= 1e-15 * size,
                 "t = {t}: d{}/dt = {}, the equations give {value}",
@@ -167,7 +186,8 @@ fn model_exchange_gives_a_rust_solver_the_equations_derivatives() {
         let road = sinusoidal_road(t);
         fmu.set_real(&road_vrs, &road).unwrap();
         let u = [road[0], road[1], road[2], road[3], 0.0, 0.0];
-        let along = |x: &[f64; 8], k: &[f64; 8], f: f64| -> [f64; 8] { std::array::from_fn(|i| x[i] + f * h * k[i]) };
+        let along =
+            |x: &[f64; NX], k: &[f64; NX], f: f64| -> [f64; NX] { std::array::from_fn(|i| x[i] + f * h * k[i]) };
         let k1 = derivative(&mut fmu, t, &x, &u);
         let k2 = derivative(&mut fmu, t + h / 2.0, &along(&x, &k1, 0.5), &u);
         let k3 = derivative(&mut fmu, t + h / 2.0, &along(&x, &k2, 0.5), &u);
@@ -179,9 +199,12 @@ fn model_exchange_gives_a_rust_solver_the_equations_derivatives() {
         fmu.completed_integrator_step(true, &mut enter_event_mode, &mut terminate).unwrap();
         assert!(!enter_event_mode && !terminate, "no events, no end");
     }
-    let mut states = [f64::NAN; 8];
+    let mut states = [f64::NAN; NX];
     fmu.get_continuous_states(&mut states).unwrap();
     assert_eq!(states, x, "the states the solver set");
+    let comfort_vrs = COMFORT_OUTPUTS.map(Output::value_reference);
+    let mut comfort = [f64::NAN; COMFORT_OUTPUTS.len()];
+    fmu.get_real(&comfort_vrs, &mut comfort).unwrap();
     fmu.terminate().unwrap();
 
     // Co-Simulation's exact steps of the same held road arrive at the same states, to Runge-Kutta's
@@ -207,6 +230,16 @@ fn model_exchange_gives_a_rust_solver_the_equations_derivatives() {
             x[i],
             exact[i]
         );
+    }
+    // The comfort outputs: Co-Simulation integrates the filters and statistics exactly over the held
+    // road, Runge-Kutta here (h·|pole| ≤ 0.63 at Wk's fastest, 100 Hz, which the 1 Hz road hardly
+    // excites): 5e-10 seen. MTVV here is the largest running r.m.s. at the 1 ms steps,
+    // Co-Simulation's anywhere: the same while the running r.m.s. still rises at 1 s.
+    let mut exact = [f64::NAN; COMFORT_OUTPUTS.len()];
+    cs.get_real(&comfort_vrs, &mut exact).unwrap();
+    for ((output, me), cs) in COMFORT_OUTPUTS.iter().zip(comfort).zip(exact) {
+        assert!(cs.abs() > 1e-3, "{}: {cs}, the road excites it", output.name());
+        assert!((me - cs).abs() <= 1e-8 * cs.abs(), "{} at 1 s: {me} by Runge-Kutta, {cs} exact", output.name());
     }
     let messages = messages_of("me-crate");
     assert!(messages.iter().any(|(_, m)| m.starts_with("fmi2GetDerivatives(")), "logCalls traces the ME calls");

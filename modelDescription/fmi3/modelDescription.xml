@@ -17,12 +17,13 @@
   license="MIT OR Apache-2.0"
   generationTool="written by hand; instantiationToken filled in at build time by the HalfVehicleRoll workspace's model-description crate"
   variableNamingConvention="flat">
-  <!-- Model Exchange: the eight states' derivatives (A x + B u + e in the current mode), their
+  <!-- Model Exchange: the eight vehicle states' derivatives (A x + B u + e in the current mode) and
+       the 27 comfort states' (ISO 2631-1 filters and integrals; MTVV taken at completed steps), their
        exact Jacobians both ways (directional and adjoint), and the eight switching functions of
        the tyres and bump stops as event indicators (docs/model.md, "Where the mode changes"). -->
   <ModelExchange
     modelIdentifier="HalfVehicleRoll"
-    needsCompletedIntegratorStep="false"
+    needsCompletedIntegratorStep="true"
     canGetAndSetFMUState="true"
     canSerializeFMUState="true"
     providesDirectionalDerivatives="true"
@@ -56,6 +57,15 @@
     <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
     <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="m/s3"><BaseUnit m="1" s="-3"/></Unit>
+    <Unit name="rad/s3"><BaseUnit rad="1" s="-3"/></Unit>
+    <Unit name="m2/s3"><BaseUnit m="2" s="-3"/></Unit>
+    <Unit name="m2/s4"><BaseUnit m="2" s="-4"/></Unit>
+    <Unit name="m2/s5"><BaseUnit m="2" s="-5"/></Unit>
+    <Unit name="rad2/s3"><BaseUnit rad="2" s="-3"/></Unit>
+    <Unit name="rad2/s4"><BaseUnit rad="2" s="-4"/></Unit>
+    <Unit name="m4/s7"><BaseUnit m="4" s="-7"/></Unit>
+    <Unit name="m4/s8"><BaseUnit m="4" s="-8"/></Unit>
     <!-- The vibration dose value's unit: s^(7/4) has no integer exponent, so no BaseUnit. -->
     <Unit name="m/s1.75"/>
   </UnitDefinitions>
@@ -94,6 +104,15 @@
     <Float64Type name="AngularAcceleration_deg/s2_nominal_5" unit="rad/s2" displayUnit="deg/s2" nominal="5"/>
     <Float64Type name="AngularAcceleration_deg/s2_nominal_100" unit="rad/s2" displayUnit="deg/s2" nominal="100"/>
     <Float64Type name="VibrationDoseValue" unit="m/s1.75"/>
+    <Float64Type name="Jerk" unit="m/s3"/>
+    <Float64Type name="AngularJerk" unit="rad/s3"/>
+    <Float64Type name="AccelerationSquaredTime" unit="m2/s3"/>
+    <Float64Type name="AccelerationSquared" unit="m2/s4"/>
+    <Float64Type name="AccelerationSquaredRate" unit="m2/s5"/>
+    <Float64Type name="AngularAccelerationSquaredTime" unit="rad2/s3"/>
+    <Float64Type name="AngularAccelerationSquared" unit="rad2/s4"/>
+    <Float64Type name="AccelerationFourthTime_nominal_10" unit="m4/s7" nominal="10"/>
+    <Float64Type name="AccelerationFourth" unit="m4/s8"/>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Calls that fail: bad arguments, wrong call order, invalid parameters"/>
@@ -180,23 +199,23 @@
     <Boolean name="contact_r" valueReference="130" causality="output" variability="discrete"
       description="Whether the right wheel is on the road (as contact_l)"/>
     <Float64 name="aw_z" valueReference="131" causality="output" variability="continuous"
-      description="ISO 2631-1 Wk-weighted vertical acceleration of the body at its centre, a_w,z = Wk(d2z_v/dt2); Co-Simulation only (0 in Model Exchange)" declaredType="Acceleration"/>
+      description="ISO 2631-1 Wk-weighted vertical acceleration of the body at its centre, a_w,z = Wk(d2z_v/dt2)" declaredType="Acceleration"/>
     <Float64 name="aw_seat" valueReference="132" causality="output" variability="continuous"
-      description="ISO 2631-1 Wk-weighted vertical acceleration at the seat, Wk(d2z_v/dt2 + y_seat d2theta_v/dt2); Co-Simulation only (0 in Model Exchange)" declaredType="Acceleration"/>
+      description="ISO 2631-1 Wk-weighted vertical acceleration at the seat, Wk(d2z_v/dt2 + y_seat d2theta_v/dt2)" declaredType="Acceleration"/>
     <Float64 name="aw_roll" valueReference="133" causality="output" variability="continuous"
-      description="ISO 2631-1 We-weighted roll acceleration of the body, We(d2theta_v/dt2); Co-Simulation only (0 in Model Exchange)" declaredType="AngularAcceleration"/>
+      description="ISO 2631-1 We-weighted roll acceleration of the body, We(d2theta_v/dt2)" declaredType="AngularAcceleration"/>
     <Float64 name="aw_z_rms" valueReference="134" causality="output" variability="continuous"
-      description="Overall r.m.s. of aw_z since the start time, sqrt(integral of aw_z^2 dt / (t - t_start)) (ISO 2631-1 Eq. 1; 0 at the start); Co-Simulation only (0 in Model Exchange)" declaredType="Acceleration"/>
+      description="Overall r.m.s. of aw_z since the start time, sqrt(integral of aw_z^2 dt / (t - t_start)) (ISO 2631-1 Eq. 1; 0 at the start)" declaredType="Acceleration"/>
     <Float64 name="aw_seat_rms" valueReference="135" causality="output" variability="continuous"
-      description="Overall r.m.s. of aw_seat since the start time (0 at the start); Co-Simulation only (0 in Model Exchange)" declaredType="Acceleration"/>
+      description="Overall r.m.s. of aw_seat since the start time (0 at the start)" declaredType="Acceleration"/>
     <Float64 name="aw_roll_rms" valueReference="136" causality="output" variability="continuous"
-      description="Overall r.m.s. of aw_roll since the start time (0 at the start); Co-Simulation only (0 in Model Exchange)" declaredType="AngularAcceleration"/>
+      description="Overall r.m.s. of aw_roll since the start time (0 at the start)" declaredType="AngularAcceleration"/>
     <Float64 name="aw_z_running_rms" valueReference="137" causality="output" variability="continuous"
-      description="Running r.m.s. of aw_z by ISO 2631-1 Eq. 3, exponential averaging with tau = 1 s; Co-Simulation only (0 in Model Exchange)" declaredType="Acceleration"/>
+      description="Running r.m.s. of aw_z by ISO 2631-1 Eq. 3, exponential averaging with tau = 1 s" declaredType="Acceleration"/>
     <Float64 name="aw_z_mtvv" valueReference="138" causality="output" variability="continuous"
-      description="Maximum transient vibration value of aw_z: the largest aw_z_running_rms since the start time (ISO 2631-1 Eq. 4); Co-Simulation only (0 in Model Exchange)" declaredType="Acceleration"/>
+      description="Maximum transient vibration value of aw_z: the largest aw_z_running_rms since the start time (ISO 2631-1 Eq. 4; located inside steps in Co-Simulation, in Model Exchange the largest at the points the solver accepts and at events)" declaredType="Acceleration"/>
     <Float64 name="vdv_z" valueReference="139" causality="output" variability="continuous"
-      description="Vibration dose value of aw_z since the start time, (integral of aw_z^4 dt)^(1/4) (ISO 2631-1 Eq. 5); Co-Simulation only (0 in Model Exchange)" declaredType="VibrationDoseValue"/>
+      description="Vibration dose value of aw_z since the start time, (integral of aw_z^4 dt)^(1/4) (ISO 2631-1 Eq. 5)" declaredType="VibrationDoseValue"/>
     <Float64 name="m_v" valueReference="201" causality="parameter" variability="tunable" initial="exact"
       description="Sprung (body) mass m_v" declaredType="Mass_nominal_2000" start="2125"/>
     <Float64 name="I_vx" valueReference="202" causality="parameter" variability="tunable" initial="exact"
@@ -245,6 +264,116 @@
       description="Initial axle heave velocity dz_a/dt(0)" declaredType="Velocity" start="0"/>
     <Float64 name="theta_a_dot_start" valueReference="308" causality="parameter" variability="fixed" initial="exact"
       description="Initial axle roll rate dtheta_a/dt(0)" declaredType="AngularVelocity_deg/s" start="0"/>
+
+    <!-- Model Exchange's comfort states after the vehicle's eight, as in the FMI 2.0 file. -->
+    <Float64 name="w_z[1]" valueReference="601" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 1 of 8 for aw_z, driven by d2z_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="Acceleration" start="0"/>
+    <Float64 name="w_z[2]" valueReference="602" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 2 of 8 for aw_z, driven by d2z_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="Acceleration" start="0"/>
+    <Float64 name="w_z[3]" valueReference="603" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 3 of 8 for aw_z, driven by d2z_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="Acceleration" start="0"/>
+    <Float64 name="w_z[4]" valueReference="604" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 4 of 8 for aw_z, driven by d2z_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="Acceleration" start="0"/>
+    <Float64 name="w_z[5]" valueReference="605" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 5 of 8 for aw_z, driven by d2z_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="Acceleration" start="0"/>
+    <Float64 name="w_z[6]" valueReference="606" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 6 of 8 for aw_z, driven by d2z_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="Acceleration" start="0"/>
+    <Float64 name="w_z[7]" valueReference="607" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 7 of 8 for aw_z, driven by d2z_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="Acceleration" start="0"/>
+    <Float64 name="w_z[8]" valueReference="608" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 8 of 8 for aw_z, driven by d2z_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="Acceleration" start="0"/>
+    <Float64 name="w_seat[1]" valueReference="609" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 1 of 8 for aw_seat, driven by d2z_v/dt2 + y_seat d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="Acceleration" start="0"/>
+    <Float64 name="w_seat[2]" valueReference="610" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 2 of 8 for aw_seat, driven by d2z_v/dt2 + y_seat d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="Acceleration" start="0"/>
+    <Float64 name="w_seat[3]" valueReference="611" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 3 of 8 for aw_seat, driven by d2z_v/dt2 + y_seat d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="Acceleration" start="0"/>
+    <Float64 name="w_seat[4]" valueReference="612" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 4 of 8 for aw_seat, driven by d2z_v/dt2 + y_seat d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="Acceleration" start="0"/>
+    <Float64 name="w_seat[5]" valueReference="613" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 5 of 8 for aw_seat, driven by d2z_v/dt2 + y_seat d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="Acceleration" start="0"/>
+    <Float64 name="w_seat[6]" valueReference="614" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 6 of 8 for aw_seat, driven by d2z_v/dt2 + y_seat d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="Acceleration" start="0"/>
+    <Float64 name="w_seat[7]" valueReference="615" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 7 of 8 for aw_seat, driven by d2z_v/dt2 + y_seat d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="Acceleration" start="0"/>
+    <Float64 name="w_seat[8]" valueReference="616" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 Wk filter state 8 of 8 for aw_seat, driven by d2z_v/dt2 + y_seat d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="Acceleration" start="0"/>
+    <Float64 name="w_roll[1]" valueReference="617" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 We filter state 1 of 6 for aw_roll, driven by d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="AngularAcceleration" start="0"/>
+    <Float64 name="w_roll[2]" valueReference="618" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 We filter state 2 of 6 for aw_roll, driven by d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="AngularAcceleration" start="0"/>
+    <Float64 name="w_roll[3]" valueReference="619" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 We filter state 3 of 6 for aw_roll, driven by d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="AngularAcceleration" start="0"/>
+    <Float64 name="w_roll[4]" valueReference="620" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 We filter state 4 of 6 for aw_roll, driven by d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="AngularAcceleration" start="0"/>
+    <Float64 name="w_roll[5]" valueReference="621" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 We filter state 5 of 6 for aw_roll, driven by d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="AngularAcceleration" start="0"/>
+    <Float64 name="w_roll[6]" valueReference="622" causality="local" variability="continuous" initial="exact"
+      description="ISO 2631-1 We filter state 6 of 6 for aw_roll, driven by d2theta_v/dt2 (its cascade of second-order sections scales each state as the filter input); Model Exchange continuous state, in Co-Simulation integrated exactly inside the FMU" declaredType="AngularAcceleration" start="0"/>
+    <Float64 name="int_aw_z2" valueReference="623" causality="local" variability="continuous" initial="exact"
+      description="Integral of aw_z^2 dt since the start time (aw_z_rms = sqrt(int_aw_z2 / (t - t_start)))" declaredType="AccelerationSquaredTime" start="0"/>
+    <Float64 name="int_aw_seat2" valueReference="624" causality="local" variability="continuous" initial="exact"
+      description="Integral of aw_seat^2 dt since the start time" declaredType="AccelerationSquaredTime" start="0"/>
+    <Float64 name="int_aw_roll2" valueReference="625" causality="local" variability="continuous" initial="exact"
+      description="Integral of aw_roll^2 dt since the start time" declaredType="AngularAccelerationSquaredTime" start="0"/>
+    <Float64 name="int_aw_z4" valueReference="626" causality="local" variability="continuous" initial="exact"
+      description="Integral of aw_z^4 dt since the start time (vdv_z = int_aw_z4^(1/4))" declaredType="AccelerationFourthTime_nominal_10" start="0"/>
+    <Float64 name="aw_z_ms_running" valueReference="627" causality="local" variability="continuous" initial="exact"
+      description="Running mean square m of aw_z by ISO 2631-1 Eq. 3, dm/dt = (aw_z^2 - m)/tau with tau = 1 s (aw_z_running_rms = sqrt(m))" declaredType="AccelerationSquared" start="0"/>
+    <Float64 name="der(w_z[1])" valueReference="651" causality="local" variability="continuous"
+      description="Time derivative of w_z[1]: row 1 of the Wk realization, a w + b (d2z_v/dt2)" declaredType="Jerk" derivative="601"/>
+    <Float64 name="der(w_z[2])" valueReference="652" causality="local" variability="continuous"
+      description="Time derivative of w_z[2]: row 2 of the Wk realization, a w + b (d2z_v/dt2)" declaredType="Jerk" derivative="602"/>
+    <Float64 name="der(w_z[3])" valueReference="653" causality="local" variability="continuous"
+      description="Time derivative of w_z[3]: row 3 of the Wk realization, a w + b (d2z_v/dt2)" declaredType="Jerk" derivative="603"/>
+    <Float64 name="der(w_z[4])" valueReference="654" causality="local" variability="continuous"
+      description="Time derivative of w_z[4]: row 4 of the Wk realization, a w + b (d2z_v/dt2)" declaredType="Jerk" derivative="604"/>
+    <Float64 name="der(w_z[5])" valueReference="655" causality="local" variability="continuous"
+      description="Time derivative of w_z[5]: row 5 of the Wk realization, a w + b (d2z_v/dt2)" declaredType="Jerk" derivative="605"/>
+    <Float64 name="der(w_z[6])" valueReference="656" causality="local" variability="continuous"
+      description="Time derivative of w_z[6]: row 6 of the Wk realization, a w + b (d2z_v/dt2)" declaredType="Jerk" derivative="606"/>
+    <Float64 name="der(w_z[7])" valueReference="657" causality="local" variability="continuous"
+      description="Time derivative of w_z[7]: row 7 of the Wk realization, a w + b (d2z_v/dt2)" declaredType="Jerk" derivative="607"/>
+    <Float64 name="der(w_z[8])" valueReference="658" causality="local" variability="continuous"
+      description="Time derivative of w_z[8]: row 8 of the Wk realization, a w + b (d2z_v/dt2)" declaredType="Jerk" derivative="608"/>
+    <Float64 name="der(w_seat[1])" valueReference="659" causality="local" variability="continuous"
+      description="Time derivative of w_seat[1]: row 1 of the Wk realization, a w + b (d2z_v/dt2 + y_seat d2theta_v/dt2)" declaredType="Jerk" derivative="609"/>
+    <Float64 name="der(w_seat[2])" valueReference="660" causality="local" variability="continuous"
+      description="Time derivative of w_seat[2]: row 2 of the Wk realization, a w + b (d2z_v/dt2 + y_seat d2theta_v/dt2)" declaredType="Jerk" derivative="610"/>
+    <Float64 name="der(w_seat[3])" valueReference="661" causality="local" variability="continuous"
+      description="Time derivative of w_seat[3]: row 3 of the Wk realization, a w + b (d2z_v/dt2 + y_seat d2theta_v/dt2)" declaredType="Jerk" derivative="611"/>
+    <Float64 name="der(w_seat[4])" valueReference="662" causality="local" variability="continuous"
+      description="Time derivative of w_seat[4]: row 4 of the Wk realization, a w + b (d2z_v/dt2 + y_seat d2theta_v/dt2)" declaredType="Jerk" derivative="612"/>
+    <Float64 name="der(w_seat[5])" valueReference="663" causality="local" variability="continuous"
+      description="Time derivative of w_seat[5]: row 5 of the Wk realization, a w + b (d2z_v/dt2 + y_seat d2theta_v/dt2)" declaredType="Jerk" derivative="613"/>
+    <Float64 name="der(w_seat[6])" valueReference="664" causality="local" variability="continuous"
+      description="Time derivative of w_seat[6]: row 6 of the Wk realization, a w + b (d2z_v/dt2 + y_seat d2theta_v/dt2)" declaredType="Jerk" derivative="614"/>
+    <Float64 name="der(w_seat[7])" valueReference="665" causality="local" variability="continuous"
+      description="Time derivative of w_seat[7]: row 7 of the Wk realization, a w + b (d2z_v/dt2 + y_seat d2theta_v/dt2)" declaredType="Jerk" derivative="615"/>
+    <Float64 name="der(w_seat[8])" valueReference="666" causality="local" variability="continuous"
+      description="Time derivative of w_seat[8]: row 8 of the Wk realization, a w + b (d2z_v/dt2 + y_seat d2theta_v/dt2)" declaredType="Jerk" derivative="616"/>
+    <Float64 name="der(w_roll[1])" valueReference="667" causality="local" variability="continuous"
+      description="Time derivative of w_roll[1]: row 1 of the We realization, a w + b (d2theta_v/dt2)" declaredType="AngularJerk" derivative="617"/>
+    <Float64 name="der(w_roll[2])" valueReference="668" causality="local" variability="continuous"
+      description="Time derivative of w_roll[2]: row 2 of the We realization, a w + b (d2theta_v/dt2)" declaredType="AngularJerk" derivative="618"/>
+    <Float64 name="der(w_roll[3])" valueReference="669" causality="local" variability="continuous"
+      description="Time derivative of w_roll[3]: row 3 of the We realization, a w + b (d2theta_v/dt2)" declaredType="AngularJerk" derivative="619"/>
+    <Float64 name="der(w_roll[4])" valueReference="670" causality="local" variability="continuous"
+      description="Time derivative of w_roll[4]: row 4 of the We realization, a w + b (d2theta_v/dt2)" declaredType="AngularJerk" derivative="620"/>
+    <Float64 name="der(w_roll[5])" valueReference="671" causality="local" variability="continuous"
+      description="Time derivative of w_roll[5]: row 5 of the We realization, a w + b (d2theta_v/dt2)" declaredType="AngularJerk" derivative="621"/>
+    <Float64 name="der(w_roll[6])" valueReference="672" causality="local" variability="continuous"
+      description="Time derivative of w_roll[6]: row 6 of the We realization, a w + b (d2theta_v/dt2)" declaredType="AngularJerk" derivative="622"/>
+    <Float64 name="der(int_aw_z2)" valueReference="673" causality="local" variability="continuous"
+      description="Time derivative of int_aw_z2, aw_z^2" declaredType="AccelerationSquared" derivative="623"/>
+    <Float64 name="der(int_aw_seat2)" valueReference="674" causality="local" variability="continuous"
+      description="Time derivative of int_aw_seat2, aw_seat^2" declaredType="AccelerationSquared" derivative="624"/>
+    <Float64 name="der(int_aw_roll2)" valueReference="675" causality="local" variability="continuous"
+      description="Time derivative of int_aw_roll2, aw_roll^2" declaredType="AngularAccelerationSquared" derivative="625"/>
+    <Float64 name="der(int_aw_z4)" valueReference="676" causality="local" variability="continuous"
+      description="Time derivative of int_aw_z4, aw_z^4" declaredType="AccelerationFourth" derivative="626"/>
+    <Float64 name="der(aw_z_ms_running)" valueReference="677" causality="local" variability="continuous"
+      description="Time derivative of aw_z_ms_running, (aw_z^2 - m)/tau" declaredType="AccelerationSquaredRate" derivative="627"/>
 
     <!-- The event indicators of Model Exchange, in docs/model.md's order (ModelStructure lists
          them as EventIndicators): each switching function signed to be >= 0 while the current
@@ -345,15 +474,15 @@
     <Output valueReference="128" dependencies="101 104 107 110"/> <!-- Fstop_r -->
     <Output valueReference="129" dependencies="1 3 107 108 110 111"/> <!-- contact_l -->
     <Output valueReference="130" dependencies="2 4 107 108 110 111"/> <!-- contact_r -->
-    <Output valueReference="131" dependencies=""/> <!-- aw_z -->
-    <Output valueReference="132" dependencies=""/> <!-- aw_seat -->
-    <Output valueReference="133" dependencies=""/> <!-- aw_roll -->
-    <Output valueReference="134" dependencies=""/> <!-- aw_z_rms -->
-    <Output valueReference="135" dependencies=""/> <!-- aw_seat_rms -->
-    <Output valueReference="136" dependencies=""/> <!-- aw_roll_rms -->
-    <Output valueReference="137" dependencies=""/> <!-- aw_z_running_rms -->
+    <Output valueReference="131" dependencies="605 606 607 608"/> <!-- aw_z -->
+    <Output valueReference="132" dependencies="613 614 615 616"/> <!-- aw_seat -->
+    <Output valueReference="133" dependencies="621 622"/> <!-- aw_roll -->
+    <Output valueReference="134" dependencies="623"/> <!-- aw_z_rms -->
+    <Output valueReference="135" dependencies="624"/> <!-- aw_seat_rms -->
+    <Output valueReference="136" dependencies="625"/> <!-- aw_roll_rms -->
+    <Output valueReference="137" dependencies="627"/> <!-- aw_z_running_rms -->
     <Output valueReference="138" dependencies=""/> <!-- aw_z_mtvv -->
-    <Output valueReference="139" dependencies=""/> <!-- vdv_z -->
+    <Output valueReference="139" dependencies="626"/> <!-- vdv_z -->
     <ContinuousStateDerivative valueReference="102" dependencies="102"/> <!-- zv_dot -->
     <ContinuousStateDerivative valueReference="105" dependencies="105"/> <!-- theta_v_dot -->
     <ContinuousStateDerivative valueReference="108" dependencies="108"/> <!-- za_dot -->
@@ -362,6 +491,33 @@
     <ContinuousStateDerivative valueReference="106" dependencies="5 6 101 104 105 107 110 111"/> <!-- theta_v_ddot -->
     <ContinuousStateDerivative valueReference="109" dependencies="1 2 3 4 5 6 101 102 104 107 108 110 111"/> <!-- za_ddot -->
     <ContinuousStateDerivative valueReference="112" dependencies="1 2 3 4 5 6 101 104 105 107 108 110 111"/> <!-- theta_a_ddot -->
+    <ContinuousStateDerivative valueReference="651" dependencies="602"/> <!-- der(w_z[1]) -->
+    <ContinuousStateDerivative valueReference="652" dependencies="5 6 101 102 104 107 108 110 601 602"/> <!-- der(w_z[2]) -->
+    <ContinuousStateDerivative valueReference="653" dependencies="604"/> <!-- der(w_z[3]) -->
+    <ContinuousStateDerivative valueReference="654" dependencies="5 6 101 102 104 107 108 110 601 602 603 604"/> <!-- der(w_z[4]) -->
+    <ContinuousStateDerivative valueReference="655" dependencies="606"/> <!-- der(w_z[5]) -->
+    <ContinuousStateDerivative valueReference="656" dependencies="603 605 606"/> <!-- der(w_z[6]) -->
+    <ContinuousStateDerivative valueReference="657" dependencies="608"/> <!-- der(w_z[7]) -->
+    <ContinuousStateDerivative valueReference="658" dependencies="605 606 607 608"/> <!-- der(w_z[8]) -->
+    <ContinuousStateDerivative valueReference="659" dependencies="610"/> <!-- der(w_seat[1]) -->
+    <ContinuousStateDerivative valueReference="660" dependencies="5 6 101 102 104 105 107 108 110 111 609 610"/> <!-- der(w_seat[2]) -->
+    <ContinuousStateDerivative valueReference="661" dependencies="612"/> <!-- der(w_seat[3]) -->
+    <ContinuousStateDerivative valueReference="662" dependencies="5 6 101 102 104 105 107 108 110 111 609 610 611 612"/> <!-- der(w_seat[4]) -->
+    <ContinuousStateDerivative valueReference="663" dependencies="614"/> <!-- der(w_seat[5]) -->
+    <ContinuousStateDerivative valueReference="664" dependencies="611 613 614"/> <!-- der(w_seat[6]) -->
+    <ContinuousStateDerivative valueReference="665" dependencies="616"/> <!-- der(w_seat[7]) -->
+    <ContinuousStateDerivative valueReference="666" dependencies="613 614 615 616"/> <!-- der(w_seat[8]) -->
+    <ContinuousStateDerivative valueReference="667" dependencies="618"/> <!-- der(w_roll[1]) -->
+    <ContinuousStateDerivative valueReference="668" dependencies="5 6 101 104 105 107 110 111 617 618"/> <!-- der(w_roll[2]) -->
+    <ContinuousStateDerivative valueReference="669" dependencies="620"/> <!-- der(w_roll[3]) -->
+    <ContinuousStateDerivative valueReference="670" dependencies="5 6 101 104 105 107 110 111 617 618 619 620"/> <!-- der(w_roll[4]) -->
+    <ContinuousStateDerivative valueReference="671" dependencies="622"/> <!-- der(w_roll[5]) -->
+    <ContinuousStateDerivative valueReference="672" dependencies="619 621 622"/> <!-- der(w_roll[6]) -->
+    <ContinuousStateDerivative valueReference="673" dependencies="605 606 607 608"/> <!-- der(int_aw_z2) -->
+    <ContinuousStateDerivative valueReference="674" dependencies="613 614 615 616"/> <!-- der(int_aw_seat2) -->
+    <ContinuousStateDerivative valueReference="675" dependencies="621 622"/> <!-- der(int_aw_roll2) -->
+    <ContinuousStateDerivative valueReference="676" dependencies="605 606 607 608"/> <!-- der(int_aw_z4) -->
+    <ContinuousStateDerivative valueReference="677" dependencies="605 606 607 608 627"/> <!-- der(aw_z_ms_running) -->
     <InitialUnknown valueReference="101"/> <!-- zv -->
     <InitialUnknown valueReference="102"/> <!-- zv_dot -->
     <InitialUnknown valueReference="103"/> <!-- zv_ddot -->
@@ -401,6 +557,33 @@
     <InitialUnknown valueReference="137"/> <!-- aw_z_running_rms -->
     <InitialUnknown valueReference="138"/> <!-- aw_z_mtvv -->
     <InitialUnknown valueReference="139"/> <!-- vdv_z -->
+    <InitialUnknown valueReference="651"/> <!-- der(w_z[1]) -->
+    <InitialUnknown valueReference="652"/> <!-- der(w_z[2]) -->
+    <InitialUnknown valueReference="653"/> <!-- der(w_z[3]) -->
+    <InitialUnknown valueReference="654"/> <!-- der(w_z[4]) -->
+    <InitialUnknown valueReference="655"/> <!-- der(w_z[5]) -->
+    <InitialUnknown valueReference="656"/> <!-- der(w_z[6]) -->
+    <InitialUnknown valueReference="657"/> <!-- der(w_z[7]) -->
+    <InitialUnknown valueReference="658"/> <!-- der(w_z[8]) -->
+    <InitialUnknown valueReference="659"/> <!-- der(w_seat[1]) -->
+    <InitialUnknown valueReference="660"/> <!-- der(w_seat[2]) -->
+    <InitialUnknown valueReference="661"/> <!-- der(w_seat[3]) -->
+    <InitialUnknown valueReference="662"/> <!-- der(w_seat[4]) -->
+    <InitialUnknown valueReference="663"/> <!-- der(w_seat[5]) -->
+    <InitialUnknown valueReference="664"/> <!-- der(w_seat[6]) -->
+    <InitialUnknown valueReference="665"/> <!-- der(w_seat[7]) -->
+    <InitialUnknown valueReference="666"/> <!-- der(w_seat[8]) -->
+    <InitialUnknown valueReference="667"/> <!-- der(w_roll[1]) -->
+    <InitialUnknown valueReference="668"/> <!-- der(w_roll[2]) -->
+    <InitialUnknown valueReference="669"/> <!-- der(w_roll[3]) -->
+    <InitialUnknown valueReference="670"/> <!-- der(w_roll[4]) -->
+    <InitialUnknown valueReference="671"/> <!-- der(w_roll[5]) -->
+    <InitialUnknown valueReference="672"/> <!-- der(w_roll[6]) -->
+    <InitialUnknown valueReference="673"/> <!-- der(int_aw_z2) -->
+    <InitialUnknown valueReference="674"/> <!-- der(int_aw_seat2) -->
+    <InitialUnknown valueReference="675"/> <!-- der(int_aw_roll2) -->
+    <InitialUnknown valueReference="676"/> <!-- der(int_aw_z4) -->
+    <InitialUnknown valueReference="677"/> <!-- der(aw_z_ms_running) -->
     <InitialUnknown valueReference="501" dependencies="201 202 203 204 205 206 207 208 209 210"/> <!-- A -->
     <InitialUnknown valueReference="502" dependencies="201 202 203 204 207 208 209 210"/> <!-- B -->
     <InitialUnknown valueReference="503" dependencies="201 202 203 204 205 206 207 208 209 210"/> <!-- C -->

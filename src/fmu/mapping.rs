@@ -3,8 +3,12 @@
 //! compile-time tables `fmi2GetReal` reads through. Exhaustive matches without wildcards, so a
 //! variable added to the XML and not mapped here is a compile error.
 
-use crate::model::{ComfortQuantity, InputChannel, Parameters, Side, Signal, State, StateVector, STATES};
-use crate::variables::{Input, Output, Parameter, Variable, CONTINUOUS_STATES, MAX_VALUE_REFERENCE, STATE_DERIVATIVES};
+use crate::model::{
+    ComfortQuantity, InputChannel, Parameters, Side, Signal, State, StateVector, COMFORT_STATES, STATES,
+};
+use crate::variables::{
+    Input, Local, Output, Parameter, Variable, CONTINUOUS_STATES, MAX_VALUE_REFERENCE, STATE_DERIVATIVES,
+};
 
 /// How an output is made from its linear signal: as it is, or its magnitude (the study's f1–f4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -98,25 +102,61 @@ pub const fn output_state(output: Output) -> Option<State> {
     }
 }
 
-/// Model Exchange's state vector is the model's: ModelStructure/Derivatives must list the states in
-/// the order of [`State`], each with its time derivative (the velocities, then the accelerations),
-/// or the build fails here.
+/// What a local is: Model Exchange's comfort state `i` (in [`crate::model::ComfortVector`]'s order)
+/// or its derivative.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LocalRole {
+    ComfortState(usize),
+    ComfortDerivative(usize),
+}
+
+/// A local's place after the vehicle's states in ModelStructure/Derivatives (the compile-time check
+/// below makes every local one).
+pub const fn local_role(local: Local) -> LocalRole {
+    const fn is(v: Variable, local: Local) -> bool {
+        matches!(v, Variable::Local(l) if l as usize == local as usize)
+    }
+    let mut i = STATES;
+    while i < CONTINUOUS_STATES.len() {
+        if is(CONTINUOUS_STATES[i], local) {
+            return LocalRole::ComfortState(i - STATES);
+        }
+        if is(STATE_DERIVATIVES[i], local) {
+            return LocalRole::ComfortDerivative(i - STATES);
+        }
+        i += 1;
+    }
+    panic!("a local that is neither a comfort state nor its derivative")
+}
+
+/// Model Exchange's state vector is the model's, then comfort's: ModelStructure/Derivatives must
+/// list the vehicle's states in the order of [`State`], each with its time derivative (the
+/// velocities, then the accelerations), then the comfort states (locals), or the build fails here.
 const _: () = {
-    assert!(CONTINUOUS_STATES.len() == STATES && STATE_DERIVATIVES.len() == STATES);
+    assert!(CONTINUOUS_STATES.len() == STATES + COMFORT_STATES && STATE_DERIVATIVES.len() == CONTINUOUS_STATES.len());
     let mut i = 0;
     while i < STATES {
-        assert!(matches!(output_state(CONTINUOUS_STATES[i]), Some(s) if s as usize == i));
-        let is_derivative = match output_source(STATE_DERIVATIVES[i]) {
-            OutputSource::Signal(derivative, Shape::Signed) if i < STATES / 2 => {
-                matches!(derivative.as_state(), Some(s) if s as usize == i + STATES / 2)
-            }
-            OutputSource::Signal(derivative, Shape::Signed) => {
-                matches!(derivative.as_acceleration(), Some(a) if a == i - STATES / 2)
-            }
+        let Variable::Output(state) = CONTINUOUS_STATES[i] else { panic!("a vehicle state is an output") };
+        assert!(matches!(output_state(state), Some(s) if s as usize == i));
+        let is_derivative = match STATE_DERIVATIVES[i] {
+            Variable::Output(output) => match output_source(output) {
+                OutputSource::Signal(derivative, Shape::Signed) if i < STATES / 2 => {
+                    matches!(derivative.as_state(), Some(s) if s as usize == i + STATES / 2)
+                }
+                OutputSource::Signal(derivative, Shape::Signed) => {
+                    matches!(derivative.as_acceleration(), Some(a) if a == i - STATES / 2)
+                }
+                _ => false,
+            },
             _ => false,
         };
         assert!(is_derivative);
         i += 1;
+    }
+    let mut local = 0;
+    while local < Local::COUNT {
+        local_role(Local::ALL[local]);
+        local += 1;
     }
 };
 
@@ -131,6 +171,7 @@ pub enum ValueSource {
     Signal(Signal, Shape),
     LoadTransfer,
     Comfort(ComfortQuantity),
+    Local(LocalRole),
     Parameter(Parameter),
     /// A Boolean variable: `fmi2GetBoolean`'s, not `fmi2GetReal`'s.
     Boolean(Variable),
@@ -151,6 +192,7 @@ const fn value_source(variable: Variable) -> ValueSource {
         },
         Variable::Parameter(parameter) if parameter.is_boolean() => ValueSource::Boolean(variable),
         Variable::Parameter(parameter) => ValueSource::Parameter(parameter),
+        Variable::Local(local) => ValueSource::Local(local_role(local)),
     }
 }
 

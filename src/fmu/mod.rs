@@ -13,13 +13,13 @@ pub use mapping::set_parameter;
 use crate::fmi3::extra;
 use crate::fmi3_variables::Fmi3Only;
 use crate::model::{
-    self, all_finite, ComfortState, HalfVehicle, InputVector, Mode, Parameters, Side, Signal, StateVector, INPUTS,
-    STATES, SWITCHING_FUNCTIONS,
+    self, all_finite, ComfortState, ComfortVector, HalfVehicle, InputVector, Mode, Parameters, Side, Signal, State,
+    StateVector, COMFORT_STATES, INPUTS, STATES, SWITCHING_FUNCTIONS,
 };
 use crate::variables::{Input, Parameter, Variable, GUID, MODEL_EXCHANGE, MODEL_IDENTIFIER, STATE_NOMINALS};
 use mapping::{
-    input_channel, output_source, output_state, parameter_value, OutputSource, ValueSource, MOTION_SLOT, MOTION_SLOTS,
-    NOT_MOTION, VALUE_SOURCES,
+    input_channel, local_role, output_source, output_state, parameter_value, LocalRole, OutputSource, ValueSource,
+    MOTION_SLOT, MOTION_SLOTS, NOT_MOTION, VALUE_SOURCES,
 };
 
 /// The model behind one instance, with the inputs it is driven by.
@@ -178,35 +178,57 @@ impl Model for HalfVehicleFmu {
         Ok(())
     }
 
-    /// The first mode, at the initial state and inputs.
+    /// The first mode, at the initial state and inputs, as at an event.
     fn exit_initialization_mode(&mut self, time: f64, notes: &mut Notes) -> CallResult {
-        self.settle(time, notes)
+        self.update_discrete_states(time, notes)
     }
 
-    // Model Exchange: the continuous states are the model's state vector (mapping.rs checks the
-    // order at compile time); their derivatives are ẋ = A x + B u at the inputs as set, which a
-    // solver integrates itself (the input slopes are Co-Simulation's and play no part).
+    // Model Exchange: the continuous states are the model's state vector, then comfort's
+    // (mapping.rs checks the order at compile time); their derivatives are ẋ = A x + B u at the
+    // inputs as set and the comfort filters' and integrals' rates there, which a solver integrates
+    // itself (the input slopes are Co-Simulation's and play no part).
     const MODEL_EXCHANGE: bool = MODEL_EXCHANGE;
-    const CONTINUOUS_STATES: usize = STATES;
+    const CONTINUOUS_STATES: usize = STATES + COMFORT_STATES;
     const EVENT_INDICATORS: usize = SWITCHING_FUNCTIONS;
     const LOGS_EVENTS: bool = true;
 
     fn continuous_states(&self, states: &mut [f64]) -> CallResult {
-        states.copy_from_slice(self.vehicle.state().as_slice());
+        let (vehicle, comfort) = states.split_at_mut(STATES);
+        vehicle.copy_from_slice(self.vehicle.state().as_slice());
+        comfort.copy_from_slice(&self.vehicle.comfort().state.continuous());
         Ok(())
     }
 
     fn set_continuous_states(&mut self, states: &[f64]) -> CallResult {
-        self.vehicle.set_state(StateVector::from_column_slice(states));
+        let (vehicle, comfort) = states.split_at(STATES);
+        self.vehicle.set_state(StateVector::from_column_slice(vehicle));
+        let comfort: &ComfortVector = comfort.try_into().map_err(|_| CallError("comfort states' length".into()))?;
+        self.vehicle.comfort_mut().state.set_continuous(comfort);
         Ok(())
     }
 
     fn derivatives(&self, _time: f64, derivatives: &mut [f64]) -> CallResult {
         let rate = self.vehicle.system().derivative(self.vehicle.state(), &self.inputs);
-        if !all_finite(rate.as_slice()) {
+        // The filters are driven by z̈_v and θ̈_v: the body's velocities' rates.
+        let (zv_ddot, theta_v_ddot) = (rate[State::ZvDot as usize], rate[State::ThetaVDot as usize]);
+        let comfort = self.vehicle.comfort().derivatives(zv_ddot, theta_v_ddot);
+        if !all_finite(rate.as_slice()) || !all_finite(&comfort) {
             fail!("the derivatives are not finite: the inputs or the states are too large to compute with");
         }
-        derivatives.copy_from_slice(rate.as_slice());
+        let (vehicle_rate, comfort_rate) = derivatives.split_at_mut(STATES);
+        vehicle_rate.copy_from_slice(rate.as_slice());
+        comfort_rate.copy_from_slice(&comfort);
+        Ok(())
+    }
+
+    /// Comfort's T in Model Exchange: the solver's time since the start.
+    fn set_time(&mut self, time: f64, start_time: f64) {
+        self.vehicle.comfort_mut().set_duration(time - start_time);
+    }
+
+    /// MTVV in Model Exchange: the largest running r.m.s. at the accepted points.
+    fn completed_integrator_step(&mut self, _time: f64) -> CallResult {
+        self.vehicle.comfort_mut().take_peak();
         Ok(())
     }
 
@@ -227,9 +249,12 @@ impl Model for HalfVehicleFmu {
         Ok(())
     }
 
-    /// At an event the mode follows the tyres and stops, as at the start of a Co-Simulation step.
+    /// At an event the mode follows the tyres and stops, as at the start of a Co-Simulation step,
+    /// and MTVV takes the running r.m.s. there.
     fn update_discrete_states(&mut self, time: f64, notes: &mut Notes) -> CallResult {
-        self.settle(time, notes)
+        self.settle(time, notes)?;
+        self.vehicle.comfort_mut().take_peak();
+        Ok(())
     }
 
     fn encode(&self, bytes: &mut Vec<u8>) {
@@ -342,6 +367,11 @@ impl HalfVehicleFmu {
                 ValueSource::Signal(signal, shape) => shape.value(self.vehicle.signal(signal, &self.inputs)),
                 ValueSource::LoadTransfer => self.vehicle.load_transfer(&self.inputs, None),
                 ValueSource::Comfort(quantity) => self.vehicle.comfort().value(quantity),
+                ValueSource::Local(LocalRole::ComfortState(i)) => self.vehicle.comfort().state.continuous()[i],
+                ValueSource::Local(LocalRole::ComfortDerivative(i)) => {
+                    let a = accelerations.get_or_insert_with(|| self.vehicle.accelerations(&self.inputs));
+                    self.vehicle.comfort().derivatives(a[0], a[1])[i]
+                }
                 ValueSource::Parameter(parameter) => self.parameter(parameter),
                 ValueSource::Boolean(variable) => return Err(boolean_not_real(variable)),
             };
@@ -392,6 +422,10 @@ impl HalfVehicleFmu {
             match variable {
                 Variable::Input(input) => inputs[input_channel(input) as usize] = value,
                 Variable::Output(output) => return Err(fmi_layer::output_not_settable(output.name())),
+                Variable::Local(local) => fail!(
+                    "{} is a local: Model Exchange's states are set with fmi2SetContinuousStates (fmi3SetContinuousStates)",
+                    local.name()
+                ),
                 Variable::Parameter(parameter) if parameter.is_boolean() => return Err(boolean_not_real(variable)),
                 Variable::Parameter(parameter) => {
                     fmi_layer::check_settable(parameter.name(), parameter.is_tunable(), phase)?;
@@ -418,14 +452,14 @@ impl HalfVehicleFmu {
         Ok(())
     }
 
-    /// An output's variation for a variation (δx, δu) of the state and inputs (its rate for
-    /// (ẋ, u̇)), in the current mode.
+    /// An output's variation for a variation (δx, δu, `comfort`) of the state, inputs and comfort
+    /// states, or its rate for (ẋ, u̇) when `comfort` is none, in the current mode.
     fn variation(
         &self,
         output: crate::variables::Output,
         dx: &StateVector,
         du: &InputVector,
-        is_rate: bool,
+        comfort: Option<&ComfortVector>,
     ) -> CallResult<f64> {
         let system = self.vehicle.system();
         Ok(match output_source(output) {
@@ -437,14 +471,15 @@ impl HalfVehicleFmu {
                 self.vehicle.load_transfer(&self.inputs, Some((loads[0], loads[1])))
             }
             OutputSource::Contact(_) => fail!("{} is a Boolean: it has no derivative", output.name()),
-            // A comfort quantity is a functional of the trajectory so far: no direct dependence on
-            // the present state and inputs (variation 0), and its rate follows from the filters'
-            // equations.
-            OutputSource::Comfort(_) if !is_rate => 0.0,
-            OutputSource::Comfort(quantity) => {
-                let accelerations = self.vehicle.accelerations(&self.inputs);
-                self.vehicle.comfort().rate(quantity, accelerations[0], accelerations[1])
-            }
+            // A comfort quantity is a function of the comfort states alone (no direct dependence on
+            // the vehicle's state and inputs), and its rate follows from the filters' equations.
+            OutputSource::Comfort(quantity) => match comfort {
+                Some(dc) => self.vehicle.comfort().value_variation(quantity, dc),
+                None => {
+                    let accelerations = self.vehicle.accelerations(&self.inputs);
+                    self.vehicle.comfort().rate(quantity, accelerations[0], accelerations[1])
+                }
+            },
         })
     }
 
@@ -481,7 +516,7 @@ impl HalfVehicleFmu {
                 other => fail!("{} is not an output: only outputs have derivatives to get", other.name()),
             };
             fmi_layer::first_output_derivative(order, output.name())?;
-            *value = self.variation(output, &state_rate, &self.input_slopes, true)?;
+            *value = self.variation(output, &state_rate, &self.input_slopes, None)?;
             if !value.is_finite() {
                 return Err(not_finite(vr, *value));
             }
@@ -489,10 +524,12 @@ impl HalfVehicleFmu {
         Ok(())
     }
 
-    /// `fmi2GetDirectionalDerivative`: δy = ∂y/∂x δx + ∂y/∂u δu for output unknowns, with knowns that
-    /// are inputs or the outputs that are states (z_v … θ̇_a).
+    /// `fmi2GetDirectionalDerivative`: δy = ∂y/∂x δx + ∂y/∂u δu for unknowns that are outputs or the
+    /// comfort states' derivatives, with knowns that are inputs, the outputs that are states (z_v …
+    /// θ̇_a) or the comfort states.
     fn directional_derivative(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64], result: &mut [f64]) -> CallResult {
         let (mut state_seed, mut input_seed) = (StateVector::zeros(), InputVector::zeros());
+        let mut comfort_seed: ComfortVector = [0.0; COMFORT_STATES];
         for (&vr, &delta) in knowns.iter().zip(seed) {
             fmi_layer::check_finite_seed(vr, delta)?;
             match resolve(vr)? {
@@ -504,19 +541,37 @@ impl HalfVehicleFmu {
                         None => fail!("{} is not a state: knowns are inputs or the state outputs", output.name()),
                     }
                 }
+                Variable::Local(local) => match local_role(local) {
+                    LocalRole::ComfortState(i) => comfort_seed[i] += delta,
+                    LocalRole::ComfortDerivative(_) => {
+                        fail!("{} is a derivative: knowns are inputs or the states", local.name())
+                    }
+                },
                 Variable::Parameter(p) => fail!("{} is a parameter: knowns are inputs or the state outputs", p.name()),
             }
         }
+        // The comfort derivatives' variations, once, when the first is asked for.
+        let mut comfort_rates = None;
         for (&vr, value) in unknowns.iter().zip(result.iter_mut()) {
-            let output = match resolve(vr)? {
-                Variable::Output(output) => output,
-                other => fail!("{} is not an output: unknowns are outputs", other.name()),
+            let variable = resolve(vr)?;
+            *value = match variable {
+                Variable::Output(output) => self.variation(output, &state_seed, &input_seed, Some(&comfort_seed))?,
+                Variable::Local(local) => match local_role(local) {
+                    LocalRole::ComfortDerivative(i) => comfort_rates.get_or_insert_with(|| {
+                        let signal = |s| self.vehicle.system().signal_variation(s, &state_seed, &input_seed);
+                        let (zv_ddot, theta_v_ddot) = (signal(Signal::ZvDdot), signal(Signal::ThetaVDdot));
+                        self.vehicle.comfort().derivative_variation(&comfort_seed, zv_ddot, theta_v_ddot)
+                    })[i],
+                    LocalRole::ComfortState(_) => {
+                        fail!("{} is a state: unknowns are outputs or derivatives", local.name())
+                    }
+                },
+                other => fail!("{} is not an output: unknowns are outputs or derivatives", other.name()),
             };
-            *value = self.variation(output, &state_seed, &input_seed, false)?;
             if !value.is_finite() {
                 fail!(
                     "the variation of {} = {value} is not finite: the seed is too large to compute with",
-                    output.name()
+                    variable.name()
                 );
             }
         }

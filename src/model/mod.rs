@@ -12,7 +12,9 @@ mod vibration;
 
 use std::fmt;
 
-pub use comfort::{Comfort, ComfortState, Quantity as ComfortQuantity, RUNNING_TIME};
+pub use comfort::{
+    Comfort, ComfortState, ComfortVector, Quantity as ComfortQuantity, CONTINUOUS as COMFORT_STATES, RUNNING_TIME,
+};
 pub use discretize::{Discretization, DiscretizationCache};
 pub use events::{Change, Event, MAX_SWITCHES_PER_STEP};
 pub use mode::{Mode, Side, SideMode, Stop, Tyre};
@@ -236,6 +238,11 @@ impl HalfVehicle {
     /// The ISO 2631-1 filters and statistics.
     pub fn comfort(&self) -> &Comfort {
         &self.comfort
+    }
+
+    /// Model Exchange's comfort: its states, time and peak as the solver moves them.
+    pub fn comfort_mut(&mut self) -> &mut Comfort {
+        &mut self.comfort
     }
 
     /// A stored comfort state (an FMU state read back).

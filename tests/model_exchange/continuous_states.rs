@@ -7,7 +7,7 @@ use crate::cases::{Case, Random};
 use crate::common::physics;
 use crate::described::described;
 use crate::instance::{solve, Instance};
-use crate::{bits, OK};
+use crate::{bits, NX, OK};
 
 #[test]
 fn continuous_states_round_trip_and_nominals_are_the_xmls() {
@@ -21,9 +21,10 @@ fn continuous_states_round_trip_and_nominals_are_the_xmls() {
     assert_eq!(fmu.nominals().map(|v| bits(&v)), Ok(bits(&nominals)), "event mode");
     fmu.enter_continuous_time_mode();
     let mut random = Random::new(11);
-    let mut cases: Vec<Vec<f64>> = (0..50).map(|_| (0..8).map(|_| random.symmetric(1.0)).collect()).collect();
+    let mut cases: Vec<Vec<f64>> = (0..50).map(|_| (0..NX).map(|_| random.symmetric(1.0)).collect()).collect();
     // Values of every kind a solver may set: subnormal, signed zeros, huge.
-    cases.push(vec![5e-324, -0.0, 0.0, -5e-324, 1e300, -1e300, f64::MIN_POSITIVE, f64::MAX]);
+    let kinds = [5e-324, -0.0, 0.0, -5e-324, 1e300, -1e300, f64::MIN_POSITIVE, f64::MAX];
+    cases.push(kinds.iter().copied().cycle().take(NX).collect());
     for x in cases {
         assert_eq!(fmu.set_states(&x), OK);
         assert_eq!(
@@ -31,7 +32,7 @@ fn continuous_states_round_trip_and_nominals_are_the_xmls() {
             Ok(bits(&x)),
             "fmi2GetContinuousStates after fmi2SetContinuousStates"
         );
-        // The state outputs are those states too.
+        // The state outputs (and locals) are those states too.
         let outputs = fmu.get(&described().me_states.iter().map(String::as_str).collect::<Vec<_>>());
         assert_eq!(outputs.map(|v| bits(&v)), Ok(bits(&x)));
     }

@@ -89,15 +89,24 @@ pub fn vrs(names: &[&str]) -> Vec<u32> {
     names.iter().map(|n| vr(n)).collect()
 }
 
-/// x in docs/model.md's order to Model Exchange's state vector, and back.
+/// Whether a state of Model Exchange's vector is the vehicle's (else comfort's).
+pub fn is_vehicle_state(name: &str) -> bool {
+    physics::STATES.contains(&name)
+}
+
+/// x in docs/model.md's order to Model Exchange's state vector (the comfort states at rest, 0),
+/// and back.
 pub fn to_me(x: &[f64; 8]) -> Vec<f64> {
-    described().me_states.iter().map(|s| x[physics::state_index(s)]).collect()
+    let state = |s: &String| if is_vehicle_state(s) { x[physics::state_index(s)] } else { 0.0 };
+    described().me_states.iter().map(state).collect()
 }
 
 pub fn from_me(values: &[f64]) -> [f64; 8] {
     let mut x = [f64::NAN; 8];
     for (state, value) in described().me_states.iter().zip(values) {
-        x[physics::state_index(state)] = *value;
+        if is_vehicle_state(state) {
+            x[physics::state_index(state)] = *value;
+        }
     }
     x
 }

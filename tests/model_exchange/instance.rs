@@ -5,10 +5,10 @@ use std::ptr::null_mut;
 
 use fmi_sys::fmi2::*;
 use halfvehicleroll::fmi2::exports::*;
-use halfvehicleroll::variables::GUID;
+use halfvehicleroll::variables::{CONTINUOUS_STATES, GUID};
 
 use crate::cases::Case;
-use crate::common::physics::{INPUTS, STATES};
+use crate::common::physics::INPUTS;
 use crate::common::{self, errors_of, instantiate, unique_name};
 use crate::described::vrs;
 use crate::{bits, OK};
@@ -122,12 +122,12 @@ impl Instance {
         unsafe { fmi2SetContinuousStates(self.c, x.as_ptr(), x.len()) }
     }
 
-    /// One of the four getters of an array of eight.
+    /// One of the getters of an array of nx: the vehicle's eight, then the comfort states.
     pub fn array(
         &self,
         getter: unsafe extern "C" fn(fmi2Component, *mut fmi2Real, usize) -> fmi2Status,
     ) -> Result<Vec<f64>, fmi2Status> {
-        let mut values = vec![f64::NAN; STATES.len()];
+        let mut values = vec![f64::NAN; CONTINUOUS_STATES.len()];
         match unsafe { getter(self.c, values.as_mut_ptr(), values.len()) } {
             OK => Ok(values),
             status => Err(status),

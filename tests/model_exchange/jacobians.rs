@@ -7,12 +7,12 @@ use halfvehicleroll::fmi2::exports::*;
 
 use crate::cases::{Case, Random};
 use crate::common::physics::{self, Physics, DERIVATIVES, INPUTS, OUTPUTS, STATES};
-use crate::described::{described, vr, vrs};
+use crate::described::{described, is_vehicle_state, vr, vrs};
 use crate::instance::Instance;
 use crate::{close, OK};
 
 /// The directional derivatives of `unknowns` for the seed `seed` on `knowns`.
-fn directional(fmu: &Instance, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> Vec<f64> {
+pub fn directional(fmu: &Instance, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> Vec<f64> {
     let mut result = vec![f64::NAN; unknowns.len()];
     let status = unsafe {
         fmi2GetDirectionalDerivative(
@@ -115,22 +115,19 @@ fn model_structure_dependencies_are_the_equations_nonzero_pattern() {
     expected.extend(CONTACT_OUTPUTS);
     expected.extend(COMFORT_OUTPUTS);
     assert_eq!(declared, expected, "ModelStructure/Outputs lists every output once");
-    // The comfort outputs are functionals of the trajectory (filter states, integrals): no direct
-    // dependence on the present states or inputs.
-    for (output, dependencies) in
-        described.output_dependencies.iter().filter(|(o, _)| COMFORT_OUTPUTS.contains(&o.as_str()))
-    {
-        assert!(dependencies.is_empty(), "{output} depends on {dependencies:?}");
-    }
+    // The comfort outputs depend on the comfort states alone: `comfort.rs` checks them.
     for (output, dependencies) in described.output_dependencies.iter().filter(|(o, _)| OUTPUTS.contains(&o.as_str())) {
         let linear = pattern(&|p: &Physics| p.output(output).row);
         let declared: BTreeSet<String> = dependencies.iter().cloned().collect();
         check_dependencies(output, &declared, &linear);
     }
-    // The derivatives: of each state once, named as the equations name them, in an order that is
-    // Model Exchange's state vector.
-    assert_eq!(described.me_states.iter().collect::<BTreeSet<_>>().len(), 8, "{:?}", described.me_states);
-    for ((derivative, dependencies), state) in described.derivative_dependencies.iter().zip(&described.me_states) {
+    // The derivatives: of each vehicle state once, named as the equations name them, in an order
+    // that is Model Exchange's state vector, before the comfort states (`comfort.rs`).
+    let vehicle: BTreeSet<_> = described.me_states.iter().take(8).collect();
+    assert!(vehicle.len() == 8 && vehicle.iter().all(|s| is_vehicle_state(s)), "{:?}", described.me_states);
+    for ((derivative, dependencies), state) in
+        described.derivative_dependencies.iter().zip(&described.me_states).take(8)
+    {
         let i = physics::state_index(state);
         assert_eq!(derivative, DERIVATIVES[i], "the derivative of {state}");
         let linear = pattern(&|p: &Physics| p.derivative_row(i));
@@ -143,7 +140,7 @@ fn model_structure_dependencies_are_the_equations_nonzero_pattern() {
 const CONTACT_OUTPUTS: [&str; 7] = ["Fz_l", "Fz_r", "LTR", "Fstop_l", "Fstop_r", "contact_l", "contact_r"];
 
 /// The ISO 2631-1 comfort outputs (docs/model.md, "ISO 2631-1 comfort").
-const COMFORT_OUTPUTS: [&str; 9] =
+pub const COMFORT_OUTPUTS: [&str; 9] =
     ["aw_z", "aw_seat", "aw_roll", "aw_z_rms", "aw_seat_rms", "aw_roll_rms", "aw_z_running_rms", "aw_z_mtvv", "vdv_z"];
 
 /// The study's equations give `linear`; a wheel off the road or one suspension on its stop

@@ -10,7 +10,7 @@
 //! - `instance`: an instance of the linked library, and a master's Euler solver;
 //! - the tests by subject: `derivatives`, `jacobians` (with the ModelStructure), `fmu_states` (saved
 //!   states and reset), `refusals` (bad arguments, and what may be set where), `continuous_states`
-//!   (states, nominals, events).
+//!   (states, nominals, events), `comfort` (the comfort states' Jacobian and ModelStructure).
 
 // SAFETY (every unsafe block in this folder): a live component from fmi2Instantiate (or NULL where
 // that is what is tested), arrays of the announced lengths or NULL, writable out-pointers or NULL,
@@ -23,6 +23,7 @@ mod cases;
 mod described;
 mod instance;
 
+mod comfort;
 mod continuous_states;
 mod derivatives;
 mod fmu_states;
@@ -32,6 +33,8 @@ mod refusals;
 use fmi_sys::fmi2::{fmi2Status, fmi2Status_fmi2Error, fmi2Status_fmi2OK};
 
 pub const OK: fmi2Status = fmi2Status_fmi2OK;
+/// Model Exchange's number of continuous states: the vehicle's eight, then the comfort states.
+pub const NX: usize = halfvehicleroll::variables::CONTINUOUS_STATES.len();
 pub const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
 /// How far the FMU's numbers may be from the oracle's: 1e-15 of the size of the terms that make

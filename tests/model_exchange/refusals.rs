@@ -10,7 +10,7 @@ use crate::cases::{Case, Random};
 use crate::common::physics::{Physics, INPUTS};
 use crate::described::from_me;
 use crate::instance::Instance;
-use crate::{assert_derivatives_are_the_equations, bits, ERROR, OK};
+use crate::{assert_derivatives_are_the_equations, bits, ERROR, NX, OK};
 
 /// A refused call: fmi2Error, a message naming the function and `words`, nothing applied.
 fn assert_refused(name: &str, words: &[&str], setup: impl Fn(&Instance), call: impl Fn(&Instance) -> fmi2Status) {
@@ -47,27 +47,29 @@ fn bad_arguments_are_refused_with_a_message_and_change_nothing() {
         }
         assert_refused("fmi2GetEventIndicators ni", &["ni = 1"], nothing, |f| fmi2GetEventIndicators(f.c, b, 1));
         // NULL arrays, and a count no array can have.
-        assert_refused("fmi2GetDerivatives NULL", &["NULL"], nothing, |f| fmi2GetDerivatives(f.c, null_mut(), 8));
+        assert_refused("fmi2GetDerivatives NULL", &["NULL"], nothing, |f| fmi2GetDerivatives(f.c, null_mut(), NX));
         assert_refused("fmi2GetContinuousStates NULL", &["NULL"], nothing, |f| {
-            fmi2GetContinuousStates(f.c, null_mut(), 8)
+            fmi2GetContinuousStates(f.c, null_mut(), NX)
         });
         assert_refused("fmi2GetNominalsOfContinuousStates NULL", &["NULL"], nothing, |f| {
-            fmi2GetNominalsOfContinuousStates(f.c, null_mut(), 8)
+            fmi2GetNominalsOfContinuousStates(f.c, null_mut(), NX)
         });
         assert_refused("fmi2GetEventIndicators NULL", &["NULL"], nothing, |f| {
             fmi2GetEventIndicators(f.c, null_mut(), 3)
         });
-        assert_refused("fmi2SetContinuousStates NULL", &["NULL"], nothing, |f| fmi2SetContinuousStates(f.c, null(), 8));
+        assert_refused("fmi2SetContinuousStates NULL", &["NULL"], nothing, |f| {
+            fmi2SetContinuousStates(f.c, null(), NX)
+        });
         assert_refused("fmi2GetDerivatives huge", &["more than any array"], nothing, |f| {
             fmi2GetDerivatives(f.c, b, usize::MAX / 2)
         });
         // States that are not numbers: none of them is applied.
         for (i, bad) in [(3, f64::NAN), (0, f64::INFINITY), (7, f64::NEG_INFINITY)] {
-            let mut x = [0.01; 8];
+            let mut x = [0.01; NX];
             x[i] = bad;
             let words = format!("x[{i}] = {bad}");
             assert_refused("fmi2SetContinuousStates non-finite", &[&words], nothing, move |f| {
-                fmi2SetContinuousStates(f.c, x.as_ptr(), 8)
+                fmi2SetContinuousStates(f.c, x.as_ptr(), NX)
             });
         }
         // Times before the start (1 s here) or not finite, in both modes that take a time.

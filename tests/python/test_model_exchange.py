@@ -1,5 +1,6 @@
 """Model Exchange (issue #18): the vehicle FMU gives a third-party solver its eight states, their
-derivatives and exact Jacobians, and that solver reproduces the independent reference.
+derivatives and exact Jacobians, and that solver reproduces the independent reference. (The 27
+comfort states after them are test_model_exchange_comfort.py's.)
 
 - The interface: both <ModelExchange> and <CoSimulation> declared, FMPy's validator and `fmutool
   -check` content with them (and both catching a broken <Derivatives> list, so they did look), eight
@@ -176,16 +177,19 @@ class ModelExchange:
             self.fmu.freeInstance()
             self.live = False
             raise
-        self.x = np.zeros(8)
-        self.dx = np.zeros(8)
+        # The vehicle's eight states, then the comfort states (at rest unless set).
+        self.nx = model_description.numberOfContinuousStates
+        self.x = np.zeros(self.nx)
+        self.dx = np.zeros(self.nx)
         self._px = self.x.ctypes.data_as(POINTER(c_double))
         self._pdx = self.dx.ctypes.data_as(POINTER(c_double))
         self.input_vrs = [self.vr[n] for n in ref.INPUT_NAMES]
 
     def set(self, t, x, u=None):
+        """The vehicle's eight states `x` (or all nx)."""
         self.fmu.setTime(float(t))
-        self.x[:] = x
-        self.fmu.setContinuousStates(self._px, 8)
+        self.x[:len(x)] = x
+        self.fmu.setContinuousStates(self._px, self.nx)
         if u is not None:
             self.fmu.setReal(self.input_vrs, [float(v) for v in u])
 
@@ -193,17 +197,19 @@ class ModelExchange:
         return self.fmu.getReal([self.vr[n] for n in names])
 
     def states(self):
-        x = np.zeros(8)
-        self.fmu.getContinuousStates(x.ctypes.data_as(POINTER(c_double)), 8)
-        return x
+        """The vehicle's eight."""
+        x = np.zeros(self.nx)
+        self.fmu.getContinuousStates(x.ctypes.data_as(POINTER(c_double)), self.nx)
+        return x[:8]
 
     def derivatives(self):
-        self.fmu.getDerivatives(self._pdx, 8)
-        return self.dx.copy()
+        """The vehicle's eight."""
+        self.fmu.getDerivatives(self._pdx, self.nx)
+        return self.dx[:8].copy()
 
     def nominals(self):
-        nominal = np.zeros(8)
-        self.fmu.getNominalsOfContinuousStates(nominal.ctypes.data_as(POINTER(c_double)), 8)
+        nominal = np.zeros(self.nx)
+        self.fmu.getNominalsOfContinuousStates(nominal.ctypes.data_as(POINTER(c_double)), self.nx)
         return nominal
 
     def free(self):
@@ -236,14 +242,16 @@ def test_both_interfaces_and_the_eight_states_in_order(model_description):
     md = model_description
     assert md.modelExchange is not None and md.coSimulation is not None
     assert md.modelExchange.modelIdentifier == md.coSimulation.modelIdentifier == "HalfVehicleRoll"
-    assert md.numberOfContinuousStates == 8
+    # The vehicle's eight, then ISO 2631-1's filters (8 + 8 + 6) and five integrals, locals.
+    assert md.numberOfContinuousStates == 8 + 27
     # The switching functions of the tyres and the bump stops, four a side (docs/model.md, "Where the
     # mode changes"): F_lin, delta_t, delta + s_j, s_r - delta.
     assert md.numberOfEventIndicators == 8 == len(tr.SWITCH_KEYS)
-    assert [d.variable.name for d in md.derivatives] == list(DERIVATIVE_NAMES)
-    assert [d.variable.derivative.name for d in md.derivatives] == list(ref.STATE_NAMES)
-    # The states are outputs a master can read (no locals).
-    assert all(d.variable.derivative.causality == "output" for d in md.derivatives)
+    assert [d.variable.name for d in md.derivatives[:8]] == list(DERIVATIVE_NAMES)
+    assert [d.variable.derivative.name for d in md.derivatives[:8]] == list(ref.STATE_NAMES)
+    # The vehicle's states are outputs a master can read; the comfort states locals.
+    assert all(d.variable.derivative.causality == "output" for d in md.derivatives[:8])
+    assert all(d.variable.derivative.causality == "local" for d in md.derivatives[8:])
 
 
 def test_the_library_exports_the_model_exchange_functions(unzipdir):
@@ -350,12 +358,12 @@ def test_model_structure_dependencies_are_those_of_the_equations(model_descripti
     p = tr.tyre_params(**OTHER_PARAMS, k_stop=150000.0, clearance_jounce=0.05, clearance_rebound=0.07,
                        g=9.7, tyre_lift_off=True)
     expected = structural_dependencies(p)
-    # ISO 2631-1's outputs are functionals of the trajectory, integrated by Co-Simulation's step
-    # (their filters are no states of Model Exchange): they depend on no input and no state.
-    expected.update({name: set() for name in ref.COMFORT_OUTPUT_NAMES})
-    declared = {u.variable.name: {d.name for d in u.dependencies} for u in model_description.outputs}
+    # ISO 2631-1's outputs and states depend on the comfort states (test_model_exchange_comfort.py
+    # and tests/model_exchange/comfort.rs check those).
+    declared = {u.variable.name: {d.name for d in u.dependencies} for u in model_description.outputs
+                if u.variable.name not in ref.COMFORT_OUTPUT_NAMES}
     declared.update({f"der({u.variable.derivative.name})": {d.name for d in u.dependencies}
-                     for u in model_description.derivatives})
+                     for u in model_description.derivatives[:8]})
     assert set(declared) == set(expected), sorted(set(declared) ^ set(expected))
     wrong = {name: (sorted(declared[name]), sorted(deps)) for name, deps in expected.items() if declared[name] != deps}
     assert not wrong, "declared vs the equations':\n" + "\n".join(f"  {k}: {v[0]} vs {v[1]}" for k, v in wrong.items())
@@ -414,7 +422,7 @@ def test_directional_derivatives_are_the_reference_jacobian(make_model, model_de
     a, b = ref.linearise(p)
     model = make_model(start_values=OTHER_PARAMS)
     model.set(0.3, np.full(8, 0.01), np.full(6, 0.01))
-    unknowns = [model.vr[d.variable.name] for d in model_description.derivatives]
+    unknowns = [model.vr[d.variable.name] for d in model_description.derivatives[:8]]
     knowns = [model.vr[n] for n in ref.STATE_NAMES] + model.input_vrs
     jacobian = np.column_stack([
         model.fmu.getDirectionalDerivative(unknowns, [vr], [1.0]) for vr in knowns

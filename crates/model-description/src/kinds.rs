@@ -192,7 +192,7 @@ mod tests {
         );
         refused_with_booleans(
             |s| s.replace(r#"<Unknown index="7"/>"#, ""),
-            "InitialUnknowns must be exactly the calculated outputs [2, 7]",
+            "InitialUnknowns must be exactly the calculated outputs and local derivatives [2, 7]",
         );
     }
 }

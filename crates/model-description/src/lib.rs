@@ -47,6 +47,8 @@ enum Causality {
     Input,
     Output,
     Parameter,
+    /// Model Exchange's continuous states that are no outputs, and their derivatives.
+    Local,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -232,6 +234,7 @@ fn variable(sv: BTreeMap<String, String>, kind: Kind, typed: BTreeMap<String, St
         "input" => Causality::Input,
         "output" => Causality::Output,
         "parameter" => Causality::Parameter,
+        "local" => Causality::Local,
         other => return Err(format!("{name}: causality {other} is not served by this FMU")),
     };
     let number = |key: &str| units::optional_number(&typed, key, &name);
@@ -295,11 +298,18 @@ fn check(md: &ModelDescription, model_identifier: &str) -> Result<(), Vec<String
     expect(!md.log_categories.is_empty(), "LogCategories must declare the logger's categories".into());
 
     let mut names = BTreeSet::new();
+    let mut variants = BTreeSet::new();
     let mut value_references = BTreeSet::new();
-    for v in &md.variables {
+    let states = model_exchange::knowns(md);
+    for (index, v) in md.variables.iter().enumerate().map(|(i, v)| (i + 1, v)) {
         let n = &v.name;
-        expect(is_identifier(n), format!("{n}: a name must be a Rust identifier (it becomes an enum variant)"));
+        let variant = variant(n);
+        expect(
+            is_identifier(&variant),
+            format!("{n}: a name must be a Rust identifier, or one with [i] and der(...) (it becomes an enum variant)"),
+        );
         expect(names.insert(n.clone()), format!("{n}: name used twice"));
+        expect(variants.insert(variant.clone()), format!("{n}: its enum variant {variant} is another name's too"));
         expect(
             value_references.insert(v.value_reference),
             format!("{n}: valueReference {} used twice", v.value_reference),
@@ -332,14 +342,40 @@ fn check(md: &ModelDescription, model_identifier: &str) -> Result<(), Vec<String
                 expect(v.initial.as_deref() == Some("exact"), format!("{n}: parameters are initial=\"exact\""));
                 expect(v.start.is_some_and(f64::is_finite), format!("{n}: a parameter needs a finite start value"));
             }
+            Causality::Local => {
+                expect(
+                    v.kind == Kind::Real && v.variability == "continuous",
+                    format!("{n}: a local is a continuous Real (a continuous state or its derivative)"),
+                );
+                if states.contains(&index) {
+                    expect(
+                        v.initial.as_deref() == Some("exact") && v.start.is_some_and(f64::is_finite),
+                        format!("{n}: a local continuous state is initial=\"exact\" with a finite start"),
+                    );
+                } else {
+                    expect(
+                        v.derivative.is_some(),
+                        format!("{n}: a local is a continuous state or the derivative of one (derivative=)"),
+                    );
+                    expect(v.start.is_none(), format!("{n}: a calculated derivative has no start value"));
+                    expect(
+                        v.initial.as_deref().is_none_or(|i| i == "calculated"),
+                        format!("{n}: a local derivative is calculated"),
+                    );
+                }
+            }
         }
     }
 
     units::check(md).into_iter().for_each(|error| expect(false, error));
 
     // ModelStructure: Outputs lists every output once, in order; InitialUnknowns is exactly the set
-    // FMI 2.0 requires here (the calculated outputs: there are no calculated parameters).
+    // FMI 2.0 requires here (the calculated outputs and the local states' derivatives, in index
+    // order: there are no calculated parameters, and the local states are exact).
     let outputs: Vec<usize> = indices_where(md, |v| v.causality == Causality::Output);
+    let initial_unknowns: Vec<usize> = indices_where(md, |v| {
+        v.causality == Causality::Output || (v.causality == Causality::Local && v.derivative.is_some())
+    });
     // What an output may depend on: the inputs and, for Model Exchange, the continuous states.
     let knowns = model_exchange::knowns(md);
     let listed: Vec<usize> = md.outputs.iter().map(|(i, _)| *i).collect();
@@ -359,9 +395,9 @@ fn check(md: &ModelDescription, model_identifier: &str) -> Result<(), Vec<String
         }
     }
     errors.extend(model_exchange::check(md, model_identifier));
-    if md.initial_unknowns != outputs {
+    if md.initial_unknowns != initial_unknowns {
         errors.push(format!(
-            "InitialUnknowns must be exactly the calculated outputs {outputs:?} in order, found {:?}",
+            "InitialUnknowns must be exactly the calculated outputs and local derivatives {initial_unknowns:?} in order, found {:?}",
             md.initial_unknowns
         ));
     }
@@ -370,6 +406,12 @@ fn check(md: &ModelDescription, model_identifier: &str) -> Result<(), Vec<String
     } else {
         Err(errors)
     }
+}
+
+/// A variable's enum variant: its name, with `[i]` as `_i` and `der(x)` as `der_x` (FMI's usual
+/// names of array elements and derivatives), so `der(w[1])` is `der_w_1`.
+fn variant(name: &str) -> String {
+    name.replace(['(', '['], "_").replace([')', ']'], "")
 }
 
 fn is_identifier(name: &str) -> bool {

@@ -93,8 +93,12 @@ pub(crate) fn check(md: &ModelDescription, model_identifier: &str) -> Vec<String
         match md.variables.get(state.wrapping_sub(1)) {
             None => errors.push(format!("{name}: derivative=\"{state}\" is not the index of a variable")),
             Some(_) if state == index => errors.push(format!("{name}: a variable is not its own derivative")),
-            Some(s) if s.kind != Kind::Real || s.variability != "continuous" || s.causality != Causality::Output => {
-                errors.push(format!("{name}: the state {} must be a continuous Real output", s.name))
+            Some(s)
+                if s.kind != Kind::Real
+                    || s.variability != "continuous"
+                    || !matches!(s.causality, Causality::Output | Causality::Local) =>
+            {
+                errors.push(format!("{name}: the state {} must be a continuous Real output or local", s.name))
             }
             Some(_) => {}
         }
@@ -116,7 +120,10 @@ pub(crate) fn check(md: &ModelDescription, model_identifier: &str) -> Vec<String
 
 /// The Model Exchange tables of `variables.rs`; empty ones for a Co-Simulation-only FMU.
 pub(crate) fn rust_source(md: &ModelDescription, out: &mut String) {
-    let name = |index: usize| format!("Output::{}", md.variables[index - 1].name);
+    let name = |index: usize| {
+        let v = &md.variables[index - 1];
+        format!("Variable::{0:?}({0:?}::{1})", v.causality, crate::variant(&v.name))
+    };
     let states: Vec<usize> = states_in_order(md).into_iter().flatten().collect();
     let derivatives: Vec<usize> = md.derivatives.iter().map(|(i, _)| *i).collect();
     let nominals: Vec<String> =
@@ -134,9 +141,9 @@ pub(crate) fn rust_source(md: &ModelDescription, out: &mut String) {
     let _ = writeln!(out, "pub const NUMBER_OF_EVENT_INDICATORS: usize = {indicators};");
     let _ =
         writeln!(out, "/// The continuous states, in ModelStructure/Derivatives order: Model Exchange's state vector.");
-    let _ = writeln!(out, "pub const CONTINUOUS_STATES: [Output; {n}] = [{}];", list(&states));
+    let _ = writeln!(out, "pub const CONTINUOUS_STATES: [Variable; {n}] = [{}];", list(&states));
     let _ = writeln!(out, "/// The derivative of each continuous state, in the same order.");
-    let _ = writeln!(out, "pub const STATE_DERIVATIVES: [Output; {n}] = [{}];", list(&derivatives));
+    let _ = writeln!(out, "pub const STATE_DERIVATIVES: [Variable; {n}] = [{}];", list(&derivatives));
     let _ =
         writeln!(out, "/// The nominal of each continuous state (its own `nominal` or its declared type's, else 1).");
     let _ = writeln!(out, "pub const STATE_NOMINALS: [f64; {n}] = [{}];", nominals.join(", "));
@@ -169,15 +176,15 @@ mod tests {
         for expected in [
             "pub const MODEL_EXCHANGE: bool = true;",
             "pub const NUMBER_OF_EVENT_INDICATORS: usize = 0;",
-            "pub const CONTINUOUS_STATES: [Output; 1] = [Output::y];",
-            "pub const STATE_DERIVATIVES: [Output; 1] = [Output::dy];",
+            "pub const CONTINUOUS_STATES: [Variable; 1] = [Variable::Output(Output::y)];",
+            "pub const STATE_DERIVATIVES: [Variable; 1] = [Variable::Output(Output::dy)];",
             "pub const STATE_NOMINALS: [f64; 1] = [1.0];",
             "Self::dy => &[Input::u],",
         ] {
             assert!(code.contains(expected), "{expected:?} not in the generated code:\n{code}");
         }
         let code = rust_source(&crate::parse(&source(|s| s)).unwrap(), "{guid}", "M");
-        assert!(code.contains("pub const MODEL_EXCHANGE: bool = false;") && code.contains("[Output; 0] = [];"));
+        assert!(code.contains("pub const MODEL_EXCHANGE: bool = false;") && code.contains("[Variable; 0] = [];"));
         assert!(code.contains("pub const NUMBER_OF_EVENT_INDICATORS: usize = 0;"), "absent: {code}");
         // A state's nominal from its declared type, as its unit would be.
         let typed = |s: String| {
@@ -193,6 +200,70 @@ mod tests {
         assert!(code.contains("pub const STATE_NOMINALS: [f64; 1] = [0.25];"), "{code}");
     }
 
+    /// With Model Exchange and a local state `w[1]` (index 6) whose derivative `der(w[1])` (index 7)
+    /// depends on it and on the input.
+    fn with_local_state(s: String) -> String {
+        with_model_exchange(s)
+            .replace(
+                "</ModelVariables>",
+                r#"<ScalarVariable name="w[1]" valueReference="6" causality="local" variability="continuous" initial="exact" description="filter"><Real unit="m" start="0"/></ScalarVariable><ScalarVariable name="der(w[1])" valueReference="7" causality="local" variability="continuous" description="its rate"><Real unit="m" derivative="6"/></ScalarVariable></ModelVariables>"#,
+            )
+            .replace("</Derivatives>", r#"<Unknown index="7" dependencies="1 6"/></Derivatives>"#)
+            .replace("</InitialUnknowns>", r#"<Unknown index="7"/></InitialUnknowns>"#)
+    }
+
+    #[test]
+    fn local_continuous_states_pass_and_generate_a_local_enum() {
+        assert_eq!(errors(with_local_state), Vec::<String>::new());
+        let code = rust_source(&crate::parse(&source(with_local_state)).unwrap(), "{guid}", "M");
+        for expected in [
+            "pub enum Local {",
+            "    w_1,",
+            "    der_w_1,",
+            "Self::der_w_1 => \"der(w[1])\",",
+            "    Local(Local),",
+            "pub const CONTINUOUS_STATES: [Variable; 2] = [Variable::Output(Output::y), Variable::Local(Local::w_1)];",
+            "pub const STATE_DERIVATIVES: [Variable; 2] = [Variable::Output(Output::dy), Variable::Local(Local::der_w_1)];",
+        ] {
+            assert!(code.contains(expected), "{expected:?} not in the generated code:\n{code}");
+        }
+        // Without locals, no Local enum: the other FMUs' exhaustive matches stay as they are.
+        let code = rust_source(&crate::parse(&source(with_model_exchange)).unwrap(), "{guid}", "M");
+        assert!(!code.contains("Local"), "{code}");
+    }
+
+    #[test]
+    fn a_local_is_a_state_with_an_exact_start_or_a_calculated_derivative() {
+        let local = |edit: fn(String) -> String| move |s: String| edit(with_local_state(s));
+        const STATE: &str = r#"initial="exact" description="filter"><Real unit="m" start="0"/>"#;
+        refused(
+            local(|s| s.replace(STATE, r#"description="filter"><Real unit="m"/>"#)),
+            "w[1]: a local continuous state is initial=\"exact\" with a finite start",
+        );
+        refused(
+            local(|s| s.replace(r#"<Real unit="m" derivative="6"/>"#, r#"<Real unit="m"/>"#)),
+            "der(w[1]): a local is a continuous state or the derivative of one",
+        );
+        refused(
+            local(|s| s.replace(r#"<Real unit="m" derivative="6"/>"#, r#"<Real unit="m" derivative="6" start="1"/>"#)),
+            "der(w[1]): a calculated derivative has no start value",
+        );
+        refused(
+            local(|s| s.replace(r#"<Unknown index="7"/></InitialUnknowns>"#, "</InitialUnknowns>")),
+            "InitialUnknowns must be exactly the calculated outputs and local derivatives [2, 5, 7]",
+        );
+        refused(
+            local(|s| s.replace(r#"dependencies="1 6"/></Derivatives>"#, r#"dependencies="1 7"/></Derivatives>"#)),
+            "Derivatives/Unknown 7: dependencies [1, 7] must be ascending indices of inputs or states",
+        );
+        refused(
+            local(|s| {
+                s.replace(r#"name="der(w[1])""#, r#"name="der_w_1""#).replace(r#"name="w[1]""#, r#"name="der(w[1])""#)
+            }),
+            "its enum variant der_w_1 is another name's too",
+        );
+    }
+
     #[test]
     fn model_exchange_inconsistencies_fail_with_a_message() {
         let me = |edit: fn(String) -> String| move |s: String| edit(with_model_exchange(s));
@@ -202,7 +273,10 @@ mod tests {
         );
         refused(me(|s| s.replace(r#"derivative="2""#, r#"derivative="9""#)), "is not the index of a variable");
         refused(me(|s| s.replace(r#"derivative="2""#, r#"derivative="5""#)), "not its own derivative");
-        refused(me(|s| s.replace(r#"derivative="2""#, r#"derivative="3""#)), "must be a continuous Real output");
+        refused(
+            me(|s| s.replace(r#"derivative="2""#, r#"derivative="3""#)),
+            "must be a continuous Real output or local",
+        );
         refused(
             me(|s| {
                 s.replace(

@@ -4,7 +4,7 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
-use crate::{model_exchange, Causality, Kind, ModelDescription, Variable, SOURCE};
+use crate::{model_exchange, variant, Causality, Kind, ModelDescription, Variable, SOURCE};
 
 /// `variables.rs` for a checked description.
 pub(crate) fn rust_source(md: &ModelDescription, guid: &str, model_identifier: &str) -> String {
@@ -20,19 +20,21 @@ pub(crate) fn rust_source(md: &ModelDescription, guid: &str, model_identifier: &
     let _ = writeln!(out, "/// The log categories declared in LogCategories, in order.");
     let _ = writeln!(out, "pub const LOG_CATEGORIES: &[&str] = &{:?};", md.log_categories);
 
-    let input_of_index: BTreeMap<usize, &str> = md
+    let input_of_index: BTreeMap<usize, String> = md
         .variables
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Input)
-        .map(|(i, v)| (i + 1, v.name.as_str()))
+        .map(|(i, v)| (i + 1, variant(&v.name)))
         .collect();
     let dependencies_of: BTreeMap<usize, &Vec<usize>> =
         md.outputs.iter().filter_map(|(i, d)| d.as_ref().map(|d| (*i, d))).collect();
 
-    for (causality, enum_name) in
-        [(Causality::Input, "Input"), (Causality::Output, "Output"), (Causality::Parameter, "Parameter")]
-    {
+    // Local only where there are locals: the other FMUs' exhaustive matches stay as they are.
+    let has_locals = md.variables.iter().any(|v| v.causality == Causality::Local);
+    let enums = [Causality::Input, Causality::Output, Causality::Parameter, Causality::Local];
+    for causality in enums.into_iter().filter(|&c| c != Causality::Local || has_locals) {
+        let enum_name = format!("{causality:?}");
         let members: Vec<(usize, &Variable)> = md
             .variables
             .iter()
@@ -48,13 +50,13 @@ pub(crate) fn rust_source(md: &ModelDescription, guid: &str, model_identifier: &
         for (_, v) in &members {
             let unit = md.effective(v).unit.map_or(String::new(), |unit| format!(" [{unit}]"));
             let _ = writeln!(out, "    /// {}{unit}", v.description);
-            let _ = writeln!(out, "    {},", v.name);
+            let _ = writeln!(out, "    {},", variant(&v.name));
         }
         let _ = writeln!(out, "}}\n\nimpl {enum_name} {{");
         let _ = writeln!(out, "    /// How many there are.");
         let _ = writeln!(out, "    pub const COUNT: usize = {};", members.len());
         let _ = writeln!(out, "    /// All of them, in modelDescription order (`ALL[x as usize] == x`).");
-        let list: Vec<String> = members.iter().map(|(_, v)| format!("Self::{}", v.name)).collect();
+        let list: Vec<String> = members.iter().map(|(_, v)| format!("Self::{}", variant(&v.name))).collect();
         let _ = writeln!(out, "    pub const ALL: [Self; {}] = [{}];", members.len(), list.join(", "));
         emit_table(&mut out, "name", "&'static str", &members, |v| format!("{:?}", v.name));
         emit_table(&mut out, "value_reference", "u32", &members, |v| v.value_reference.to_string());
@@ -63,9 +65,9 @@ pub(crate) fn rust_source(md: &ModelDescription, guid: &str, model_identifier: &
             Causality::Input | Causality::Parameter => {
                 emit_table(&mut out, "start", "f64", &members, |v| format!("{:?}_f64", v.start.unwrap_or_default()))
             }
-            Causality::Output => {}
+            Causality::Output | Causality::Local => {}
         }
-        if causality != Causality::Input {
+        if matches!(causality, Causality::Output | Causality::Parameter) {
             let _ =
                 writeln!(out, "    /// Whether the variable is a Boolean (an fmi2Boolean), not a Real or an Integer.");
             emit_match(&mut out, "is_boolean", "bool", &members, |v| (v.kind == Kind::Boolean).to_string());
@@ -86,7 +88,7 @@ pub(crate) fn rust_source(md: &ModelDescription, guid: &str, model_identifier: &
             for (index, v) in &members {
                 let inputs = dependencies_of[index].iter().filter_map(|d| input_of_index.get(d));
                 let deps: Vec<String> = inputs.map(|input| format!("Input::{input}")).collect();
-                let _ = writeln!(out, "            Self::{} => &[{}],", v.name, deps.join(", "));
+                let _ = writeln!(out, "            Self::{} => &[{}],", variant(&v.name), deps.join(", "));
             }
             let _ = writeln!(out, "        }}\n    }}");
         }
@@ -95,8 +97,11 @@ pub(crate) fn rust_source(md: &ModelDescription, guid: &str, model_identifier: &
 
     let _ = writeln!(out, "\n/// A value reference resolved to the variable it names.");
     let _ = writeln!(out, "#[derive(Clone, Copy, Debug, PartialEq, Eq)]");
-    let _ =
-        writeln!(out, "pub enum Variable {{\n    Input(Input),\n    Output(Output),\n    Parameter(Parameter),\n}}");
+    let local = if has_locals { "\n    Local(Local)," } else { "" };
+    let _ = writeln!(
+        out,
+        "pub enum Variable {{\n    Input(Input),\n    Output(Output),\n    Parameter(Parameter),{local}\n}}"
+    );
     let _ = writeln!(out, "\nimpl Variable {{");
     let _ =
         writeln!(out, "    /// The variable with this value reference, if the FMU has one. Runs of consecutive value");
@@ -114,9 +119,10 @@ pub(crate) fn rust_source(md: &ModelDescription, guid: &str, model_identifier: &
     }
     let _ = writeln!(out, "            _ => None,\n        }}\n    }}");
     let _ = writeln!(out, "    /// The variable's name in modelDescription.xml.");
+    let local = if has_locals { "\n            Self::Local(v) => v.name()," } else { "" };
     let _ = writeln!(
         out,
-        "    pub const fn name(self) -> &'static str {{\n        match self {{\n            Self::Input(v) => v.name(),\n            Self::Output(v) => v.name(),\n            Self::Parameter(v) => v.name(),\n        }}\n    }}\n}}"
+        "    pub const fn name(self) -> &'static str {{\n        match self {{\n            Self::Input(v) => v.name(),\n            Self::Output(v) => v.name(),\n            Self::Parameter(v) => v.name(),{local}\n        }}\n    }}\n}}"
     );
     model_exchange::rust_source(md, &mut out);
     out
@@ -183,7 +189,7 @@ fn emit_match(
 ) {
     let _ = writeln!(out, "    pub const fn {function}(self) -> {return_type} {{\n        match self {{");
     for (_, v) in members {
-        let _ = writeln!(out, "            Self::{} => {},", v.name, value(v));
+        let _ = writeln!(out, "            Self::{} => {},", variant(&v.name), value(v));
     }
     let _ = writeln!(out, "        }}\n    }}");
 }

@@ -4,7 +4,10 @@
 //! standard's Eq. (3) with its maximum MTVV, and VDV) by Gauss–Legendre panels on the exact
 //! solution (docs/model.md, "ISO 2631-1 comfort").
 
+mod exchange;
 mod panel;
+
+pub use exchange::{ComfortVector, CONTINUOUS};
 
 use exact_lti::ExactStepError;
 use iso2631::{Filter, Stage, Weighting};
@@ -109,7 +112,8 @@ impl ComfortState {
     }
 
     /// The state of [`ComfortState::floats`], or why those numbers are not one (integrals, time
-    /// and mean squares are ≥ 0, the peak at least the running mean square).
+    /// and mean squares are ≥ 0). The peak may be below the running mean square: in Model Exchange
+    /// it is taken at the solver's accepted points only.
     pub fn from_floats(floats: &[f64; Self::FLOATS]) -> Result<Self, String> {
         let (w_z, rest) = floats.split_at(WK);
         let (w_seat, rest) = rest.split_at(WK);
@@ -124,10 +128,8 @@ impl ComfortState {
             running: s[5],
             peak: s[6],
         };
-        if !all_finite(floats) || s.iter().any(|&v| v < 0.0) || state.peak < state.running {
-            return Err(format!(
-                "stored comfort integrals {s:?} are not a comfort state (finite, >= 0, peak >= running)"
-            ));
+        if !all_finite(floats) || s.iter().any(|&v| v < 0.0) {
+            return Err(format!("stored comfort integrals {s:?} are not a comfort state (finite, >= 0)"));
         }
         Ok(state)
     }
@@ -313,7 +315,8 @@ impl Comfort {
     /// The value of a comfort output.
     pub fn value(&self, quantity: Quantity) -> f64 {
         let s = &self.state;
-        let rms = |square: f64| if s.duration > 0.0 { (square / s.duration).sqrt() } else { 0.0 };
+        // Clamped at 0: a Model Exchange solver's integrals may stray a rounding error below it.
+        let rms = |square: f64| if s.duration > 0.0 { (square.max(0.0) / s.duration).sqrt() } else { 0.0 };
         match quantity {
             Quantity::AwZ => self.wk.c.dot(&s.w_z.transpose()),
             Quantity::AwSeat => self.wk.c.dot(&s.w_seat.transpose()),
@@ -321,9 +324,9 @@ impl Comfort {
             Quantity::AwZRms => rms(s.squares[0]),
             Quantity::AwSeatRms => rms(s.squares[1]),
             Quantity::AwRollRms => rms(s.squares[2]),
-            Quantity::AwZRunningRms => s.running.sqrt(),
+            Quantity::AwZRunningRms => s.running.max(0.0).sqrt(),
             Quantity::AwZMtvv => s.peak.sqrt(),
-            Quantity::VdvZ => s.fourth_powers.sqrt().sqrt(),
+            Quantity::VdvZ => s.fourth_powers.max(0.0).sqrt().sqrt(),
         }
     }
 
