@@ -15,6 +15,7 @@ use roads::{Road, RoadName};
 use common::packages::packaged_fmi3_fmu;
 use common::physics::{DERIVATIVES, INPUTS, STATES};
 use common::{import_packaged, output_vrs, real_outputs};
+use halfvehicleroll::variables::CONTINUOUS_STATES;
 
 const STEP: f64 = 1e-3;
 
@@ -112,11 +113,12 @@ fn model_exchange_gives_the_derivatives_co_simulation_arrives_with() {
     let mut flags = EventFlags::default();
     me.update_discrete_states(&mut flags).unwrap();
     assert!(!flags.discrete_states_need_update && !flags.terminate_simulation, "{flags:?}");
-    assert_eq!(me.get_number_of_continuous_states().unwrap(), STATES.len());
+    let me_states: Vec<u32> = CONTINUOUS_STATES.iter().map(|v| vr(&import, v.name())).collect();
+    assert_eq!(me.get_number_of_continuous_states().unwrap(), me_states.len());
+    assert_eq!(CONTINUOUS_STATES[..8].iter().map(|v| v.name()).collect::<Vec<_>>(), STATES);
     me.enter_continuous_time_mode().unwrap();
 
     let input_vrs: Vec<u32> = INPUTS[..4].iter().map(|name| vr(&import, name)).collect();
-    let state_vrs = STATES.map(|name| vr(&import, name));
     let derivative_vrs = DERIVATIVES.map(|name| vr(&import, name));
     let (mut event, mut terminate, mut early, mut reached) = (false, false, false, 0.0);
     for n in 0..1500 {
@@ -127,14 +129,15 @@ fn model_exchange_gives_the_derivatives_co_simulation_arrives_with() {
         if n % 50 != 49 {
             continue;
         }
-        // The step's input is still held at its end: ME at CS's state and that input.
-        let (mut x, mut expected) = ([0.0; 8], [0.0; 8]);
-        cs.get_float64(&state_vrs, &mut x).unwrap();
+        // The step's input is still held at its end: ME at CS's state (the vehicle's and the
+        // comfort states, which CS reads as locals) and that input.
+        let (mut x, mut expected) = (vec![0.0; me_states.len()], [0.0; 8]);
+        cs.get_float64(&me_states, &mut x).unwrap();
         cs.get_float64(&derivative_vrs, &mut expected).unwrap();
         me.set_time(t + STEP).unwrap();
         me.set_continuous_states(&x).unwrap();
         me.set_float64(&input_vrs, &inputs).unwrap();
-        let mut dx = [f64::NAN; 8];
+        let mut dx = vec![f64::NAN; me_states.len()];
         me.get_continuous_state_derivatives(&mut dx).unwrap();
         for i in 0..8 {
             assert!(
@@ -147,6 +150,13 @@ fn model_exchange_gives_the_derivatives_co_simulation_arrives_with() {
                 expected[i]
             );
         }
+        // The comfort outputs that are functions of those states alone (the r.m.s. take T, MTVV
+        // the peak of the points each was told of) are Co-Simulation's, bit for bit.
+        let (mut me_comfort, mut cs_comfort) = ([f64::NAN; 4], [f64::NAN; 4]);
+        let comfort = ["aw_z", "aw_seat", "aw_roll", "vdv_z"].map(|name| vr(&import, name));
+        me.get_float64(&comfort, &mut me_comfort).unwrap();
+        cs.get_float64(&comfort, &mut cs_comfort).unwrap();
+        assert_eq!(me_comfort, cs_comfort, "t = {}", t + STEP);
         let (mut enter_event_mode, mut stop) = (false, false);
         me.completed_integrator_step(true, &mut enter_event_mode, &mut stop).unwrap();
         assert!(!stop, "t = {}", t + STEP);

@@ -439,8 +439,8 @@ def test_output_and_partial_derivatives(make_fmi3, fmi3_model_description):
     Exchange at the same state and input (the held input of the step just done, so du/dt = 0):
     the state derivatives for the state outputs, dy/dx . dx/dt from fmi3GetDirectionalDerivative
     with dx/dt as the seed for all. Then fmi3GetAdjointDerivative against v^T J in both. Not
-    ISO 2631-1's outputs: Co-Simulation integrates them (their filters are no states of Model
-    Exchange, where they stay 0), so no state or input moves them in J."""
+    ISO 2631-1's outputs: they depend on the comfort states, not on the vehicle's set here
+    (test_model_exchange_comfort.py and tests/model_exchange/comfort.rs check them)."""
     names = [n for n in continuous_outputs(fmi3_model_description) if n not in ref.COMFORT_OUTPUT_NAMES]
     n = SAVE_AT
     assert fmi3_model_description.coSimulation.maxOutputDerivativeOrder >= 1
@@ -456,11 +456,12 @@ def test_output_and_partial_derivatives(make_fmi3, fmi3_model_description):
     me = make_fmi3(model_exchange=True)
     me.initialize()
     me.fmu.setTime(n * H)
-    me.fmu.setContinuousStates((c_double * 8)(*x), 8)
+    nx = fmi3_model_description.numberOfContinuousStates  # the vehicle's eight, then comfort's at rest
+    me.fmu.setContinuousStates((c_double * nx)(*x), nx)
     me.set(**dict(zip(ref.INPUT_NAMES, u)))
-    xdot = (c_double * 8)()
-    me.fmu.getContinuousStateDerivatives(xdot, 8)
-    xdot = np.array(xdot)
+    xdot = (c_double * nx)()
+    me.fmu.getContinuousStateDerivatives(xdot, nx)
+    xdot = np.array(xdot)[:8]
     same = np.abs(np.array(me.get(*names)) - cs.get(*names)) <= 1e-12 * np.abs(cs.get(*names))
     assert same.all(), f"ME at CS's state and input has other outputs: {np.array(names)[~same]}"
     state_vrs = [vr[s] for s in ref.STATE_NAMES]

@@ -223,8 +223,10 @@ class Model:
         vr = {v.name: v.valueReference for v in model_description.modelVariables}
         self.fmu = fmu
         self.nz = model_description.numberOfEventIndicators
-        self.x = np.zeros(8)
-        self.dx = np.zeros(8)
+        # The vehicle's eight states, then the comfort states: the master integrates them all.
+        self.nx = model_description.numberOfContinuousStates
+        self.x = np.zeros(self.nx)
+        self.dx = np.zeros(self.nx)
         self.z = np.zeros(self.nz)
         self.px = self.x.ctypes.data_as(POINTER(c_double))
         self.pdx = self.dx.ctypes.data_as(POINTER(c_double))
@@ -237,13 +239,13 @@ class Model:
     def set(self, t, x, u):
         self.fmu.setTime(float(t))
         self.x[:] = x
-        self.fmu.setContinuousStates(self.px, 8)
+        self.fmu.setContinuousStates(self.px, self.nx)
         self.inputs[:] = [float(v) for v in u]
         self.fmu.fmi2SetReal(self.fmu.component, self.input_vrs, 6, self.inputs)
 
     def derivatives(self, t, x, u):
         self.set(t, x, u)
-        self.fmu.getDerivatives(self.pdx, 8)
+        self.fmu.getDerivatives(self.pdx, self.nx)
         return self.dx.copy()
 
     def indicators(self, t, x, u):
@@ -296,8 +298,8 @@ def fixed_step_master(unzipdir, model_description, step_flat=RK4_STEP_FLAT):
         fmu.exitInitializationMode()
         model.event_iteration()
         fmu.enterContinuousTimeMode()
-        x = np.zeros(8)
-        fmu.getContinuousStates(x.ctypes.data_as(POINTER(c_double)), 8)
+        x = np.zeros(model.nx)
+        fmu.getContinuousStates(x.ctypes.data_as(POINTER(c_double)), model.nx)
         z = model.indicators(0.0, x, u[0])
         assert np.all(z >= 0) and np.sum(z == 1.0) == INACTIVE, z
         reals, bools, located = [], [], []

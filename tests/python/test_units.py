@@ -46,6 +46,17 @@ SI_EXPONENTS = {
     "N": N,
     "N/m": product((N, 1), (M, -1)),
     "N.s/m": product((N, 1), (S, 1), (M, -1)),
+    # ISO 2631-1 in Model Exchange: the filters' rates, ∫aw² and its rate, the mean square's rate,
+    # ∫aw_z⁴ and its rate.
+    "m/s3": product((M, 1), (S, -3)),
+    "rad/s3": product((RAD, 1), (S, -3)),
+    "m2/s3": product((M, 2), (S, -3)),
+    "m2/s4": product((M, 2), (S, -4)),
+    "m2/s5": product((M, 2), (S, -5)),
+    "rad2/s3": product((RAD, 2), (S, -3)),
+    "rad2/s4": product((RAD, 2), (S, -4)),
+    "m4/s7": product((M, 4), (S, -7)),
+    "m4/s8": product((M, 4), (S, -8)),
 }
 # ISO 2631-1's vibration dose value is in m/s^1.75 (Eq. 5): FMI's BaseUnit exponents are integers,
 # so that unit can have none, and must say so by having no BaseUnit rather than a wrong one.
