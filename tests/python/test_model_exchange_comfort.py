@@ -8,6 +8,10 @@ as FMPy's input on the communication grid does, Model Exchange through a step ta
 event at every point, where FMPy stops and restarts CVode (test_model_exchange.py's
 test_fmpy_cvode_with_an_input_event_at_every_step_as_fmpy_is), so both solve the same problem.
 
+FMI 3.0's Jacobian of the comfort derivatives and outputs, directional and adjoint, is that of
+central differences of its own derivatives and outputs (tests/model_exchange/comfort.rs checks FMI
+2.0's and the ModelStructure).
+
 The r.m.s., the running r.m.s. and VDV agree to 1e-6 of their values along the whole run. MTVV in
 Model Exchange is the largest running r.m.s. at the points the FMU is told of (FMPy completes a step
 at each output point and event, the grid here), Co-Simulation's the largest anywhere: the running
@@ -17,12 +21,15 @@ the sinusoidal road (3e-9 seen) and 2.3e-4 on the obstacle's shock (4.5e-5 seen)
 came within 3.4e-7 (rtol 1e-10).
 """
 
+from ctypes import c_double
+
 import numpy as np
 import pytest
 import fmpy
 
 import reference as ref
 from fmu_driver import input_signals
+from test_fmi3_fmpy import assert_adjoint_is_the_transposed_product, jacobian, make_fmi3  # noqa: F401 (a fixture)
 
 H = 2e-3          # the grid: communication step, output interval, input events
 STOP = 2.0        # both roads' response is under way: the sine's resonance, the obstacle at 1 s
@@ -84,3 +91,38 @@ def test_model_exchange_comfort_is_co_simulations(version_path, road_name):
     print(f"{version} {road_name} MTVV: {shortfall / cs['aw_z_mtvv'][-1]:.2e} below, bound {bound / cs['aw_z_mtvv'][-1]:.2e}")
     assert -1e-6 * cs["aw_z_mtvv"][-1] <= shortfall <= bound + 1e-6 * cs["aw_z_mtvv"][-1]
     assert bound < 5e-4 * cs["aw_z_mtvv"][-1]
+
+
+def test_fmi3_comfort_jacobian_is_central_differences_and_the_adjoint_its_transpose(make_fmi3,
+                                                                                 fmi3_model_description):
+    md = fmi3_model_description
+    me = make_fmi3(model_exchange=True)
+    me.initialize()
+    nx = md.numberOfContinuousStates
+    knowns = [d.variable.derivative.valueReference for d in md.derivatives]
+    outputs = STATISTICS + WEIGHTED
+    unknowns = [d.variable.valueReference for d in md.derivatives[8:]] + [me.vr[n] for n in outputs]
+    # The vehicle's states of the study roads' order, filter states ±1, the integrals positive.
+    rng = np.random.default_rng(2631)
+    x = np.concatenate([rng.normal(size=8) * 0.02, rng.uniform(-1, 1, 22), rng.uniform(0.1, 10, 5)])
+    me.fmu.setTime(2.0)
+
+    def at(state):
+        me.fmu.setContinuousStates((c_double * nx)(*state), nx)
+        rates = (c_double * nx)()
+        me.fmu.getContinuousStateDerivatives(rates, nx)
+        return np.concatenate([np.array(rates)[8:], me.get(*outputs)])
+
+    at(x)
+    j = jacobian(me.fmu, unknowns, knowns)
+    for k in range(nx):
+        h = 1e-5 * max(abs(x[k]), 1e-2)
+        step = np.eye(nx)[k] * h
+        plus, minus = at(x + step), at(x - step)
+        difference = (plus - minus) / (2 * h)
+        size = np.maximum(np.abs(plus), np.abs(minus)) / h
+        bad = np.abs(j[:, k] - difference) > 1e-6 * np.abs(difference) + 1e-9 * size
+        assert not bad.any(), f"column {k}: {j[bad, k]} vs central differences {difference[bad]}"
+    assert np.count_nonzero(j[:, 8:]) > 50, "the comfort states move the comfort unknowns"
+    at(x)
+    assert_adjoint_is_the_transposed_product(me.fmu, unknowns, knowns, j, "comfort")
