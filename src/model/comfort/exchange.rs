@@ -34,8 +34,7 @@ impl ComfortState {
 
     /// Takes the solver's comfort states; the time and the peak stay.
     pub fn set_continuous(&mut self, x: &ComfortVector) {
-        let (w_z, w_seat, w_roll) = filters(x);
-        (self.w_z, self.w_seat, self.w_roll) = (w_z, w_seat, w_roll);
+        (self.w_z, self.w_seat, self.w_roll) = filters(x);
         self.squares.copy_from_slice(&x[SQUARES..FOURTH]);
         self.fourth_powers = x[FOURTH];
         self.running = x[RUNNING];
