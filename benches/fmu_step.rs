@@ -184,7 +184,7 @@ fn vehicle_update(exact: &Discretization, x: &StateVector, u: &InputVector) -> S
 fn bare_update(c: &mut Criterion) {
     let system = StateSpace::new(&Parameters::default());
     let exact = system.discretize(1e-3).unwrap();
-    let mut comfort = Comfort::new(Parameters::default().y_seat);
+    let mut comfort = Comfort::new(Parameters::default().y_seat, true);
     let inputs: Vec<InputVector> = (0..1000).map(|i| road_inputs(i as f64 * 1e-3)).collect();
     let (mut x, mut i) = (StateVector::zeros(), 0);
     c.bench_function("bare_update", |b| {

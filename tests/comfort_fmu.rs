@@ -8,7 +8,7 @@ use fmi::fmi2::instance::{Common as _, ModelExchange as _};
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet};
 use halfvehicleroll::model::{ComfortQuantity as Q, HalfVehicle, InputVector, Parameters};
-use halfvehicleroll::variables::{Input, Output};
+use halfvehicleroll::variables::{Input, Output, CONTINUOUS_STATES};
 
 use common::packages::packaged_fmi3_fmu;
 use common::{import_packaged, real_outputs, sinusoidal_road};
@@ -145,21 +145,86 @@ fn switched_off_the_comfort_outputs_stay_0_and_the_vehicle_is_unchanged() {
     assert_eq!(without, vec![0.0; 9], "switched off, nothing is weighted or integrated");
 }
 
-/// Model Exchange does not integrate the filters (docs/model.md, "Comfort in Model Exchange"): the
-/// comfort outputs keep their start values, 0, while the vehicle moves.
+/// With `comfort = false` Model Exchange's comfort states do not move: their derivatives are 0
+/// where, switched on, the moving body drives the filters.
 #[test]
-fn model_exchange_leaves_the_comfort_outputs_at_their_start_values() {
+fn switched_off_model_exchanges_comfort_states_keep_their_values() {
+    let import = import_packaged();
+    let comfort_switch = halfvehicleroll::variables::Parameter::comfort.value_reference();
+    let comfort_rates = |comfort: bool| {
+        let mut fmu = import.instantiate_me(&format!("comfort-me-{comfort}"), false, true).expect("instantiates");
+        fmu.setup_experiment(None, 0.0, None).unwrap();
+        fmu.set_boolean(&[comfort_switch], &[i32::from(comfort)]).unwrap();
+        fmu.enter_initialization_mode().unwrap();
+        fmu.exit_initialization_mode().unwrap();
+        let mut flags = fmi::EventFlags::default();
+        fmu.new_discrete_states(&mut flags).unwrap();
+        fmu.enter_continuous_time_mode().unwrap();
+        let mut x = vec![0.0; CONTINUOUS_STATES.len()];
+        x[..8].copy_from_slice(&[0.01, 0.02, 0.0, 0.0, 0.3, -0.2, 0.1, 0.0]);
+        // A filter already moving, so that its own dynamics and the integrals have rates too.
+        x[8] = 0.5;
+        fmu.set_continuous_states(&x).unwrap();
+        let mut rates = vec![f64::NAN; x.len()];
+        fmu.get_derivatives(&mut rates).unwrap();
+        rates.split_off(8)
+    };
+    let (on, off) = (comfort_rates(true), comfort_rates(false));
+    assert!(on.iter().filter(|r| r.abs() > 0.0).count() >= 6, "switched on, the comfort states move: {on:?}");
+    assert_eq!(off, vec![0.0; on.len()], "switched off, none does");
+}
+
+/// Model Exchange's comfort states are the integrals behind the outputs (docs/model.md, "Comfort in
+/// Model Exchange"): with T the time since the start, aw_z_rms = sqrt(∫aw_z²/T) (ISO 2631-1 Eq. 1),
+/// the running r.m.s. sqrt(m) (Eq. 3), VDV (∫aw_z⁴)^¼ (Eq. 5), and MTVV the largest running r.m.s.
+/// (Eq. 4) at the points the solver completed, not where it only evaluated.
+#[test]
+fn model_exchange_gives_the_comfort_outputs_of_its_states() {
     let import = import_packaged();
     let mut fmu = import.instantiate_me("comfort-me", false, true).expect("instantiates");
-    fmu.setup_experiment(None, 0.0, None).unwrap();
+    fmu.setup_experiment(None, 0.25, None).unwrap();
     fmu.enter_initialization_mode().unwrap();
     fmu.exit_initialization_mode().unwrap();
     let mut flags = fmi::EventFlags::default();
     fmu.new_discrete_states(&mut flags).unwrap();
     fmu.enter_continuous_time_mode().unwrap();
-    fmu.set_time(0.5).unwrap();
-    fmu.set_continuous_states(&[0.01, 0.02, 0.0, 0.0, 0.3, -0.2, 0.1, 0.0]).unwrap();
+    let names: Vec<&str> = CONTINUOUS_STATES.iter().map(|v| v.name()).collect();
+    let at = |name: &str| names.iter().position(|n| *n == name).unwrap_or_else(|| panic!("{name} in {names:?}"));
+    let mut x = vec![0.0; names.len()];
+    x[..8].copy_from_slice(&[0.01, 0.02, 0.0, 0.0, 0.3, -0.2, 0.1, 0.0]);
+    let (squares, fourth) = ([1.5, 2.0, 0.5], 3.0);
+    for (name, value) in ["int_aw_z2", "int_aw_seat2", "int_aw_roll2"].into_iter().zip(squares) {
+        x[at(name)] = value;
+    }
+    x[at("int_aw_z4")] = fourth;
+    let mut set = |fmu: &mut fmi::fmi2::instance::InstanceME, time: f64, m: f64| {
+        x[at("aw_z_ms_running")] = m;
+        fmu.set_time(time).unwrap();
+        fmu.set_continuous_states(&x).unwrap();
+    };
     let (vrs, mut values) = (comfort_vrs(), vec![f64::NAN; 9]);
+    let completed = |fmu: &mut fmi::fmi2::instance::InstanceME| {
+        let (mut event, mut terminate) = (true, true);
+        fmu.completed_integrator_step(true, &mut event, &mut terminate).unwrap();
+        assert!(!event && !terminate);
+    };
+    // Accepted at m = 0.81, then at 0.36; then evaluated (not accepted) at 1.44.
+    for m in [0.81, 0.36] {
+        set(&mut fmu, 2.25, m);
+        completed(&mut fmu);
+    }
+    set(&mut fmu, 2.25, 1.44);
     fmu.get_real(&vrs, &mut values).unwrap();
-    assert_eq!(values, vec![0.0; 9]);
+    let t = 2.25 - 0.25;
+    let rms = squares.map(|s: f64| (s / t).sqrt());
+    let expected = [rms[0], rms[1], rms[2], 1.2, 0.9, fourth.powf(0.25)];
+    let got = [values[3], values[4], values[5], values[6], values[7], values[8]];
+    for (got, want) in got.iter().zip(expected) {
+        assert!((got - want).abs() <= 1e-15 * want, "{got} vs {want}: {values:?}");
+    }
+    // The filters at rest weigh nothing.
+    assert_eq!(values[..3], [0.0; 3]);
+    completed(&mut fmu);
+    fmu.get_real(&vrs, &mut values).unwrap();
+    assert_eq!(values[7], 1.2, "MTVV after the step at m = 1.44 was accepted");
 }

@@ -136,7 +136,7 @@ fn damaged_states_are_refused_with_a_reason() {
     state_codec::reseal(&mut negative_k);
     let refused = state_codec::decode::<HalfVehicleFmu>(&negative_k).unwrap_err();
     assert!(refused.contains("stored") && refused.contains('k'), "{refused}");
-    // A comfort state no trajectory gives: a negative integral of a square (the last float).
+    // A comfort state no trajectory gives: a negative MTVV peak (the last float).
     let mut negative_peak = bytes.clone();
     let peak_at = bytes.len() - 8 - 2 - 8;
     negative_peak[peak_at..peak_at + 8].copy_from_slice(&(-1.0f64).to_le_bytes());

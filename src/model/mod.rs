@@ -12,7 +12,9 @@ mod vibration;
 
 use std::fmt;
 
-pub use comfort::{Comfort, ComfortState, Quantity as ComfortQuantity, RUNNING_TIME};
+pub use comfort::{
+    Comfort, ComfortState, ComfortVector, Quantity as ComfortQuantity, CONTINUOUS as COMFORT_STATES, RUNNING_TIME,
+};
 pub use discretize::{Discretization, DiscretizationCache};
 pub use events::{Change, Event, MAX_SWITCHES_PER_STEP};
 pub use mode::{Mode, Side, SideMode, Stop, Tyre};
@@ -165,7 +167,7 @@ impl HalfVehicle {
             state: StateVector::zeros(),
             negative_load_reported: [false; 2],
             events: events::EventLog::default(),
-            comfort: Comfort::new(parameters.y_seat),
+            comfort: Comfort::new(parameters.y_seat, parameters.comfort),
         })
     }
 
@@ -241,6 +243,11 @@ impl HalfVehicle {
     /// The ISO 2631-1 filters and statistics.
     pub fn comfort(&self) -> &Comfort {
         &self.comfort
+    }
+
+    /// Model Exchange's comfort: its states, time and peak as the solver moves them.
+    pub fn comfort_mut(&mut self) -> &mut Comfort {
+        &mut self.comfort
     }
 
     /// A stored comfort state (an FMU state read back).
@@ -329,9 +336,6 @@ impl HalfVehicle {
         slope: Option<&InputVector>,
         dt: f64,
     ) -> Result<(), StepError> {
-        if !self.parameters.comfort {
-            return Ok(());
-        }
         let du = slope.copied().unwrap_or_else(InputVector::zeros);
         let mode = (self.mode.dynamics(), &self.system, 1.0 / self.longest_substep);
         self.comfort.advance(mode, x, u, &du, dt)

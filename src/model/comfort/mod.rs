@@ -4,7 +4,10 @@
 //! standard's Eq. (3) with its maximum MTVV, and VDV) by Gauss–Legendre panels on the exact
 //! solution (docs/model.md, "ISO 2631-1 comfort").
 
+mod exchange;
 mod panel;
+
+pub use exchange::{ComfortVector, CONTINUOUS};
 
 use exact_lti::ExactStepError;
 use iso2631::{Filter, Stage, Weighting};
@@ -108,8 +111,10 @@ impl ComfortState {
             & all_finite(&self.scalars())
     }
 
-    /// The state of [`ComfortState::floats`], or why those numbers are not one (integrals, time
-    /// and mean squares are ≥ 0, the peak at least the running mean square).
+    /// The state of [`ComfortState::floats`], or why those numbers are not one (finite, the time
+    /// and the peak ≥ 0). The integrals and the running mean square may be a rounding error below
+    /// 0 (a Model Exchange solver's states; the outputs clamp them) and the peak below the running
+    /// mean square (Model Exchange takes it at the solver's accepted points only).
     pub fn from_floats(floats: &[f64; Self::FLOATS]) -> Result<Self, String> {
         let (w_z, rest) = floats.split_at(WK);
         let (w_seat, rest) = rest.split_at(WK);
@@ -124,9 +129,9 @@ impl ComfortState {
             running: s[5],
             peak: s[6],
         };
-        if !all_finite(floats) || s.iter().any(|&v| v < 0.0) || state.peak < state.running {
+        if !all_finite(floats) || state.duration < 0.0 || state.peak < 0.0 {
             return Err(format!(
-                "stored comfort integrals {s:?} are not a comfort state (finite, >= 0, peak >= running)"
+                "stored comfort integrals {s:?} are not a comfort state (finite, the time and the peak >= 0)"
             ));
         }
         Ok(state)
@@ -160,6 +165,8 @@ pub struct Comfort {
     wk: Filter<WK>,
     we: Filter<WE>,
     y_seat: f64,
+    /// The `comfort` switch: off, nothing moves (no panels, zero derivatives in Model Exchange).
+    on: bool,
     /// The largest |pole| of the two weightings [rad/s].
     filter_rate: f64,
     /// Boxed: ~100 kB, and the model is moved by value.
@@ -203,13 +210,14 @@ impl Comfort {
         MAX_PANELS * PANEL_RATE / (4.0 * vehicle_rate.max(filter_rate()))
     }
 
-    /// At rest, for a seat at lateral offset `y_seat` [m].
-    pub fn new(y_seat: f64) -> Self {
+    /// At rest, for a seat at lateral offset `y_seat` [m]; integrated only if `on`.
+    pub fn new(y_seat: f64, on: bool) -> Self {
         Self {
             state: ComfortState::AT_REST,
             wk: iso2631::wk(),
             we: iso2631::we(),
             y_seat,
+            on,
             filter_rate: filter_rate(),
             cache: Box::new(std::array::from_fn(|_| None)),
             oldest: 0,
@@ -228,7 +236,7 @@ impl Comfort {
         du: &InputVector,
         dt: f64,
     ) -> Result<(), StepError> {
-        if dt <= 0.0 {
+        if dt <= 0.0 || !self.on {
             return Ok(());
         }
         let rate = vehicle_rate.max(self.filter_rate);
@@ -313,7 +321,8 @@ impl Comfort {
     /// The value of a comfort output.
     pub fn value(&self, quantity: Quantity) -> f64 {
         let s = &self.state;
-        let rms = |square: f64| if s.duration > 0.0 { (square / s.duration).sqrt() } else { 0.0 };
+        // Clamped at 0: a Model Exchange solver's integrals may stray a rounding error below it.
+        let rms = |square: f64| if s.duration > 0.0 { (square.max(0.0) / s.duration).sqrt() } else { 0.0 };
         match quantity {
             Quantity::AwZ => self.wk.c.dot(&s.w_z.transpose()),
             Quantity::AwSeat => self.wk.c.dot(&s.w_seat.transpose()),
@@ -321,9 +330,9 @@ impl Comfort {
             Quantity::AwZRms => rms(s.squares[0]),
             Quantity::AwSeatRms => rms(s.squares[1]),
             Quantity::AwRollRms => rms(s.squares[2]),
-            Quantity::AwZRunningRms => s.running.sqrt(),
+            Quantity::AwZRunningRms => s.running.max(0.0).sqrt(),
             Quantity::AwZMtvv => s.peak.sqrt(),
-            Quantity::VdvZ => s.fourth_powers.sqrt().sqrt(),
+            Quantity::VdvZ => s.fourth_powers.max(0.0).sqrt().sqrt(),
         }
     }
 

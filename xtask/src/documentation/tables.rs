@@ -94,7 +94,7 @@ pub fn variables(md: &ModelDescription) -> String {
     let arrays = md.variables.iter().any(|v| !v.dimensions.is_empty());
     let mut html = format!(
         "<h2 id=\"variables\">Variables</h2>\n<p>Every {} of modelDescription.xml, in its order: {} inputs, {} \
-         outputs, {} parameters, {} in all.{} A unit links to its definition below; an output's direct dependencies \
+         outputs, {} parameters, {} local or independent, {} in all.{} A unit links to its definition below; an output's direct dependencies \
          (ModelStructure) are the inputs, and for Model Exchange the continuous states, its value changes with \
          at the same instant.</p>\n",
         match md.version {
@@ -104,6 +104,7 @@ pub fn variables(md: &ModelDescription) -> String {
         count("input"),
         count("output"),
         count("parameter"),
+        md.variables.len() - count("input") - count("output") - count("parameter"),
         md.variables.len(),
         if arrays { " An array's dimensions are its sizes, outermost first; its values are row-major." } else { "" },
     );

@@ -302,7 +302,7 @@ fn an_fmi3_description_is_read_with_its_arrays_declared_types_and_value_referenc
     assert!(html.contains("<tr><th>instantiationToken</th><td>{tok-3}</td></tr>") && !html.contains("guid"), "{html}");
     assert!(html.contains(r#"<img src="../terminalsAndIcons/icon.png""#), "the icon is the FMU's own file");
     assert!(html.contains(
-        "<p>Every variable of modelDescription.xml, in its order: 1 inputs, 3 outputs, 0 parameters, 7 in all."
+        "<p>Every variable of modelDescription.xml, in its order: 1 inputs, 3 outputs, 0 parameters, 3 local or independent, 7 in all."
     ));
     assert!(html.contains("<th>type</th><th>dimensions</th><th>start</th>"));
     let rad_s = r##"<a href="#unit-2">rad/s</a>"##;
