@@ -17,14 +17,17 @@ pub fn valid_state_bytes(parameters: &[(usize, f64)], inputs: &[f64; 6], steps: 
     let c = run.c;
     unsafe {
         // Moderate values only (the strict tests take the extreme ones), each kept if the set with
-        // it stays valid: a combination can be refused where each value alone is not.
+        // it stays valid and takes the 10 ms steps below (the model's longest step is the oracle: a
+        // stiff enough set, d = 10 km say, allows only microseconds to the comfort quadrature): a
+        // combination can be refused where each value alone is not.
         let mut set = Parameter::ALL.map(Parameter::start);
         let mut valid: Vec<(u32, f64)> = Vec::new();
         for &(i, v) in parameters {
             let mut with = set;
             with[i] = v;
             let real = !Parameter::ALL[i].is_boolean();
-            if real && parameters_valid(&with) && !extreme_parameter(Parameter::ALL[i], v) {
+            let steps_of_10ms = || longest_step(&with) >= 0.01;
+            if real && parameters_valid(&with) && !extreme_parameter(Parameter::ALL[i], v) && steps_of_10ms() {
                 set = with;
                 valid.retain(|&(vr, _)| vr != Parameter::ALL[i].value_reference());
                 valid.push((Parameter::ALL[i].value_reference(), v));

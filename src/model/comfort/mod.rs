@@ -338,8 +338,11 @@ impl Comfort {
 
     /// The time derivative of a comfort output, given the weighted signals' inputs now (z̈_v and
     /// θ̈_v from the current state and inputs). Where a statistic is 0 its rate is 0 (the square
-    /// root's one-sided rate there is unbounded or undefined).
+    /// root's one-sided rate there is unbounded or undefined), and 0 with the `comfort` switch off.
     pub fn rate(&self, quantity: Quantity, zv_ddot: f64, theta_v_ddot: f64) -> f64 {
+        if !self.on {
+            return 0.0;
+        }
         let s = &self.state;
         let aw_z = self.value(Quantity::AwZ);
         let over = |numerator: f64, value: f64| if value > 0.0 { numerator / value } else { 0.0 };
