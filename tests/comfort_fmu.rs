@@ -116,12 +116,20 @@ fn fmi3_co_simulation_gives_the_models_comfort_and_a_reset_clears_it() {
     assert_eq!(values, vec![0.0; vrs.len()]);
 }
 
+/// Sets the fixed `comfort` switch and initialises at t = 0.
+fn initialize_with_switch<I: fmi::fmi2::instance::Common>(fmu: &mut I, comfort: bool) {
+    let switch = halfvehicleroll::variables::Parameter::comfort.value_reference();
+    fmu.setup_experiment(None, 0.0, None).unwrap();
+    fmu.set_boolean(&[switch], &[i32::from(comfort)]).unwrap();
+    fmi::fmi2::instance::Common::enter_initialization_mode(fmu).unwrap();
+    fmi::fmi2::instance::Common::exit_initialization_mode(fmu).unwrap();
+}
+
 /// `comfort = false` (a fixed parameter) leaves the comfort outputs at rest and the vehicle's
 /// outputs as they are with it on, bit for bit: the switch takes only the comfort's cost away.
 #[test]
 fn switched_off_the_comfort_outputs_stay_0_and_the_vehicle_is_unchanged() {
     let import = import_packaged();
-    let comfort_switch = halfvehicleroll::variables::Parameter::comfort.value_reference();
     let vehicle_vrs: Vec<u32> = real_outputs()
         .into_iter()
         .filter(|o| !COMFORT.iter().any(|(c, _)| c == o))
@@ -129,10 +137,7 @@ fn switched_off_the_comfort_outputs_stay_0_and_the_vehicle_is_unchanged() {
         .collect();
     let run = |comfort: bool| {
         let mut fmu = import.instantiate_cs(&format!("comfort-{comfort}"), false, false).expect("instantiates");
-        fmu.setup_experiment(None, 0.0, None).unwrap();
-        fmu.set_boolean(&[comfort_switch], &[i32::from(comfort)]).unwrap();
-        fmu.enter_initialization_mode().unwrap();
-        fmu.exit_initialization_mode().unwrap();
+        initialize_with_switch(&mut fmu, comfort);
         drive(&mut fmu, 0, STEPS);
         let (mut vehicle, mut comfort_values) = (vec![f64::NAN; vehicle_vrs.len()], vec![f64::NAN; 9]);
         fmu.get_real(&vehicle_vrs, &mut vehicle).unwrap();
@@ -150,13 +155,9 @@ fn switched_off_the_comfort_outputs_stay_0_and_the_vehicle_is_unchanged() {
 #[test]
 fn switched_off_model_exchanges_comfort_states_keep_their_values() {
     let import = import_packaged();
-    let comfort_switch = halfvehicleroll::variables::Parameter::comfort.value_reference();
     let comfort_rates = |comfort: bool| {
         let mut fmu = import.instantiate_me(&format!("comfort-me-{comfort}"), false, true).expect("instantiates");
-        fmu.setup_experiment(None, 0.0, None).unwrap();
-        fmu.set_boolean(&[comfort_switch], &[i32::from(comfort)]).unwrap();
-        fmu.enter_initialization_mode().unwrap();
-        fmu.exit_initialization_mode().unwrap();
+        initialize_with_switch(&mut fmu, comfort);
         let mut flags = fmi::EventFlags::default();
         fmu.new_discrete_states(&mut flags).unwrap();
         fmu.enter_continuous_time_mode().unwrap();

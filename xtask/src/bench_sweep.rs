@@ -158,34 +158,23 @@ pub fn section(rates: &Rates) -> String {
     let _ = writeln!(out, "validation of the grid, the figure and the cluster's start are not counted; on Dask, the");
     let _ = writeln!(out, "sending of the binary and the FMU and every shard's process start are).\n");
     let _ = writeln!(out, "| sweep | workers | runs/s (median) | repeats |\n|---|---|---|---|");
-    let _ = writeln!(
-        out,
-        "| native `cargo xtask sweep` (tools/sweep) | {} threads | {:.0} | {} |",
-        rates.cores,
-        rates.native.median(),
-        rates.native.list()
-    );
-    let _ = writeln!(
-        out,
-        "| native, `--set comfort=false` (no ISO 2631-1 columns) | {} threads | {:.0} | {} |",
-        rates.cores,
-        rates.native_no_comfort.median(),
-        rates.native_no_comfort.list()
-    );
-    let _ = writeln!(
-        out,
-        "| native, `--threads 1` | 1 thread | {:.0} | {} |",
-        rates.native_one_thread.median(),
-        rates.native_one_thread.list()
-    );
-    let _ = writeln!(
-        out,
-        "| shards run natively on a Dask LocalCluster (examples/sweep_dask.py), {} shards | {} processes | {:.0} | {} |",
-        rates.dask_shards,
-        rates.dask_workers,
-        rates.dask.median(),
-        rates.dask.list()
-    );
+    let threads = format!("{} threads", rates.cores);
+    let rows = [
+        ("native `cargo xtask sweep` (tools/sweep)".to_string(), threads.clone(), &rates.native),
+        ("native, `--set comfort=false` (no ISO 2631-1 columns)".into(), threads, &rates.native_no_comfort),
+        ("native, `--threads 1`".into(), "1 thread".into(), &rates.native_one_thread),
+        (
+            format!(
+                "shards run natively on a Dask LocalCluster (examples/sweep_dask.py), {} shards",
+                rates.dask_shards
+            ),
+            format!("{} processes", rates.dask_workers),
+            &rates.dask,
+        ),
+    ];
+    for (sweep, workers, repeats) in rows {
+        let _ = writeln!(out, "| {sweep} | {workers} | {:.0} | {} |", repeats.median(), repeats.list());
+    }
     let _ = writeln!(
         out,
         "\nThe Dask sweep on N = {} workers gives {:.2}·N times one thread's native rate, {:.0} % of the native sweep on \

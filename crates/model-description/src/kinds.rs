@@ -66,7 +66,7 @@ fn check_boolean(v: &Variable) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use crate::rust_source::rust_source;
-    use crate::tests::{errors, refused, source};
+    use crate::tests::{errors, generates, refused, source};
 
     /// The test description with two Boolean parameters (`on`, `off`) and a Boolean output
     /// (`lifted`, index 7) that depends on the input.
@@ -92,24 +92,23 @@ mod tests {
 
     #[test]
     fn boolean_parameters_and_outputs_pass_and_generate_their_tables() {
-        assert_eq!(errors(with_booleans), Vec::<String>::new());
-        let code = rust_source(&crate::parse(&source(with_booleans)).unwrap(), "{guid}", "M");
-        for expected in [
-            "Self::on => 1.0_f64,",
-            "Self::off => 0.0_f64,",
-            "Self::on => true,",
-            "Self::p => false,",
-            "pub const fn is_boolean(self) -> bool {",
-            "Self::lifted => true,",
-            "Self::y => false,",
-            "Self::lifted => &[Input::u],",
-            "Self::on => \"\",",
-            "Self::on => None,",
-            "3..=6 => Some(Self::Parameter(Parameter::ALL[(vr - 3) as usize])),",
-            "7..=7 => Some(Self::Output(Output::ALL[(vr - 7) as usize + 1])),",
-        ] {
-            assert!(code.contains(expected), "{expected:?} not in the generated code:\n{code}");
-        }
+        let code = generates(
+            with_booleans,
+            &[
+                "Self::on => 1.0_f64,",
+                "Self::off => 0.0_f64,",
+                "Self::on => true,",
+                "Self::p => false,",
+                "pub const fn is_boolean(self) -> bool {",
+                "Self::lifted => true,",
+                "Self::y => false,",
+                "Self::lifted => &[Input::u],",
+                "Self::on => \"\",",
+                "Self::on => None,",
+                "3..=6 => Some(Self::Parameter(Parameter::ALL[(vr - 3) as usize])),",
+                "7..=7 => Some(Self::Output(Output::ALL[(vr - 7) as usize + 1])),",
+            ],
+        );
         assert!(!code.contains("Self::u => false"), "an Input has no is_boolean:\n{code}");
         // xs:boolean's other forms, and a Boolean type.
         let typed = |s: String| {

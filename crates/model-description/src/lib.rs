@@ -464,6 +464,16 @@ mod tests {
         assert!(errors.iter().any(|e| e.contains(expected)), "expected {expected:?} in {errors:?}");
     }
 
+    /// The edited description passes and its generated code, returned, holds every `expected` line.
+    pub(crate) fn generates(edit: impl Fn(String) -> String + Copy, expected: &[&str]) -> String {
+        assert_eq!(errors(edit), Vec::<String>::new());
+        let code = rust_source(&parse(&source(edit)).unwrap(), "{guid}", "M");
+        for expected in expected {
+            assert!(code.contains(expected), "{expected:?} not in the generated code:\n{code}");
+        }
+        code
+    }
+
     #[test]
     fn a_consistent_description_passes_and_generates_its_enums() {
         assert_eq!(errors(|s| s), Vec::<String>::new());

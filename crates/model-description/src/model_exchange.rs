@@ -152,7 +152,7 @@ pub(crate) fn rust_source(md: &ModelDescription, out: &mut String) {
 #[cfg(test)]
 mod tests {
     use crate::rust_source::rust_source;
-    use crate::tests::{errors, refused, source};
+    use crate::tests::{errors, generates, refused, source};
 
     /// The test description with Model Exchange: `y` a state, `dy` (its derivative) a new output.
     fn with_model_exchange(s: String) -> String {
@@ -171,18 +171,17 @@ mod tests {
 
     #[test]
     fn a_model_exchange_description_passes_and_generates_its_state_tables() {
-        assert_eq!(errors(with_model_exchange), Vec::<String>::new());
-        let code = rust_source(&crate::parse(&source(with_model_exchange)).unwrap(), "{guid}", "M");
-        for expected in [
-            "pub const MODEL_EXCHANGE: bool = true;",
-            "pub const NUMBER_OF_EVENT_INDICATORS: usize = 0;",
-            "pub const CONTINUOUS_STATES: [Variable; 1] = [Variable::Output(Output::y)];",
-            "pub const STATE_DERIVATIVES: [Variable; 1] = [Variable::Output(Output::dy)];",
-            "pub const STATE_NOMINALS: [f64; 1] = [1.0];",
-            "Self::dy => &[Input::u],",
-        ] {
-            assert!(code.contains(expected), "{expected:?} not in the generated code:\n{code}");
-        }
+        generates(
+            with_model_exchange,
+            &[
+                "pub const MODEL_EXCHANGE: bool = true;",
+                "pub const NUMBER_OF_EVENT_INDICATORS: usize = 0;",
+                "pub const CONTINUOUS_STATES: [Variable; 1] = [Variable::Output(Output::y)];",
+                "pub const STATE_DERIVATIVES: [Variable; 1] = [Variable::Output(Output::dy)];",
+                "pub const STATE_NOMINALS: [f64; 1] = [1.0];",
+                "Self::dy => &[Input::u],",
+            ],
+        );
         let code = rust_source(&crate::parse(&source(|s| s)).unwrap(), "{guid}", "M");
         assert!(code.contains("pub const MODEL_EXCHANGE: bool = false;") && code.contains("[Variable; 0] = [];"));
         assert!(code.contains("pub const NUMBER_OF_EVENT_INDICATORS: usize = 0;"), "absent: {code}");
@@ -214,19 +213,18 @@ mod tests {
 
     #[test]
     fn local_continuous_states_pass_and_generate_a_local_enum() {
-        assert_eq!(errors(with_local_state), Vec::<String>::new());
-        let code = rust_source(&crate::parse(&source(with_local_state)).unwrap(), "{guid}", "M");
-        for expected in [
-            "pub enum Local {",
-            "    w_1,",
-            "    der_w_1,",
-            "Self::der_w_1 => \"der(w[1])\",",
-            "    Local(Local),",
-            "pub const CONTINUOUS_STATES: [Variable; 2] = [Variable::Output(Output::y), Variable::Local(Local::w_1)];",
-            "pub const STATE_DERIVATIVES: [Variable; 2] = [Variable::Output(Output::dy), Variable::Local(Local::der_w_1)];",
-        ] {
-            assert!(code.contains(expected), "{expected:?} not in the generated code:\n{code}");
-        }
+        generates(
+            with_local_state,
+            &[
+                "pub enum Local {",
+                "    w_1,",
+                "    der_w_1,",
+                "Self::der_w_1 => \"der(w[1])\",",
+                "    Local(Local),",
+                "pub const CONTINUOUS_STATES: [Variable; 2] = [Variable::Output(Output::y), Variable::Local(Local::w_1)];",
+                "pub const STATE_DERIVATIVES: [Variable; 2] = [Variable::Output(Output::dy), Variable::Local(Local::der_w_1)];",
+            ],
+        );
         // Without locals, no Local enum: the other FMUs' exhaustive matches stay as they are.
         let code = rust_source(&crate::parse(&source(with_model_exchange)).unwrap(), "{guid}", "M");
         assert!(!code.contains("Local"), "{code}");
