@@ -153,11 +153,6 @@ const _: () = {
         assert!(is_derivative);
         i += 1;
     }
-    let mut local = 0;
-    while local < Local::COUNT {
-        local_role(Local::ALL[local]);
-        local += 1;
-    }
 };
 
 /// Where `fmi2GetReal` finds a variable's value: the mappings above, resolved at compile time into a

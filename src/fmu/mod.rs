@@ -356,8 +356,9 @@ impl HalfVehicleFmu {
     #[inline(never)]
     fn read_in_general(&self, references: &[u32], values: &mut [f64]) -> CallResult {
         let state = self.vehicle.state();
-        // The four accelerations together, once per call, when the first is asked for.
-        let mut accelerations = None;
+        // The four accelerations, the comfort states and their derivatives each together, once per
+        // call, when the first is asked for.
+        let (mut accelerations, mut comfort_states, mut comfort_rates) = (None, None, None);
         for (&vr, value) in references.iter().zip(values.iter_mut()) {
             *value = match fmi_layer::resolve(vr, |vr| VALUE_SOURCES.get(vr as usize).copied().flatten())? {
                 ValueSource::Input(i) => self.inputs[i],
@@ -368,11 +369,13 @@ impl HalfVehicleFmu {
                 ValueSource::Signal(signal, shape) => shape.value(self.vehicle.signal(signal, &self.inputs)),
                 ValueSource::LoadTransfer => self.vehicle.load_transfer(&self.inputs, None),
                 ValueSource::Comfort(quantity) => self.vehicle.comfort().value(quantity),
-                ValueSource::Local(LocalRole::ComfortState(i)) => self.vehicle.comfort().state.continuous()[i],
-                ValueSource::Local(LocalRole::ComfortDerivative(i)) => {
-                    let a = accelerations.get_or_insert_with(|| self.vehicle.accelerations(&self.inputs));
-                    self.vehicle.comfort().derivatives(a[0], a[1])[i]
+                ValueSource::Local(LocalRole::ComfortState(i)) => {
+                    comfort_states.get_or_insert_with(|| self.vehicle.comfort().state.continuous())[i]
                 }
+                ValueSource::Local(LocalRole::ComfortDerivative(i)) => comfort_rates.get_or_insert_with(|| {
+                    let a = accelerations.get_or_insert_with(|| self.vehicle.accelerations(&self.inputs));
+                    self.vehicle.comfort().derivatives(a[0], a[1])
+                })[i],
                 ValueSource::Parameter(parameter) => self.parameter(parameter),
                 ValueSource::Boolean(variable) => return Err(boolean_not_real(variable)),
             };

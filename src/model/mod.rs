@@ -152,7 +152,7 @@ pub struct HalfVehicle {
 impl HalfVehicle {
     /// At static equilibrium, both wheels on the road.
     pub fn new(parameters: Parameters) -> Result<Self, ParameterError> {
-        let (_, longest_step) = Self::check(&parameters)?;
+        let longest_step = Self::check(&parameters)?;
         let mode = Mode::STUDY;
         let system = StateSpace::of_mode(&parameters, mode);
         Ok(Self {
@@ -172,11 +172,11 @@ impl HalfVehicle {
     }
 
     /// Checks valid `parameters` in their stiffest mode (both wheels on the road, both
-    /// suspensions on a stop) and returns its largest rate (an entry of A) and the longest step
-    /// it allows: [`MAX_STIFFNESS_TIMES_STEP`] over that rate, or the comfort quadrature's limit.
+    /// suspensions on a stop) and returns the longest step it allows: [`MAX_STIFFNESS_TIMES_STEP`]
+    /// over its largest rate (an entry of A), or the comfort quadrature's limit.
     /// Public for tools that judge parameter sets as the FMU does without building a model
     /// (crates/spectral).
-    pub fn check(parameters: &Parameters) -> Result<(f64, f64), ParameterError> {
+    pub fn check(parameters: &Parameters) -> Result<f64, ParameterError> {
         parameters.validate()?;
         let stop = if parameters.has_bump_stops() { Stop::Jounce } else { Stop::Free };
         let stiffest = Mode([SideMode { tyre: Tyre::Contact, stop }; 2]);
@@ -196,7 +196,7 @@ impl HalfVehicle {
         } else {
             exact
         };
-        Ok((largest_rate, longest))
+        Ok(longest)
     }
 
     pub fn parameters(&self) -> &Parameters {

@@ -55,7 +55,7 @@ pub fn parameters_valid(values: &[f64; Parameter::COUNT]) -> bool {
     });
     // Valid one by one, a set is still refused when it makes the system's rates absurd (beyond
     // model::MAX_RATE); the model's own check is the oracle for that rule.
-    each_valid && HalfVehicle::new(model_parameters(values)).is_ok()
+    each_valid && HalfVehicle::check(&model_parameters(values)).is_ok()
 }
 
 /// The model's parameters among the FMU's (which also hold the initial state).
@@ -85,7 +85,7 @@ pub fn model_parameters(values: &[f64; Parameter::COUNT]) -> Parameters {
 /// The longest step the FMU takes with these parameters (model::MAX_STIFFNESS_TIMES_STEP over the
 /// fastest rate, or 10⁶ panels of the comfort quadrature), from the model as the oracle.
 pub fn longest_step(values: &[f64; Parameter::COUNT]) -> f64 {
-    HalfVehicle::new(model_parameters(values)).map_or(f64::INFINITY, |model| model.longest_step())
+    HalfVehicle::check(&model_parameters(values)).unwrap_or(f64::INFINITY)
 }
 
 /// Values this FMU accepts but that drive its state out of the finite numbers (see the ignored

@@ -300,7 +300,8 @@ fn check(md: &ModelDescription, model_identifier: &str) -> Result<(), Vec<String
     let mut names = BTreeSet::new();
     let mut variants = BTreeSet::new();
     let mut value_references = BTreeSet::new();
-    let states = model_exchange::knowns(md);
+    // What an output may depend on: the inputs and, for Model Exchange, the continuous states.
+    let knowns = model_exchange::knowns(md);
     for (index, v) in md.variables.iter().enumerate().map(|(i, v)| (i + 1, v)) {
         let n = &v.name;
         let variant = variant(n);
@@ -347,7 +348,7 @@ fn check(md: &ModelDescription, model_identifier: &str) -> Result<(), Vec<String
                     v.kind == Kind::Real && v.variability == "continuous",
                     format!("{n}: a local is a continuous Real (a continuous state or its derivative)"),
                 );
-                if states.contains(&index) {
+                if knowns.contains(&index) {
                     expect(
                         v.initial.as_deref() == Some("exact") && v.start.is_some_and(f64::is_finite),
                         format!("{n}: a local continuous state is initial=\"exact\" with a finite start"),
@@ -376,8 +377,6 @@ fn check(md: &ModelDescription, model_identifier: &str) -> Result<(), Vec<String
     let initial_unknowns: Vec<usize> = indices_where(md, |v| {
         v.causality == Causality::Output || (v.causality == Causality::Local && v.derivative.is_some())
     });
-    // What an output may depend on: the inputs and, for Model Exchange, the continuous states.
-    let knowns = model_exchange::knowns(md);
     let listed: Vec<usize> = md.outputs.iter().map(|(i, _)| *i).collect();
     expect(
         listed == outputs,

@@ -25,7 +25,9 @@ impl ComfortState {
     /// Model Exchange's comfort states.
     pub fn continuous(&self) -> ComfortVector {
         let mut x = [0.0; CONTINUOUS];
-        x[..FILTERS].copy_from_slice(&self.floats()[..FILTERS]);
+        x[..WK].copy_from_slice(self.w_z.as_slice());
+        x[WK..2 * WK].copy_from_slice(self.w_seat.as_slice());
+        x[2 * WK..FILTERS].copy_from_slice(self.w_roll.as_slice());
         x[SQUARES..FOURTH].copy_from_slice(&self.squares);
         x[FOURTH] = self.fourth_powers;
         x[RUNNING] = self.running;
@@ -41,8 +43,11 @@ impl ComfortState {
     }
 }
 
+/// The three filters' states (or their variations): w_z, w_seat, w_roll.
+type Filters = (SVector<f64, WK>, SVector<f64, WK>, SVector<f64, WE>);
+
 /// The three filters' parts of a comfort vector.
-fn filters(x: &ComfortVector) -> (SVector<f64, WK>, SVector<f64, WK>, SVector<f64, WE>) {
+fn filters(x: &ComfortVector) -> Filters {
     (
         SVector::from_column_slice(&x[..WK]),
         SVector::from_column_slice(&x[WK..2 * WK]),
@@ -58,34 +63,37 @@ fn filter_rate<const N: usize>(filter: &Filter<N>, w: &SVector<f64, N>, input: f
 impl Comfort {
     /// The filters' part, linear in (w, z̈_v, θ̈_v): their derivatives at a point, or their
     /// variations for a variation.
-    fn filter_rates(&self, x: &ComfortVector, zv_ddot: f64, theta_v_ddot: f64, out: &mut ComfortVector) {
-        let (w_z, w_seat, w_roll) = filters(x);
-        filter_rate(&self.wk, &w_z, zv_ddot, &mut out[..WK]);
-        filter_rate(&self.wk, &w_seat, zv_ddot + self.y_seat * theta_v_ddot, &mut out[WK..2 * WK]);
-        filter_rate(&self.we, &w_roll, theta_v_ddot, &mut out[2 * WK..FILTERS]);
+    fn filter_rates(&self, (w_z, w_seat, w_roll): &Filters, zv_ddot: f64, theta_v_ddot: f64, out: &mut ComfortVector) {
+        filter_rate(&self.wk, w_z, zv_ddot, &mut out[..WK]);
+        filter_rate(&self.wk, w_seat, zv_ddot + self.y_seat * theta_v_ddot, &mut out[WK..2 * WK]);
+        filter_rate(&self.we, w_roll, theta_v_ddot, &mut out[2 * WK..FILTERS]);
     }
 
-    /// The weighted signals aw_z, aw_seat, aw_roll of (the filter part of) `x`: linear in it.
-    fn weighted(&self, x: &ComfortVector) -> [f64; 3] {
-        let (w_z, w_seat, w_roll) = filters(x);
+    /// The weighted signals aw_z, aw_seat, aw_roll of filter states `w`: linear in them.
+    fn weighted(&self, (w_z, w_seat, w_roll): &Filters) -> [f64; 3] {
         [self.wk.c.dot(&w_z.transpose()), self.wk.c.dot(&w_seat.transpose()), self.we.c.dot(&w_roll.transpose())]
+    }
+
+    /// The filters' present states.
+    fn present(&self) -> Filters {
+        (self.state.w_z, self.state.w_seat, self.state.w_roll)
     }
 
     /// The comfort states' time derivatives, the filters driven by z̈_v and θ̈_v now (0 with the
     /// `comfort` switch off: the states keep their start values).
     pub fn derivatives(&self, zv_ddot: f64, theta_v_ddot: f64) -> ComfortVector {
-        let x = self.state.continuous();
         let mut rate = [0.0; CONTINUOUS];
         if !self.on {
             return rate;
         }
-        self.filter_rates(&x, zv_ddot, theta_v_ddot, &mut rate);
-        let aw = self.weighted(&x);
+        let w = self.present();
+        self.filter_rates(&w, zv_ddot, theta_v_ddot, &mut rate);
+        let aw = self.weighted(&w);
         for (square, aw) in rate[SQUARES..FOURTH].iter_mut().zip(aw) {
             *square = aw * aw;
         }
         rate[FOURTH] = aw[0].powi(4);
-        rate[RUNNING] = (aw[0] * aw[0] - x[RUNNING]) / RUNNING_TIME;
+        rate[RUNNING] = (aw[0] * aw[0] - self.state.running) / RUNNING_TIME;
         rate
     }
 
@@ -96,8 +104,9 @@ impl Comfort {
         if !self.on {
             return variation;
         }
-        self.filter_rates(dx, d_zv_ddot, d_theta_v_ddot, &mut variation);
-        let (aw, d_aw) = (self.weighted(&self.state.continuous()), self.weighted(dx));
+        let dw = filters(dx);
+        self.filter_rates(&dw, d_zv_ddot, d_theta_v_ddot, &mut variation);
+        let (aw, d_aw) = (self.weighted(&self.present()), self.weighted(&dw));
         for ((square, aw), d_aw) in variation[SQUARES..FOURTH].iter_mut().zip(aw).zip(d_aw) {
             *square = 2.0 * aw * d_aw;
         }
@@ -109,7 +118,7 @@ impl Comfort {
     /// An output's variation for a variation `dx` of the comfort states (with T and the peak
     /// held). Where a statistic is 0 its variation is 0, as its rate in [`Comfort::rate`].
     pub fn value_variation(&self, quantity: Quantity, dx: &ComfortVector) -> f64 {
-        let d_aw = self.weighted(dx);
+        let d_aw = self.weighted(&filters(dx));
         let over = |numerator: f64, value: f64| if value > 0.0 { numerator / value } else { 0.0 };
         // √(S/T)' = S'/(2 T √(S/T)).
         let rms = |i: usize, quantity| over(dx[SQUARES + i], 2.0 * self.state.duration * self.value(quantity));

@@ -245,7 +245,7 @@ impl Comfort {
         let panels = if ratio <= 1.0 { 1.0 } else { ratio.ceil() };
         if panels > MAX_PANELS {
             // Within the vehicle's longest step only if a mode's rate bound exceeds the stiffest's.
-            return Err(StepError::TooLong { h: dt, longest: MAX_PANELS * PANEL_RATE / (4.0 * rate) });
+            return Err(StepError::TooLong { h: dt, longest: Self::longest_step(vehicle_rate) });
         }
         let length = canonical(dt / panels);
         let slot = self.entry(key, system, length).map_err(StepError::Exact)?;

@@ -109,6 +109,7 @@ impl<const NF: usize, const K: usize> Panel<NF, K> {
         if b_norm * length <= TAYLOR_NORM {
             // term_k = (c D) Bᵏ Lᵏ/k!, and node i gets Σ term_k (s_i/L)ᵏ.
             let mut term = output;
+            let first = output.iter().map(|x| x.abs()).sum::<f64>();
             let mut powers = [1.0; NODES];
             for k in 0..TAYLOR_TERMS {
                 for (i, ((s, _), power)) in points.iter().zip(&mut powers).enumerate() {
@@ -120,7 +121,6 @@ impl<const NF: usize, const K: usize> Panel<NF, K> {
                 // ‖t B‖₁ ≤ ‖t‖₁‖B‖∞, so once k + 1 > ‖B‖∞L every later term is smaller still:
                 // stop when they cannot change a bit.
                 let size = term.iter().map(|x| x.abs()).sum::<f64>();
-                let first = output.iter().map(|x| x.abs()).sum::<f64>();
                 if (k + 1) as f64 > b_norm * length && size <= 1e-18 * first {
                     break;
                 }
