@@ -147,7 +147,8 @@ impl Iso8608Settings {
         }
     }
 
-    fn check(&self) -> Result<(), Iso8608Error> {
+    /// The rules for the speed, coherence, band and components, as [`Iso8608Road::new`] applies them.
+    pub fn check(&self) -> Result<(), Iso8608Error> {
         // The speed rule of every road, and its words.
         crate::Dimension::Speed.check(self.speed).map_err(|rule| Iso8608Error::Speed(self.speed, rule))?;
         if !(0.0..=1.0).contains(&self.coherence) {

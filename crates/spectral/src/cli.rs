@@ -3,6 +3,7 @@
 
 use std::fmt::Write as _;
 
+use fmu_driver::cli::{flag_and_value, print};
 use fmu_driver::output::significant;
 use halfvehicleroll::fmu::set_parameter;
 use halfvehicleroll::model::{Parameters, StateVector};
@@ -41,14 +42,6 @@ pub struct Options {
     pub y_seat: f64,
     /// The `--set` assignments as given, for the report.
     pub set: Vec<String>,
-}
-
-/// `--flag=value` or `--flag`, its value inline if given so.
-fn flag_and_value(arg: &str) -> (&str, Option<&str>) {
-    match arg.split_once('=') {
-        Some((flag, value)) if flag.starts_with("--") => (flag, Some(value)),
-        _ => (arg, None),
-    }
 }
 
 pub fn parse_class(text: &str) -> Result<RoadClass, String> {
@@ -132,11 +125,11 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Option<Options>, 
     while let Some(arg) = args.next() {
         let (flag, inline) = flag_and_value(&arg);
         let mut value = |what: &str| {
-            inline.map(String::from).or_else(|| args.next()).ok_or_else(|| format!("{flag} needs {what}\n\n{USAGE}"))
+            inline.clone().or_else(|| args.next()).ok_or_else(|| format!("{flag} needs {what}\n\n{USAGE}"))
         };
-        match flag {
+        match flag.as_str() {
             "-h" | "--help" => {
-                print!("{USAGE}\n{DETAILS}");
+                print(&format!("{USAGE}\n{DETAILS}"));
                 return Ok(None);
             }
             "--iso-class" => class = Some(parse_class(&value("a class, A to H")?)?),

@@ -20,7 +20,7 @@ use std::fmt;
 
 use halfvehicleroll::model::{HalfVehicle, ParameterError, Parameters};
 use nalgebra::{DMatrix, DVector};
-use roads::iso8608::{Iso8608Error, Iso8608Road, Iso8608Settings, RoadClass, ISO_BAND, REFERENCE_FREQUENCY};
+use roads::iso8608::{Iso8608Error, Iso8608Settings, RoadClass, ISO_BAND, REFERENCE_FREQUENCY};
 
 use modal::{Frequencies, Modal, Unbounded};
 use quarter_car::{QuarterCar, Response};
@@ -63,9 +63,7 @@ impl RandomRoad {
         if let Band::Spatial(low, high) = self.band {
             settings.band = (low, high);
         }
-        // One harmonic: the check without the cost of building the road.
-        settings.components = 1;
-        Iso8608Road::new(&settings).map(|_| ())
+        settings.check()
     }
 
     /// G_v, the one-sided PSD of one track's rate, (m/s)²/Hz: (2πf)² G_d(f/V)/V, constant.

@@ -29,6 +29,14 @@ pub const COMMON_OPTIONS: &str =
   --fmu PATH            the packaged FMU (default: target/fmu/HalfVehicleRoll.fmu)
   -h, --help            this text";
 
+/// A whole-number option (`--seed`, `--particles`, `--iterations`) of at least `at_least`.
+pub fn whole(flag: &str, text: &str, at_least: u64) -> Result<u64, String> {
+    match text.trim().parse::<u64>() {
+        Ok(n) if n >= at_least => Ok(n),
+        _ => Err(format!("{flag} {text}: expected a whole number >= {at_least}")),
+    }
+}
+
 /// Reads `args`: the common options here, the others through `specific(flag, value)`, which
 /// returns whether it knew the flag (`value` gives the flag's value, inline or the next word).
 /// None: help was asked for, and `usage` and `details` are printed.

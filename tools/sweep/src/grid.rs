@@ -116,6 +116,27 @@ pub fn evenly_spaced(low: f64, high: f64, count: usize) -> Vec<f64> {
     (0..count).map(|i| if i == last { high } else { low + (high - low) * i as f64 / last as f64 }).collect()
 }
 
+/// Every `--vary` of an optimisation: at least one, each parameter once.
+pub fn parse_all_bounds(varies: &[String]) -> Result<Vec<Bounds>, String> {
+    let bounds = varies.iter().map(|text| parse_bounds(text)).collect::<Result<Vec<_>, _>>()?;
+    if bounds.is_empty() {
+        return Err("nothing to optimise: give at least one --vary NAME=LOW:HIGH".into());
+    }
+    for (i, b) in bounds.iter().enumerate() {
+        if let Some(earlier) = bounds[..i].iter().find(|e| e.name == b.name) {
+            return Err(format!("{} is varied twice (--vary {} and --vary {})", b.name, earlier.text, b.text));
+        }
+    }
+    Ok(bounds)
+}
+
+/// The box's corners, every combination of the bounds (of the first 16), to try before anything
+/// is optimised.
+pub fn corners(bounds: &[Bounds]) -> impl Iterator<Item = Vec<f64>> + '_ {
+    (0..1usize << bounds.len().min(16))
+        .map(|mask| bounds.iter().enumerate().map(|(i, b)| if mask >> i & 1 == 1 { b.high } else { b.low }).collect())
+}
+
 /// `--vary` for an optimisation.
 pub fn parse_bounds(text: &str) -> Result<Bounds, String> {
     let forms = "NAME=LOW:HIGH (e.g. k=40000:80000)";

@@ -8,7 +8,8 @@ use fmu_driver::cli::flag_and_value;
 use fmu_driver::output::{self, significant};
 use iso2631::ComfortBands;
 
-use crate::grid::{parse_axis, parse_bounds, Grid};
+use crate::cli::whole;
+use crate::grid::{corners, parse_all_bounds, parse_axis, Grid};
 use crate::objective::{Constraint, Objective, Problem};
 use crate::optimize::{optimize as minimise, Settings};
 use crate::plot::{self, Axis, Chart};
@@ -86,11 +87,11 @@ pub fn sweep(args: Vec<String>) -> Result<(), String> {
     let default_point = setup.default_point();
     let default_run = setup.evaluate(&default_point)?;
 
+    let points: Vec<Vec<f64>> = (0..grid.len()).map(|i| grid.point(i)).collect();
     let started = Instant::now();
-    let runs = setup.evaluate_all(grid.len(), &|i| grid.point(i), threads)?;
+    let runs = setup.evaluate_all(points.len(), &|i| points[i].clone(), threads)?;
     let seconds = started.elapsed().as_secs_f64();
 
-    let points: Vec<Vec<f64>> = (0..grid.len()).map(|i| grid.point(i)).collect();
     let criteria: Vec<(f64, f64)> = runs.iter().map(|r| comfort.criteria(r)).collect();
     let on_front = pareto::front(&criteria);
     let mut subtitle = String::new();
@@ -173,17 +174,13 @@ pub fn optimize(args: Vec<String>) -> Result<(), String> {
         stationary::OPTIONS,
         statistics.join("\n")
     );
-    let whole = |flag: &str, text: String, at_least: u64| match text.trim().parse::<u64>() {
-        Ok(n) if n >= at_least => Ok(n),
-        _ => Err(format!("{flag} {text}: expected a whole number >= {at_least}")),
-    };
     let parsed = parse(args, &usage, |flag, value| {
         match flag {
             "--objective" => objective = Some(Objective::parse_for::<RoadStatistics>(&value("an expression")?)?),
             "--constraint" => constraints.push(Constraint::parse_for::<RoadStatistics>(&value("a constraint")?)?),
-            "--seed" => settings.seed = whole(flag, value("a number")?, 0)?,
-            "--particles" => settings.particles = whole(flag, value("a number")?, 2)? as usize,
-            "--iterations" => settings.iterations = whole(flag, value("a number")?, 1)?,
+            "--seed" => settings.seed = whole(flag, &value("a number")?, 0)?,
+            "--particles" => settings.particles = whole(flag, &value("a number")?, 2)? as usize,
+            "--iterations" => settings.iterations = whole(flag, &value("a number")?, 1)?,
             _ => return Ok(false),
         }
         Ok(true)
@@ -196,21 +193,10 @@ pub fn optimize(args: Vec<String>) -> Result<(), String> {
         )
     })?;
     let problem = Problem { objective, constraints };
-    let bounds = varies.iter().map(|text| parse_bounds(text)).collect::<Result<Vec<_>, _>>()?;
-    if bounds.is_empty() {
-        return Err("nothing to optimise: give at least one --vary NAME=LOW:HIGH".into());
-    }
-    for (i, b) in bounds.iter().enumerate() {
-        if let Some(earlier) = bounds[..i].iter().find(|e| e.name == b.name) {
-            return Err(format!("{} is varied twice (--vary {} and --vary {})", b.name, earlier.text, b.text));
-        }
-    }
+    let bounds = parse_all_bounds(&varies)?;
     let names: Vec<(&str, &str)> = bounds.iter().map(|b| (b.name.as_str(), b.text.as_str())).collect();
     let setup = options.setup(&names)?;
-    // The box's corners, every combination of the bounds, before anything is optimised.
-    for mask in 0..1usize << bounds.len().min(16) {
-        let corner: Vec<f64> =
-            bounds.iter().enumerate().map(|(i, b)| if mask >> i & 1 == 1 { b.high } else { b.low }).collect();
+    for corner in corners(&bounds) {
         setup.evaluate(&corner).map_err(|e| format!("the corner {} of the bounds: {e}", setup.describe(&corner)))?;
     }
     let default_point = setup.default_point();

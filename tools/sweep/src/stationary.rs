@@ -189,10 +189,11 @@ impl Options {
             })
             .collect::<Result<Vec<_>, String>>()?;
         let weightings = Weightings::iso2631();
-        // The fixed parameters alone, so that a refusal names them rather than a design.
-        let default = varied.iter().map(|p| p.start()).collect::<Vec<_>>();
         let setup = Setup { road, y_seat: self.y_seat, fixed, set: self.set, varied, weightings };
-        setup.evaluate(&default).map_err(|e| format!("{e} (the study's default design with the --set values)"))?;
+        // The fixed parameters alone, so that a refusal names them rather than a design.
+        setup
+            .evaluate(&setup.default_point())
+            .map_err(|e| format!("{e} (the study's default design with the --set values)"))?;
         Ok(setup)
     }
 }

@@ -3,22 +3,15 @@
 
 use std::process::ExitCode;
 
+use fmu_driver::cli::{main as run_tool, print};
 use spectral::{cli, statistics, Weightings};
 
 fn main() -> ExitCode {
-    match run() {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(message) => {
-            eprintln!("spectral: {message}");
-            ExitCode::FAILURE
-        }
-    }
-}
-
-fn run() -> Result<(), String> {
-    let Some(options) = cli::parse(std::env::args().skip(1))? else { return Ok(()) };
-    let stats = statistics(&options.parameters, &options.road, options.y_seat, &Weightings::iso2631())
-        .map_err(|e| e.to_string())?;
-    print!("{}", cli::report(&options, &stats));
-    Ok(())
+    run_tool("spectral", |args| {
+        let Some(options) = cli::parse(args)? else { return Ok(()) };
+        let stats = statistics(&options.parameters, &options.road, options.y_seat, &Weightings::iso2631())
+            .map_err(|e| e.to_string())?;
+        print(&cli::report(&options, &stats));
+        Ok(())
+    })
 }

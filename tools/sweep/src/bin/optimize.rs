@@ -8,7 +8,8 @@ use std::time::Instant;
 
 use fmu_driver::Fmu;
 use indicatif::{ProgressBar, ProgressStyle};
-use sweep::grid::parse_bounds;
+use sweep::cli::whole;
+use sweep::grid::{corners, parse_all_bounds};
 use sweep::objective::{self, Constraint, Objective, Problem};
 use sweep::optimize::{optimize, Settings};
 use sweep::study::{Characteristics, Study, CHARACTERISTICS};
@@ -54,13 +55,6 @@ fn main() -> ExitCode {
     fmu_driver::cli::main("optimize", run)
 }
 
-fn whole(flag: &str, text: &str, at_least: u64) -> Result<u64, String> {
-    match text.trim().parse::<u64>() {
-        Ok(n) if n >= at_least => Ok(n),
-        _ => Err(format!("{flag} {text}: expected a whole number >= {at_least}")),
-    }
-}
-
 fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
     let args: Vec<String> = args.into_iter().collect();
     if sweep::stationary::asked_for(&args) {
@@ -85,25 +79,14 @@ fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
         format!("what to minimise? give --objective EXPRESSION of {}, e.g. \"f1+10*f3\"", objective::names())
     })?;
     let problem = Problem { objective, constraints };
-    let bounds = options.varies.iter().map(|text| parse_bounds(text)).collect::<Result<Vec<_>, _>>()?;
-    if bounds.is_empty() {
-        return Err("nothing to optimise: give at least one --vary NAME=LOW:HIGH".into());
-    }
-    for (i, b) in bounds.iter().enumerate() {
-        if let Some(earlier) = bounds[..i].iter().find(|e| e.name == b.name) {
-            return Err(format!("{} is varied twice (--vary {} and --vary {})", b.name, earlier.text, b.text));
-        }
-    }
+    let bounds = parse_all_bounds(&options.varies)?;
     let fmu = Fmu::load(&options.fmu)?;
     let names: Vec<(&str, &str)> = bounds.iter().map(|b| (b.name.as_str(), b.text.as_str())).collect();
     let study = Study::new(&fmu, options.road, &options.assignments, &names, options.step)?;
     study.require_comfort("the objective or a constraint", problem.names())?;
     let ends: Vec<[f64; 2]> = bounds.iter().map(|b| [b.low, b.high]).collect();
     let axes: Vec<(&str, &[f64])> = bounds.iter().zip(&ends).map(|(b, e)| (b.text.as_str(), &e[..])).collect();
-    // The box's corners, every combination of the bounds.
-    let corners = (0..1usize << bounds.len().min(16))
-        .map(|mask| bounds.iter().enumerate().map(|(i, b)| if mask >> i & 1 == 1 { b.high } else { b.low }).collect());
-    study.validate(&axes, corners)?;
+    study.validate(&axes, corners(&bounds))?;
 
     let default_point = study.default_point()?;
     let default = study.run_all(1, &|_| default_point.clone(), 1, &ProgressBar::hidden())?[0];
