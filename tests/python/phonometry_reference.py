@@ -8,8 +8,7 @@ SIGNALS.npz holds `fs` (Hz), `y_seat` (m), `records` (their names) and for each 
 `NAME/zv_ddot` and `NAME/theta_v_ddot` sampled at fs from t = 0 (the vehicle at rest before it).
 RESULT.json gets, for each record and each weighted signal (aw_z: Wk of z̈_v, aw_seat: Wk of
 z̈_v + y_seat θ̈_v, aw_roll: We of θ̈_v), the weighted samples, their r.m.s. over the record, their
-VDV and the maximum of their running r.m.s. (τ = 1 s; ISO 2631-1 Eq. (3), exponential, and
-Eq. (2), linear).
+VDV and the maximum of their running r.m.s. (τ = 1 s; ISO 2631-1 Eq. (3), exponential).
 
 phonometry weights in the frequency domain, which is circular; the record is padded with zeros
 long enough for the weighting's response to die out (its slowest pole, the 0.4 Hz band limit,
@@ -36,7 +35,6 @@ def statistics(aw, fs):
         "rms": float(np.sqrt(np.mean(aw**2))),
         "vdv": hv.vibration_dose_value(aw, fs),
         "mtvv_exponential": float(np.max(hv.running_rms(aw, fs, integration_time=1.0, method="exponential"))),
-        "mtvv_linear": hv.mtvv(aw, fs, integration_time=1.0),
     }
 
 

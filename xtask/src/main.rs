@@ -41,7 +41,7 @@ fn main() -> ExitCode {
         Some("scenarios") => tools::run(&tools::SCENARIOS, &args[1..]),
         Some("sweep") => tools::run(&tools::SWEEP, &args[1..]),
         Some("optimize") => tools::run(&tools::OPTIMIZE, &args[1..]),
-        Some("spectral") => tools::spectral(&args[1..]),
+        Some("spectral") => tools::run(&tools::SPECTRAL, &args[1..]),
         _ => Err(usage()),
     };
     match result {

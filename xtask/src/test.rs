@@ -17,8 +17,10 @@ const ALL_FMUS_VARIABLE: &str = "HALFVEHICLEROLL_ALL_FMUS";
 const PHONOMETRY_VARIABLE: &str = "PHONOMETRY_PYTHON";
 
 pub fn run() -> Result {
-    // The leak tests' valgrind first: a machine without it stops before the builds, not after them.
+    // The leak tests' valgrind and the Python environments first (phonometry's may need a CPython
+    // of its own): a machine without them stops before the builds, not after them.
     prerequisites::ensure_valgrind()?;
+    let (python, phonometry) = (python_environment()?, phonometry_environment()?);
     let fmus = packaging::build_all()?;
     let systems = ssp::write_all(&fmus)?;
     let wine = prerequisites::windows::wine_environment()?;
@@ -38,9 +40,8 @@ pub fn run() -> Result {
     with_fmus(rust.args(["test", "--workspace"]));
     execute(&mut rust, "the Rust tests")?;
     windows_suites(&fmus, &wine)?;
-    let python = python_environment()?;
     let mut pytest = Command::new(&python);
-    pytest.env(PHONOMETRY_VARIABLE, phonometry_environment()?);
+    pytest.env(PHONOMETRY_VARIABLE, phonometry);
     with_fmus(pytest.args(["-m", "pytest", "-q"]).arg(workspace_root().join("tests/python")));
     execute(&mut pytest, "the Python tests")
 }

@@ -6,8 +6,8 @@
 //! The tools load the FMU with the `fmi` crate, whose `fmi-sys` needs libclang to build; xtask
 //! itself stays free of both and only builds and starts them.
 
-use crate::packaging;
 use crate::workspace::{cargo, execute, workspace_root, Result};
+use crate::{packaging, prerequisites};
 
 /// A tool: its package, its binary, and the output folder under target/ it writes by default
 /// (None: it writes no files).
@@ -18,30 +18,43 @@ pub struct Tool {
     /// A run with `--set` writes into a subfolder of `out` named after its settings, so that it
     /// keeps the study's own run (and any other) beside it rather than replacing it.
     pub out_by_settings: bool,
+    /// Whether it runs on the packaged FMU (given with `--fmu`); else it only links the model.
+    pub on_fmu: bool,
 }
 
-pub const SCENARIOS: Tool =
-    Tool { package: "scenarios", binary: "scenarios", out: Some("target/scenarios"), out_by_settings: true };
-pub const SWEEP: Tool = Tool { package: "sweep", binary: "sweep", out: Some("target/sweep"), out_by_settings: false };
-pub const OPTIMIZE: Tool = Tool { package: "sweep", binary: "optimize", out: None, out_by_settings: false };
+pub const SCENARIOS: Tool = Tool {
+    package: "scenarios",
+    binary: "scenarios",
+    out: Some("target/scenarios"),
+    out_by_settings: true,
+    on_fmu: true,
+};
+pub const SWEEP: Tool =
+    Tool { package: "sweep", binary: "sweep", out: Some("target/sweep"), out_by_settings: false, on_fmu: true };
+pub const OPTIMIZE: Tool =
+    Tool { package: "sweep", binary: "optimize", out: None, out_by_settings: false, on_fmu: true };
+/// The random-road statistics (crates/spectral), computed from the model without the FMU: nothing
+/// is packaged, but the model's crate still builds fmi-sys, whose bindgen needs libclang.
+pub const SPECTRAL: Tool =
+    Tool { package: "spectral", binary: "spectral", out: None, out_by_settings: false, on_fmu: false };
 
-/// `cargo xtask spectral ...`: the random-road statistics (crates/spectral), computed without the
-/// FMU, so nothing is packaged.
-pub fn spectral(args: &[String]) -> Result {
-    let mut command = cargo();
-    command.args(["run", "--release", "--quiet", "--manifest-path"]).arg(workspace_root().join("Cargo.toml"));
-    execute(command.args(["--package", "spectral", "--bin", "spectral", "--"]).args(args), "the spectral tool")
-}
-
-/// Packages the FMU, then runs the tool's release build on it with `args`.
+/// Packages the FMU (or, for a tool without it, makes sure libclang is there), then runs the
+/// tool's release build with `args` (and the FMU).
 pub fn run(tool: &Tool, args: &[String]) -> Result {
-    let fmu = packaging::build()?;
+    let fmu = if tool.on_fmu {
+        Some(packaging::build()?)
+    } else {
+        prerequisites::ensure_libclang()?;
+        None
+    };
     let here = std::env::current_dir().map_err(|e| format!("cannot read the current folder: {e}"))?;
     let mut command = cargo();
     // From the caller's folder, so that the paths it gives mean what it means by them.
     command.current_dir(&here).args(["run", "--release"]).arg("--manifest-path");
     command.arg(workspace_root().join("Cargo.toml")).args(["--package", tool.package, "--bin", tool.binary, "--"]);
-    command.arg("--fmu").arg(&fmu);
+    if let Some(fmu) = &fmu {
+        command.arg("--fmu").arg(fmu);
+    }
     if let Some(out) = tool.out.filter(|_| !gives_out(args)) {
         let mut folder = workspace_root().join(out);
         folder.extend(settings_folder(args).filter(|_| tool.out_by_settings));
