@@ -1,6 +1,7 @@
 //! The physics: the 4-DOF roll-plane half-vehicle as a piecewise-linear system (linear in each mode
 //! of its tyres and bump stops), integrated exactly. Pure Rust on nalgebra; it knows nothing of FMI.
 
+mod balancing;
 mod comfort;
 mod discretize;
 mod events;

@@ -14,6 +14,7 @@ use std::fmt;
 
 use nalgebra::{Complex, Matrix2, Matrix4, Schur, Vector2};
 
+use super::balancing::balancing;
 use super::state_space::{StateSpace, STATES};
 
 /// Four degrees of freedom, four modes.
@@ -174,41 +175,11 @@ fn mode_shape(a: &Matrix4<f64>, lambda: f64) -> Vector2<f64> {
 }
 
 /// D⁻¹ A D for the diagonal D of powers of 2 that makes each state's row and column of similar
-/// size (the Parlett–Reinsch balancing that LAPACK's eigensolvers apply first): a similarity, so
-/// the same eigenvalues, and exact, since powers of 2 only shift exponents.
-fn balance(mut a: Matrix4<f64>) -> Matrix4<f64> {
-    // A sweep that changes nothing ends it; each scaling reduces the summed row and column norms
-    // by 5 %, so a finite matrix settles in a few sweeps (the limit is a guard, not expected).
-    for _ in 0..100 {
-        let mut changed = false;
-        for i in 0..4 {
-            let off_diagonal = |sum: f64, (j, x): (usize, &f64)| if j == i { sum } else { sum + x.abs() };
-            let mut column = a.column(i).iter().enumerate().fold(0.0, off_diagonal);
-            let row = a.row(i).iter().enumerate().fold(0.0, off_diagonal);
-            if column == 0.0 || row == 0.0 {
-                continue;
-            }
-            let before = column + row;
-            let mut f = 1.0;
-            while column < row / 2.0 {
-                f *= 2.0;
-                column *= 4.0;
-            }
-            while column > row * 2.0 {
-                f /= 2.0;
-                column /= 4.0;
-            }
-            if (column + row) / f < 0.95 * before {
-                changed = true;
-                a.row_mut(i).unscale_mut(f);
-                a.column_mut(i).scale_mut(f);
-            }
-        }
-        if !changed {
-            break;
-        }
-    }
-    a
+/// size ([`balancing`], which LAPACK's eigensolvers apply first): a similarity, so the same
+/// eigenvalues, and exact, since powers of 2 only shift exponents.
+fn balance(a: Matrix4<f64>) -> Matrix4<f64> {
+    let d = balancing(&a);
+    Matrix4::from_fn(|i, j| a[(i, j)] * d[j] / d[i])
 }
 
 #[cfg(test)]
