@@ -194,7 +194,7 @@ fn bare_update(c: &mut Criterion) {
             black_box(&x);
         })
     });
-    c.bench_function("bare_update_vehicle", |b| {
+    c.bench_function("bare_update_no_comfort", |b| {
         b.iter(|| {
             i = next_index(i, inputs.len());
             x = vehicle_update(&exact, &x, black_box(&inputs[i]));

@@ -1,29 +1,18 @@
 //! The comfort outputs through the packaged FMUs as a Rust master loads them (the `fmi` crate):
 //! readable in FMI 2.0 and FMI 3.0 Co-Simulation with the model's values, cleared by a reset,
-//! carried by an FMU state; Model Exchange leaves them at their start values.
+//! carried by an FMU state; Model Exchange's from its comfort states; the `comfort` switch off
+//! leaves them at 0 and the vehicle as it is.
 
 mod common;
 
 use fmi::fmi2::instance::{Common as _, ModelExchange as _};
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet};
-use halfvehicleroll::model::{ComfortQuantity as Q, HalfVehicle, InputVector, Parameters};
+use halfvehicleroll::model::{HalfVehicle, InputVector, Parameters};
 use halfvehicleroll::variables::{Input, Output, CONTINUOUS_STATES};
 
 use common::packages::packaged_fmi3_fmu;
-use common::{import_packaged, real_outputs, sinusoidal_road};
-
-const COMFORT: [(Output, Q); 9] = [
-    (Output::aw_z, Q::AwZ),
-    (Output::aw_seat, Q::AwSeat),
-    (Output::aw_roll, Q::AwRoll),
-    (Output::aw_z_rms, Q::AwZRms),
-    (Output::aw_seat_rms, Q::AwSeatRms),
-    (Output::aw_roll_rms, Q::AwRollRms),
-    (Output::aw_z_running_rms, Q::AwZRunningRms),
-    (Output::aw_z_mtvv, Q::AwZMtvv),
-    (Output::vdv_z, Q::VdvZ),
-];
+use common::{import_packaged, real_outputs, sinusoidal_road, COMFORT};
 
 const H: f64 = 1e-3;
 
@@ -45,24 +34,27 @@ fn road_vrs() -> [u32; 4] {
     [Input::z0l, Input::z0r, Input::dz0l, Input::dz0r].map(Input::value_reference)
 }
 
-/// The model's comfort values after `STEPS` steps of the sinusoidal road (inputs held).
-fn model_values() -> Vec<f64> {
+/// Asserts that `values` are, bit for bit, the model's comfort values after `STEPS` steps of the
+/// sinusoidal road (inputs held), and returns those.
+fn assert_models_comfort(values: &[f64]) -> Vec<f64> {
     let mut model = HalfVehicle::new(Parameters::default()).unwrap();
     for i in 0..STEPS {
         let road = sinusoidal_road(i as f64 * H);
         let u = InputVector::from_column_slice(&[road[0], road[1], road[2], road[3], 0.0, 0.0]);
         model.step(H, &u, None).unwrap();
     }
-    COMFORT.iter().map(|(_, q)| model.comfort().value(*q)).collect()
+    let expected: Vec<f64> = COMFORT.iter().map(|(_, q)| model.comfort().value(*q)).collect();
+    for ((output, _), (got, want)) in COMFORT.iter().zip(values.iter().zip(&expected)) {
+        assert_eq!(got.to_bits(), want.to_bits(), "{}: {got} vs the model's {want}", output.name());
+    }
+    expected
 }
 
 #[test]
 fn fmi2_co_simulation_gives_the_models_comfort_resets_it_and_keeps_it_in_states() {
     let import = import_packaged();
     let mut fmu = import.instantiate_cs("comfort-fmi2", false, false).expect("instantiates");
-    fmu.setup_experiment(None, 0.0, None).unwrap();
-    fmu.enter_initialization_mode().unwrap();
-    fmu.exit_initialization_mode().unwrap();
+    initialize(&mut fmu, None);
     let vrs = comfort_vrs();
     let mut values = vec![f64::NAN; vrs.len()];
     fmu.get_real(&vrs, &mut values).unwrap();
@@ -71,10 +63,7 @@ fn fmi2_co_simulation_gives_the_models_comfort_resets_it_and_keeps_it_in_states(
     let saved = fmu.get_fmu_state().unwrap();
     drive(&mut fmu, 1000, STEPS);
     fmu.get_real(&vrs, &mut values).unwrap();
-    let expected = model_values();
-    for ((output, _), (got, want)) in COMFORT.iter().zip(values.iter().zip(&expected)) {
-        assert_eq!(got.to_bits(), want.to_bits(), "{}: {got} vs the model's {want}", output.name());
-    }
+    let expected = assert_models_comfort(&values);
     assert!(expected[3] > 0.1 && expected[8] > 0.1, "the road shakes the body: {expected:?}");
     // Back to the saved state and on again: the same values, bit for bit.
     fmi::traits::FmiStatus::ok(fmu.set_fmu_state(&saved)).unwrap();
@@ -83,9 +72,7 @@ fn fmi2_co_simulation_gives_the_models_comfort_resets_it_and_keeps_it_in_states(
     fmu.get_real(&vrs, &mut again).unwrap();
     assert_eq!(again, values);
     fmu.reset().unwrap();
-    fmu.setup_experiment(None, 0.0, None).unwrap();
-    fmu.enter_initialization_mode().unwrap();
-    fmu.exit_initialization_mode().unwrap();
+    initialize(&mut fmu, None);
     fmu.get_real(&vrs, &mut values).unwrap();
     assert_eq!(values, vec![0.0; vrs.len()], "a reset clears the comfort state");
 }
@@ -105,10 +92,7 @@ fn fmi3_co_simulation_gives_the_models_comfort_and_a_reset_clears_it() {
     }
     let mut values = vec![f64::NAN; vrs.len()];
     fmu.get_float64(&vrs, &mut values).unwrap();
-    let expected = model_values();
-    for ((output, _), (got, want)) in COMFORT.iter().zip(values.iter().zip(&expected)) {
-        assert_eq!(got.to_bits(), want.to_bits(), "{}: {got} vs the model's {want}", output.name());
-    }
+    assert_models_comfort(&values);
     fmu.reset().unwrap();
     fmu.enter_initialization_mode(None, 0.0, None).unwrap();
     fmu.exit_initialization_mode().unwrap();
@@ -116,11 +100,13 @@ fn fmi3_co_simulation_gives_the_models_comfort_and_a_reset_clears_it() {
     assert_eq!(values, vec![0.0; vrs.len()]);
 }
 
-/// Sets the fixed `comfort` switch and initialises at t = 0.
-fn initialize_with_switch<I: fmi::fmi2::instance::Common>(fmu: &mut I, comfort: bool) {
+/// Initialises at t = 0, with the fixed `comfort` switch set if given.
+fn initialize<I: fmi::fmi2::instance::Common>(fmu: &mut I, comfort: Option<bool>) {
     let switch = halfvehicleroll::variables::Parameter::comfort.value_reference();
     fmu.setup_experiment(None, 0.0, None).unwrap();
-    fmu.set_boolean(&[switch], &[i32::from(comfort)]).unwrap();
+    if let Some(comfort) = comfort {
+        fmu.set_boolean(&[switch], &[i32::from(comfort)]).unwrap();
+    }
     fmi::fmi2::instance::Common::enter_initialization_mode(fmu).unwrap();
     fmi::fmi2::instance::Common::exit_initialization_mode(fmu).unwrap();
 }
@@ -137,9 +123,9 @@ fn switched_off_the_comfort_outputs_stay_0_and_the_vehicle_is_unchanged() {
         .collect();
     let run = |comfort: bool| {
         let mut fmu = import.instantiate_cs(&format!("comfort-{comfort}"), false, false).expect("instantiates");
-        initialize_with_switch(&mut fmu, comfort);
+        initialize(&mut fmu, Some(comfort));
         drive(&mut fmu, 0, STEPS);
-        let (mut vehicle, mut comfort_values) = (vec![f64::NAN; vehicle_vrs.len()], vec![f64::NAN; 9]);
+        let (mut vehicle, mut comfort_values) = (vec![f64::NAN; vehicle_vrs.len()], vec![f64::NAN; COMFORT.len()]);
         fmu.get_real(&vehicle_vrs, &mut vehicle).unwrap();
         fmu.get_real(&comfort_vrs(), &mut comfort_values).unwrap();
         (vehicle.into_iter().map(f64::to_bits).collect::<Vec<_>>(), comfort_values)
@@ -147,7 +133,7 @@ fn switched_off_the_comfort_outputs_stay_0_and_the_vehicle_is_unchanged() {
     let ((on, with_comfort), (off, without)) = (run(true), run(false));
     assert_eq!(on, off, "the vehicle's outputs do not depend on the switch");
     assert!(with_comfort[3] > 0.1, "switched on, the road shakes the body: {with_comfort:?}");
-    assert_eq!(without, vec![0.0; 9], "switched off, nothing is weighted or integrated");
+    assert_eq!(without, vec![0.0; COMFORT.len()], "switched off, nothing is weighted or integrated");
 }
 
 /// With `comfort = false` Model Exchange's comfort states do not move: their derivatives are 0
@@ -157,7 +143,7 @@ fn switched_off_model_exchanges_comfort_states_keep_their_values() {
     let import = import_packaged();
     let comfort_rates = |comfort: bool| {
         let mut fmu = import.instantiate_me(&format!("comfort-me-{comfort}"), false, true).expect("instantiates");
-        initialize_with_switch(&mut fmu, comfort);
+        initialize(&mut fmu, Some(comfort));
         let mut flags = fmi::EventFlags::default();
         fmu.new_discrete_states(&mut flags).unwrap();
         fmu.enter_continuous_time_mode().unwrap();
@@ -203,7 +189,7 @@ fn model_exchange_gives_the_comfort_outputs_of_its_states() {
         fmu.set_time(time).unwrap();
         fmu.set_continuous_states(&x).unwrap();
     };
-    let (vrs, mut values) = (comfort_vrs(), vec![f64::NAN; 9]);
+    let (vrs, mut values) = (comfort_vrs(), vec![f64::NAN; COMFORT.len()]);
     let completed = |fmu: &mut fmi::fmi2::instance::InstanceME| {
         let (mut event, mut terminate) = (true, true);
         fmu.completed_integrator_step(true, &mut event, &mut terminate).unwrap();

@@ -19,19 +19,6 @@ use common::{errors_of, import_packaged, messages_of, record_log_messages, sinus
 /// Model Exchange's number of continuous states: the vehicle's eight, then the comfort states.
 const NX: usize = halfvehicleroll::variables::CONTINUOUS_STATES.len();
 
-/// ISO 2631-1's outputs, which Model Exchange integrates through its comfort states.
-const COMFORT_OUTPUTS: [Output; 9] = [
-    Output::aw_z,
-    Output::aw_seat,
-    Output::aw_roll,
-    Output::aw_z_rms,
-    Output::aw_seat_rms,
-    Output::aw_roll_rms,
-    Output::aw_z_running_rms,
-    Output::aw_z_mtvv,
-    Output::vdv_z,
-];
-
 #[test]
 fn model_description_is_the_one_the_library_was_built_from() {
     let import = import_packaged();
@@ -202,8 +189,8 @@ fn model_exchange_gives_a_rust_solver_the_equations_derivatives() {
     let mut states = [f64::NAN; NX];
     fmu.get_continuous_states(&mut states).unwrap();
     assert_eq!(states, x, "the states the solver set");
-    let comfort_vrs = COMFORT_OUTPUTS.map(Output::value_reference);
-    let mut comfort = [f64::NAN; COMFORT_OUTPUTS.len()];
+    let comfort_vrs = common::COMFORT.map(|(output, _)| output.value_reference());
+    let mut comfort = [f64::NAN; common::COMFORT.len()];
     fmu.get_real(&comfort_vrs, &mut comfort).unwrap();
     fmu.terminate().unwrap();
 
@@ -235,9 +222,9 @@ fn model_exchange_gives_a_rust_solver_the_equations_derivatives() {
     // road, Runge-Kutta here (h·|pole| ≤ 0.63 at Wk's fastest, 100 Hz, which the 1 Hz road hardly
     // excites): 5e-10 seen. MTVV here is the largest running r.m.s. at the 1 ms steps,
     // Co-Simulation's anywhere: the same while the running r.m.s. still rises at 1 s.
-    let mut exact = [f64::NAN; COMFORT_OUTPUTS.len()];
+    let mut exact = [f64::NAN; common::COMFORT.len()];
     cs.get_real(&comfort_vrs, &mut exact).unwrap();
-    for ((output, me), cs) in COMFORT_OUTPUTS.iter().zip(comfort).zip(exact) {
+    for (((output, _), me), cs) in common::COMFORT.iter().zip(comfort).zip(exact) {
         assert!(cs.abs() > 1e-3, "{}: {cs}, the road excites it", output.name());
         assert!((me - cs).abs() <= 1e-8 * cs.abs(), "{} at 1 s: {me} by Runge-Kutta, {cs} exact", output.name());
     }

@@ -19,6 +19,7 @@ use std::sync::{Mutex, Once};
 
 use fmi_sys::fmi2::{fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Status, fmi2Status_fmi2OK, fmi2Type};
 use halfvehicleroll::fmi2::exports::{fmi2GetReal, fmi2Instantiate, fmi2SerializeFMUstate, fmi2SerializedFMUstateSize};
+use halfvehicleroll::model::ComfortQuantity;
 use halfvehicleroll::variables::{Input, Output, Parameter};
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
@@ -48,6 +49,31 @@ pub fn packaged_fmu() -> PathBuf {
     assert!(path.exists(), "{} is missing: run `cargo xtask test` (or `cargo xtask fmu` first)", path.display());
     path
 }
+
+/// ISO 2631-1's nine comfort outputs, in the model description's order, with the model's quantity
+/// behind each (docs/model.md, "ISO 2631-1 comfort").
+pub const COMFORT: [(Output, ComfortQuantity); 9] = [
+    (Output::aw_z, ComfortQuantity::AwZ),
+    (Output::aw_seat, ComfortQuantity::AwSeat),
+    (Output::aw_roll, ComfortQuantity::AwRoll),
+    (Output::aw_z_rms, ComfortQuantity::AwZRms),
+    (Output::aw_seat_rms, ComfortQuantity::AwSeatRms),
+    (Output::aw_roll_rms, ComfortQuantity::AwRollRms),
+    (Output::aw_z_running_rms, ComfortQuantity::AwZRunningRms),
+    (Output::aw_z_mtvv, ComfortQuantity::AwZMtvv),
+    (Output::vdv_z, ComfortQuantity::VdvZ),
+];
+
+/// Their names.
+pub const COMFORT_NAMES: [&str; COMFORT.len()] = {
+    let mut names = [""; COMFORT.len()];
+    let mut i = 0;
+    while i < COMFORT.len() {
+        names[i] = COMFORT[i].0.name();
+        i += 1;
+    }
+    names
+};
 
 /// The packaged FMU ([`packaged_fmu`]) extracted and read with the `fmi` crate, as a Rust master
 /// loads it.

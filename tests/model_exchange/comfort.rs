@@ -6,9 +6,10 @@ use std::collections::BTreeSet;
 
 use crate::cases::{Case, Random};
 use crate::common::physics::INPUTS;
+use crate::common::COMFORT_NAMES;
 use crate::described::{described, is_vehicle_state, to_me, vrs};
 use crate::instance::Instance;
-use crate::jacobians::{directional, COMFORT_OUTPUTS};
+use crate::jacobians::directional;
 use crate::OK;
 
 /// The comfort states' part of Model Exchange's state vector, and their derivatives' names.
@@ -39,7 +40,7 @@ fn unknowns_at(fmu: &Instance, x: &[f64], u: &[f64]) -> Vec<f64> {
     assert_eq!(fmu.set(&INPUTS, u), OK);
     let derivatives = fmu.derivatives().unwrap();
     let comfort = described().me_states.iter().zip(derivatives).filter(|(s, _)| !is_vehicle_state(s));
-    let outputs = fmu.get(&COMFORT_OUTPUTS).unwrap();
+    let outputs = fmu.get(&COMFORT_NAMES).unwrap();
     comfort.map(|(_, d)| d).chain(outputs).collect()
 }
 
@@ -47,7 +48,7 @@ fn unknowns_at(fmu: &Instance, x: &[f64], u: &[f64]) -> Vec<f64> {
 fn comfort_jacobian_is_central_differences_and_its_pattern_is_declared() {
     let mut random = Random::new(2631);
     let knowns: Vec<&str> = described().me_states.iter().map(String::as_str).chain(INPUTS).collect();
-    let unknowns: Vec<&str> = comfort_derivatives().into_iter().chain(COMFORT_OUTPUTS).collect();
+    let unknowns: Vec<&str> = comfort_derivatives().into_iter().chain(COMFORT_NAMES).collect();
     assert_eq!(comfort_derivatives().len(), comfort_states().len(), "{unknowns:?}");
     let mut pattern: Vec<BTreeSet<&str>> = vec![BTreeSet::new(); unknowns.len()];
     for n in 0..6 {

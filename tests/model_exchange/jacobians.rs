@@ -7,6 +7,7 @@ use halfvehicleroll::fmi2::exports::*;
 
 use crate::cases::{Case, Random};
 use crate::common::physics::{self, Physics, DERIVATIVES, INPUTS, OUTPUTS, STATES};
+use crate::common::COMFORT_NAMES;
 use crate::described::{described, is_vehicle_state, vr, vrs};
 use crate::instance::Instance;
 use crate::{close, OK};
@@ -113,7 +114,7 @@ fn model_structure_dependencies_are_the_equations_nonzero_pattern() {
     let declared: BTreeSet<&str> = described.output_dependencies.iter().map(|(n, _)| n.as_str()).collect();
     let mut expected: BTreeSet<&str> = OUTPUTS.into_iter().collect();
     expected.extend(CONTACT_OUTPUTS);
-    expected.extend(COMFORT_OUTPUTS);
+    expected.extend(COMFORT_NAMES);
     assert_eq!(declared, expected, "ModelStructure/Outputs lists every output once");
     // The comfort outputs depend on the comfort states alone: `comfort.rs` checks them.
     for (output, dependencies) in described.output_dependencies.iter().filter(|(o, _)| OUTPUTS.contains(&o.as_str())) {
@@ -138,10 +139,6 @@ fn model_structure_dependencies_are_the_equations_nonzero_pattern() {
 
 /// The outputs of the tyre contact and bump stops, beyond the linear equations' (docs/model.md).
 const CONTACT_OUTPUTS: [&str; 7] = ["Fz_l", "Fz_r", "LTR", "Fstop_l", "Fstop_r", "contact_l", "contact_r"];
-
-/// The ISO 2631-1 comfort outputs (docs/model.md, "ISO 2631-1 comfort").
-pub const COMFORT_OUTPUTS: [&str; 9] =
-    ["aw_z", "aw_seat", "aw_roll", "aw_z_rms", "aw_seat_rms", "aw_roll_rms", "aw_z_running_rms", "aw_z_mtvv", "vdv_z"];
 
 /// The study's equations give `linear`; a wheel off the road or one suspension on its stop
 /// (docs/model.md, "The equations in a mode") couples heave and roll, so an acceleration (and f1)

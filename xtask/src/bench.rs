@@ -73,12 +73,18 @@ fn render(criterion: &Path, native: &Value, python: &Value, sweep: &bench_sweep:
         writeln!(out, "# Benchmarks\n\nCPU: {cpu}, {cores} cores. Absolute times come from a shared, noisy machine;");
     let _ = writeln!(out, "the ratios, measured side by side in one run, are what holds.\n");
 
-    // With the ISO 2631-1 comfort outputs (the default) and with `comfort = false`.
-    let bare = [median_ns(criterion, "bare_update")?, median_ns(criterion, "bare_update_vehicle")?];
-    let steps_of = |group: &str| -> Result<Vec<f64>> {
-        STEP_SIZES.iter().map(|h| median_ns(criterion, &format!("{group}/{h}"))).collect()
+    // Each benchmark with the ISO 2631-1 comfort outputs (the default) and with `comfort = false`
+    // (its id with `_no_comfort` after `name`, before the rest), in ns.
+    let both = |name: &str, rest: &str| -> Result<[f64; 2]> {
+        Ok([
+            median_ns(criterion, &format!("{name}{rest}"))?,
+            median_ns(criterion, &format!("{name}_no_comfort{rest}"))?,
+        ])
     };
-    let steps = [steps_of("communication_step")?, steps_of("communication_step_no_comfort")?];
+    let bare = both("bare_update", "")?;
+    let at_sizes =
+        STEP_SIZES.iter().map(|h| both("communication_step", &format!("/{h}"))).collect::<Result<Vec<_>>>()?;
+    let steps = [0, 1].map(|i| at_sizes.iter().map(|s| s[i]).collect::<Vec<f64>>());
     let _ = writeln!(out, "## One communication step through the C API\n");
     let _ = writeln!(out, "Set the two road heights, `fmi2DoStep`, read the 12 state outputs; against the bare");
     let _ = writeln!(out, "exact update with the same matrices: with the comfort outputs (the default) the vehicle's");
@@ -94,10 +100,9 @@ fn render(criterion: &Path, native: &Value, python: &Value, sweep: &bench_sweep:
     }
     let worst = steps.each_ref().map(|s| s.iter().copied().fold(0.0, f64::max));
     let best = steps.each_ref().map(|s| s.iter().copied().fold(f64::INFINITY, f64::min));
-    let both = |name: &str| -> Result<[f64; 2]> {
-        Ok([median_ns(criterion, name)? / 1e3, median_ns(criterion, &format!("{name}_no_comfort"))? / 1e3])
-    };
-    let (parameter, new_size) = (both("parameter_change_and_step")?, both("first_step_at_new_size")?);
+    let in_us = |[on, off]: [f64; 2]| [on / 1e3, off / 1e3];
+    let (parameter, new_size) =
+        (in_us(both("parameter_change_and_step", "")?), in_us(both("first_step_at_new_size", "")?));
     let _ = writeln!(
         out,
         "\nA tunable parameter changed before a step (rebuilding the discretisation): {:.1} µs ({:.1} µs with \
@@ -127,8 +132,8 @@ fn render(criterion: &Path, native: &Value, python: &Value, sweep: &bench_sweep:
     for (h, row) in STEP_SIZES.iter().zip(accuracy) {
         let time = |method: &str| median_ns(criterion, &format!("simulated_second/{method}/{h}"));
         let error = |method: &str| row["max_relative_error"][method].as_f64().unwrap_or(f64::NAN);
-        let (exact, euler, rk4) = (time("exact_fmu")?, time("euler_1ms")?, time("rk4_1ms")?);
-        let vehicle_only = time("exact_fmu_no_comfort")?;
+        let [exact, vehicle_only] = both("simulated_second/exact_fmu", &format!("/{h}"))?;
+        let (euler, rk4) = (time("euler_1ms")?, time("rk4_1ms")?);
         let _ = writeln!(
             out,
             "| {h} s | {:.1} µs | {:.1} µs | {:.1e} | {:.1} µs | {:.1e} | {:.1} µs | {:.1e} |",

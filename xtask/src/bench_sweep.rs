@@ -71,67 +71,67 @@ fn number(json: &Value, key: &str, path: &Path) -> Result<f64> {
     json[key].as_f64().ok_or_else(|| format!("{}: no {key}", path.display()))
 }
 
-/// Runs the sweep `program` `args` on the grid once, with the FMU and `--out`, `--stats` added;
-/// returns its stats and the sweep.csv it wrote.
-fn timed(program: &Path, args: &[OsString], fmu: &Path, name: &str, what: &str) -> Result<(Value, PathBuf)> {
-    let bench = workspace_root().join("target/bench");
-    let stats = bench.join(format!("{name}.json"));
+/// Where a sweep `name` writes: its folder (with its sweep.csv) and its stats, `name`.json.
+fn bench_file(name: &str) -> PathBuf {
+    workspace_root().join("target/bench").join(name)
+}
+
+/// Runs the sweep `program` `args` once, with `--out` and `--stats` added; returns its stats.
+fn timed(program: &Path, args: &[OsString], name: &str, what: &str) -> Result<Value> {
+    let stats = bench_file(&format!("{name}.json"));
     let mut command = Command::new(program);
-    command.args(args).arg("--fmu").arg(fmu).args(GRID).arg("--out").arg(bench.join(name)).arg("--stats").arg(&stats);
+    command.args(args).arg("--out").arg(bench_file(name)).arg("--stats").arg(&stats);
     execute(&mut command, what)?;
-    Ok((read_json(&stats)?, bench.join(name).join("sweep.csv")))
+    read_json(&stats)
 }
 
 pub fn measure(fmu: &Path, python: &Path) -> Result<Rates> {
     let root = workspace_root();
     execute(cargo().args(["build", "--release", "--quiet", "-p", "sweep", "--bin", "sweep"]), "building the sweep")?;
     let sweep = root.join("target/release/sweep");
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get()).to_string();
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let threads = cores.to_string();
     let example = root.join("examples/sweep_dask.py");
-    let words = |words: &[&OsStr]| words.iter().map(|w| w.to_os_string()).collect::<Vec<OsString>>();
-    let dask = [example.as_os_str(), "--sweep".as_ref(), sweep.as_os_str(), "--workers".as_ref(), cores.as_ref()];
-    let no_comfort = ["--threads".as_ref(), cores.as_ref(), "--set".as_ref(), "comfort=false".as_ref()];
-    let sweeps: [(&Path, Vec<OsString>, &str, &str); 4] = [
-        (&sweep, words(&["--threads".as_ref(), cores.as_ref()]), "sweep_native", "the native sweep"),
-        (&sweep, words(&["--threads".as_ref(), "1".as_ref()]), "sweep_native_1", "the native sweep on one thread"),
-        (python, words(&dask), "sweep_dask", "the Dask sweep"),
-        (&sweep, words(&no_comfort), "sweep_native_no_comfort", "the native sweep without comfort"),
+    // A command's own words, then (for a sweep through the FMU) the FMU and the grid.
+    let words = |words: &[&OsStr], grid: &[&str]| -> Vec<OsString> {
+        words.iter().map(|w| w.to_os_string()).chain(grid.iter().map(OsString::from)).collect()
+    };
+    let on_grid = |own: &[&OsStr]| words(&[own, &["--fmu".as_ref(), fmu.as_os_str()]].concat(), &GRID);
+    let dask = [example.as_os_str(), "--sweep".as_ref(), sweep.as_os_str(), "--workers".as_ref(), threads.as_ref()];
+    let no_comfort = ["--threads".as_ref(), threads.as_ref(), "--set".as_ref(), "comfort=false".as_ref()];
+    let sweeps: [(&Path, Vec<OsString>, &str, &str); 5] = [
+        (&sweep, on_grid(&["--threads".as_ref(), threads.as_ref()]), "sweep_native", "the native sweep"),
+        (&sweep, on_grid(&["--threads".as_ref(), "1".as_ref()]), "sweep_native_1", "the native sweep on one thread"),
+        (python, on_grid(&dask), "sweep_dask", "the Dask sweep"),
+        (&sweep, on_grid(&no_comfort), "sweep_native_no_comfort", "the native sweep without comfort"),
+        (
+            &sweep,
+            words(&["--threads".as_ref(), threads.as_ref()], &RANDOM_ROAD_GRID),
+            "sweep_random_road",
+            "the random-road sweep",
+        ),
     ];
-    let mut rates = [Vec::new(), Vec::new(), Vec::new(), Vec::new()];
-    // The last repeat's stats of the Dask sweep, and each sweep's sweep.csv.
-    let (mut last, mut csv) = (Value::Null, <[PathBuf; 4]>::default());
+    let mut rates: [Vec<f64>; 5] = Default::default();
     for _ in 0..REPEATS {
-        for (((program, args, name, what), rates), csv) in sweeps.iter().zip(&mut rates).zip(&mut csv) {
-            let json;
-            (json, *csv) = timed(program, args, fmu, name, what)?;
-            rates.push(number(&json, "runs_per_second", Path::new(name))?);
-            if *name == "sweep_dask" {
-                last = json;
-            }
+        for ((program, args, name, what), rates) in sweeps.iter().zip(&mut rates) {
+            rates.push(number(&timed(program, args, name, what)?, "runs_per_second", Path::new(name))?);
         }
     }
-    if std::fs::read(&csv[2]).ok() != std::fs::read(&csv[0]).ok() {
-        return Err(format!("{} differs from {}", csv[2].display(), csv[0].display()));
+    let csv = |name: &str| bench_file(name).join("sweep.csv");
+    if std::fs::read(csv("sweep_dask")).ok() != std::fs::read(csv("sweep_native")).ok() {
+        return Err(format!("{} differs from {}", csv("sweep_dask").display(), csv("sweep_native").display()));
     }
-    let mut random_road = Vec::new();
-    for _ in 0..REPEATS {
-        let bench = root.join("target/bench");
-        let stats = bench.join("sweep_random_road.json");
-        let mut command = Command::new(&sweep);
-        command.args(["--threads", &cores]).args(RANDOM_ROAD_GRID).arg("--out").arg(bench.join("sweep_random_road"));
-        execute(command.arg("--stats").arg(&stats), "the random-road sweep")?;
-        random_road.push(number(&read_json(&stats)?, "runs_per_second", &stats)?);
-    }
-    let [native, native_one_thread, dask, native_no_comfort] = rates;
-    let [native, native_one_thread, dask, native_no_comfort, random_road] =
-        [native, native_one_thread, dask, native_no_comfort, random_road].map(|mut r| {
-            r.sort_by(f64::total_cmp);
-            Repeats(r)
-        });
-    let stats = Path::new("sweep_dask.json");
+    // The last repeat's stats of the Dask sweep.
+    let stats = bench_file("sweep_dask.json");
+    let last = read_json(&stats)?;
+    let [native, native_one_thread, dask, native_no_comfort, random_road] = rates.map(|mut r| {
+        r.sort_by(f64::total_cmp);
+        Repeats(r)
+    });
+    let stats = stats.as_path();
     Ok(Rates {
         runs: number(&last, "runs", stats)? as u64,
-        cores: cores.parse().unwrap_or(1),
+        cores: cores as u64,
         native,
         native_one_thread,
         dask,

@@ -141,7 +141,6 @@ impl<const NF: usize, const K: usize> Panel<NF, K> {
     }
 }
 
-
 /// The generator of the channel's augmented system over (x, w, u, 1, u̇): vehicle rows
 /// [A 0 B e 0], filter rows [b_f c  a_f  b_f d  b_f s₀  0], the inputs' rows [0 0 0 0 I] (their
 /// rate is the slopes), and zeros.
