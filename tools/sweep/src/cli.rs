@@ -37,6 +37,43 @@ pub fn whole(flag: &str, text: &str, at_least: u64) -> Result<u64, String> {
     }
 }
 
+/// Where a flag's value comes from: `value(what)` gives it (inline, `--flag=value`, or the next
+/// word), or says that the flag needs `what`.
+pub type FlagValue<'a> = dyn FnMut(&str) -> Result<String, String> + 'a;
+
+/// The loop over a command line: each flag goes to `handle(flag, value)`, which returns whether it
+/// knew it; an unknown one is refused. False: `-h` or `--help` was given, and `help` printed.
+pub fn read_flags(
+    args: impl IntoIterator<Item = String>,
+    usage: &str,
+    help: &str,
+    mut handle: impl FnMut(&str, &mut FlagValue) -> Result<bool, String>,
+) -> Result<bool, String> {
+    let mut args = args.into_iter();
+    while let Some(arg) = args.next() {
+        let (flag, mut inline_value) = flag_and_value(&arg);
+        let mut value = |what: &str| -> Result<String, String> {
+            inline_value.take().or_else(|| args.next()).ok_or_else(|| format!("{flag} needs {what}\n\n{usage}"))
+        };
+        if flag == "-h" || flag == "--help" {
+            fmu_driver::cli::print(help);
+            return Ok(false);
+        }
+        if !handle(&flag, &mut value)? {
+            return Err(format!("unknown option {arg}\n\n{usage}"));
+        }
+    }
+    Ok(true)
+}
+
+/// `--threads`: a whole number from 1 to 1024.
+pub fn parse_threads(text: &str) -> Result<usize, String> {
+    match text.trim().parse::<usize>() {
+        Ok(n) if (1..=1024).contains(&n) => Ok(n),
+        _ => Err(format!("--threads {text}: expected a whole number from 1 to 1024")),
+    }
+}
+
 /// Reads `args`: the common options here, the others through `specific(flag, value)`, which
 /// returns whether it knew the flag (`value` gives the flag's value, inline or the next word).
 /// None: help was asked for, and `usage` and `details` are printed.
@@ -44,7 +81,7 @@ pub fn parse(
     args: impl IntoIterator<Item = String>,
     usage: &str,
     details: &str,
-    mut specific: impl FnMut(&str, &mut dyn FnMut(&str) -> Result<String, String>) -> Result<bool, String>,
+    mut specific: impl FnMut(&str, &mut FlagValue) -> Result<bool, String>,
 ) -> Result<Option<Common>, String> {
     let mut road = None;
     let mut common = Common {
@@ -55,17 +92,8 @@ pub fn parse(
         threads: std::thread::available_parallelism().map_or(1, |n| n.get()),
         step: STUDY_STEP,
     };
-    let mut args = args.into_iter();
-    while let Some(arg) = args.next() {
-        let (flag, mut inline_value) = flag_and_value(&arg);
-        let mut value = |what: &str| -> Result<String, String> {
-            inline_value.take().or_else(|| args.next()).ok_or_else(|| format!("{flag} needs {what}\n\n{usage}"))
-        };
-        match flag.as_str() {
-            "-h" | "--help" => {
-                print!("{usage}\n{details}");
-                return Ok(None);
-            }
+    let go_on = read_flags(args, usage, &format!("{usage}\n{details}"), |flag, value| {
+        match flag {
             "--road" => {
                 let name = value("a road")?;
                 road = Some(
@@ -76,17 +104,14 @@ pub fn parse(
             "--fmu" => common.fmu = PathBuf::from(value("the path of the .fmu")?),
             "--vary" => common.varies.push(value("NAME=...")?),
             "--set" => common.assignments.push(parse_assignment(&value("NAME=VALUE")?)?),
-            "--threads" => {
-                let text = value("a number of threads")?;
-                common.threads = match text.trim().parse::<usize>() {
-                    Ok(n) if (1..=1024).contains(&n) => n,
-                    _ => return Err(format!("--threads {text}: expected a whole number from 1 to 1024")),
-                };
-            }
+            "--threads" => common.threads = parse_threads(&value("a number of threads")?)?,
             "--step" => common.step = parse_step(&value("a step in seconds")?)?,
-            _ if specific(&flag, &mut value)? => {}
-            _ => return Err(format!("unknown option {arg}\n\n{usage}")),
+            _ => return specific(flag, value),
         }
+        Ok(true)
+    })?;
+    if !go_on {
+        return Ok(None);
     }
     common.road = road.ok_or_else(|| format!("which road? give --road ROAD ({})\n\n{usage}", road_names()))?;
     Ok(Some(common))

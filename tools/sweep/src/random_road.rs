@@ -4,11 +4,10 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use fmu_driver::cli::flag_and_value;
 use fmu_driver::output::{self, significant};
 use iso2631::ComfortBands;
 
-use crate::cli::whole;
+use crate::cli::{parse_threads, read_flags, whole, FlagValue};
 use crate::grid::{corners, parse_all_bounds, parse_axis, Grid};
 use crate::objective::{Constraint, Objective, Problem};
 use crate::optimize::{optimize as minimise, Settings};
@@ -20,35 +19,19 @@ use crate::{pareto, report};
 fn parse(
     args: impl IntoIterator<Item = String>,
     usage: &str,
-    mut specific: impl FnMut(&str, &mut dyn FnMut(&str) -> Result<String, String>) -> Result<bool, String>,
+    mut specific: impl FnMut(&str, &mut FlagValue) -> Result<bool, String>,
 ) -> Result<Option<(Options, Vec<String>, usize)>, String> {
     let (mut options, mut varies) = (Options::new(), Vec::new());
     let mut threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let mut args = args.into_iter();
-    while let Some(arg) = args.next() {
-        let (flag, mut inline) = flag_and_value(&arg);
-        let mut value = |what: &str| -> Result<String, String> {
-            inline.take().or_else(|| args.next()).ok_or_else(|| format!("{flag} needs {what}\n\n{usage}"))
-        };
-        match flag.as_str() {
-            "-h" | "--help" => {
-                println!("{usage}");
-                return Ok(None);
-            }
+    let go_on = read_flags(args, usage, &format!("{usage}\n"), |flag, value| {
+        match flag {
             "--vary" => varies.push(value("NAME=...")?),
-            "--threads" => {
-                let text = value("a number of threads")?;
-                threads = match text.trim().parse::<usize>() {
-                    Ok(n) if (1..=1024).contains(&n) => n,
-                    _ => return Err(format!("--threads {text}: expected a whole number from 1 to 1024")),
-                };
-            }
-            _ if options.take(&flag, &mut value)? => {}
-            _ if specific(&flag, &mut value)? => {}
-            _ => return Err(format!("unknown option {arg}\n\n{usage}")),
+            "--threads" => threads = parse_threads(&value("a number of threads")?)?,
+            _ => return Ok(options.take(flag, value)? || specific(flag, value)?),
         }
-    }
-    Ok(Some((options, varies, threads)))
+        Ok(true)
+    })?;
+    Ok(go_on.then_some((options, varies, threads)))
 }
 
 const SWEEP_USAGE: &str = "usage: sweep --road iso:CLASS --V SPEED --vary NAME=LOW:HIGH:COUNT [--vary ...] [OPTIONS]
