@@ -121,6 +121,8 @@ fn model_exchange_gives_the_derivatives_co_simulation_arrives_with() {
     let input_vrs: Vec<u32> = INPUTS[..4].iter().map(|name| vr(&import, name)).collect();
     let derivative_vrs = DERIVATIVES.map(|name| vr(&import, name));
     let (mut event, mut terminate, mut early, mut reached) = (false, false, false, 0.0);
+    // The comfort outputs that are functions of the states alone (below).
+    let comfort = ["aw_z", "aw_seat", "aw_roll", "vdv_z"].map(|name| vr(&import, name));
     for n in 0..1500 {
         let t = n as f64 * STEP;
         let inputs = double_bump(&road, t);
@@ -153,7 +155,6 @@ fn model_exchange_gives_the_derivatives_co_simulation_arrives_with() {
         // The comfort outputs that are functions of those states alone (the r.m.s. take T, MTVV
         // the peak of the points each was told of) are Co-Simulation's, bit for bit.
         let (mut me_comfort, mut cs_comfort) = ([f64::NAN; 4], [f64::NAN; 4]);
-        let comfort = ["aw_z", "aw_seat", "aw_roll", "vdv_z"].map(|name| vr(&import, name));
         me.get_float64(&comfort, &mut me_comfort).unwrap();
         cs.get_float64(&comfort, &mut cs_comfort).unwrap();
         assert_eq!(me_comfort, cs_comfort, "t = {}", t + STEP);
