@@ -15,11 +15,37 @@ use argmin::solver::particleswarm::ParticleSwarm;
 use rand_xoshiro::rand_core::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-use crate::objective::{Named, Problem};
+use crate::cli::{whole, FlagValue};
+use crate::objective::{Constraint, Named, Objective, Problem};
 
 /// Evaluates designs (each a value per bounded parameter) together, in parallel where it can, into
 /// their characteristics `C` (a run's of the FMU, or a design's random-road statistics).
 pub type Evaluate<'a, C> = dyn Fn(&[Vec<f64>]) -> Result<Vec<C>, String> + Sync + 'a;
+
+/// What an optimiser's command line gives beside the design space: the objective, the
+/// constraints and the settings.
+#[derive(Default)]
+pub struct Request {
+    pub objective: Option<Objective>,
+    pub constraints: Vec<Constraint>,
+    pub settings: Settings,
+}
+
+impl Request {
+    /// Takes `flag` (its value from `value`) if it is `--objective` or `--constraint` (of `C`'s
+    /// names), `--seed`, `--particles` or `--iterations`; false for any other.
+    pub fn take<C: Named>(&mut self, flag: &str, value: &mut FlagValue) -> Result<bool, String> {
+        match flag {
+            "--objective" => self.objective = Some(Objective::parse_for::<C>(&value("an expression")?)?),
+            "--constraint" => self.constraints.push(Constraint::parse_for::<C>(&value("a constraint")?)?),
+            "--seed" => self.settings.seed = whole(flag, &value("a number")?, 0)?,
+            "--particles" => self.settings.particles = whole(flag, &value("a number")?, 2)? as usize,
+            "--iterations" => self.settings.iterations = whole(flag, &value("a number")?, 1)?,
+            _ => return Ok(false),
+        }
+        Ok(true)
+    }
+}
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Settings {

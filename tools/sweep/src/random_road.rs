@@ -7,10 +7,10 @@ use std::time::Instant;
 use fmu_driver::output::{self, significant};
 use iso2631::ComfortBands;
 
-use crate::cli::{parse_threads, read_flags, whole, FlagValue};
+use crate::cli::{parse_threads, read_flags, FlagValue};
 use crate::grid::{corners, parse_all_bounds, parse_axis, Grid};
-use crate::objective::{Constraint, Objective, Problem};
-use crate::optimize::{optimize as minimise, Settings};
+use crate::objective::Problem;
+use crate::optimize::{optimize as minimise, Request};
 use crate::plot::{self, Axis, Chart};
 use crate::stationary::{self, Comfort, Options, RoadStatistics, COLUMNS};
 use crate::{pareto, report};
@@ -149,26 +149,16 @@ const OPTIMIZE_USAGE: &str =
 
 /// `optimize --road iso:CLASS ...`.
 pub fn optimize(args: Vec<String>) -> Result<(), String> {
-    let mut settings = Settings::default();
-    let (mut objective, mut constraints) = (None, Vec::new());
+    let mut request = Request::default();
     let statistics: Vec<String> = COLUMNS.iter().map(|c| format!("  {:<8} {} [{}]", c.0, c.3, c.2)).collect();
     let usage = format!(
         "{OPTIMIZE_USAGE}\n{}\n\nStatistics (or their sweep.csv columns):\n{}",
         stationary::OPTIONS,
         statistics.join("\n")
     );
-    let parsed = parse(args, &usage, |flag, value| {
-        match flag {
-            "--objective" => objective = Some(Objective::parse_for::<RoadStatistics>(&value("an expression")?)?),
-            "--constraint" => constraints.push(Constraint::parse_for::<RoadStatistics>(&value("a constraint")?)?),
-            "--seed" => settings.seed = whole(flag, &value("a number")?, 0)?,
-            "--particles" => settings.particles = whole(flag, &value("a number")?, 2)? as usize,
-            "--iterations" => settings.iterations = whole(flag, &value("a number")?, 1)?,
-            _ => return Ok(false),
-        }
-        Ok(true)
-    })?;
+    let parsed = parse(args, &usage, |flag, value| request.take::<RoadStatistics>(flag, value))?;
     let Some((options, varies, threads)) = parsed else { return Ok(()) };
+    let Request { objective, constraints, settings } = request;
     let objective = objective.ok_or_else(|| {
         format!(
             "what to minimise? give --objective EXPRESSION of {}, e.g. \"aw_z/0.5 + Ft/1000\"",

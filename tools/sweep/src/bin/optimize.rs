@@ -8,10 +8,9 @@ use std::time::Instant;
 
 use fmu_driver::Fmu;
 use indicatif::{ProgressBar, ProgressStyle};
-use sweep::cli::whole;
 use sweep::grid::{corners, parse_all_bounds};
-use sweep::objective::{self, Constraint, Objective, Problem};
-use sweep::optimize::{optimize, Settings};
+use sweep::objective::{self, Problem};
+use sweep::optimize::{optimize, Request};
 use sweep::study::{Characteristics, Study, CHARACTERISTICS};
 use sweep::{cli, report};
 
@@ -60,21 +59,11 @@ fn run(args: impl IntoIterator<Item = String>) -> Result<(), String> {
     if sweep::stationary::asked_for(&args) {
         return sweep::random_road::optimize(args);
     }
-    let mut settings = Settings::default();
-    let (mut objective, mut constraints) = (None, Vec::new());
+    let mut request = Request::default();
     let usage = format!("{USAGE}\n{}", cli::COMMON_OPTIONS);
-    let parsed = cli::parse(args, &usage, DETAILS, |flag, value| {
-        match flag {
-            "--objective" => objective = Some(Objective::parse(&value("an expression")?)?),
-            "--constraint" => constraints.push(Constraint::parse(&value("a constraint")?)?),
-            "--seed" => settings.seed = whole(flag, &value("a number")?, 0)?,
-            "--particles" => settings.particles = whole(flag, &value("a number")?, 2)? as usize,
-            "--iterations" => settings.iterations = whole(flag, &value("a number")?, 1)?,
-            _ => return Ok(false),
-        }
-        Ok(true)
-    })?;
+    let parsed = cli::parse(args, &usage, DETAILS, |flag, value| request.take::<Characteristics>(flag, value))?;
     let Some(options) = parsed else { return Ok(()) };
+    let Request { objective, constraints, settings } = request;
     let objective = objective.ok_or_else(|| {
         format!("what to minimise? give --objective EXPRESSION of {}, e.g. \"f1+10*f3\"", objective::names())
     })?;
